@@ -1,0 +1,233 @@
+//! Physics and control configuration of the simulated world, with the source of every default.
+//!
+//! Defaults follow the project's measured Rapier 0.36 findings for honest grasping: each arm
+//! with its hand one reduced-coordinate multibody, dt 1/500 s, 4 solver iterations with one
+//! stabilization iteration (zero drops objects), contact softness 120 Hz (the 30 Hz default
+//! lets fingers sink 8–9 mm), finger motors force-based with torque limits from the URDF, stiff
+//! acceleration-based arm motors with gravity compensation, contact recycling off (recycled
+//! manifolds report stale distances on curved objects).
+
+use serde::{Deserialize, Serialize};
+
+/// Gains of one group of joint position motors.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MotorGains {
+    /// Position gain. For acceleration-based motors [1/s²]; for force-based motors [N·m/rad].
+    pub stiffness: f64,
+    /// Velocity gain. Acceleration-based [1/s]; force-based [N·m·s/rad].
+    pub damping: f64,
+    /// `true`: torque PD (`τ = k e + c ė`, clipped at the URDF effort). `false`: Rapier's
+    /// acceleration-based model (the spring is scaled by the joint's effective inertia).
+    pub force_based: bool,
+}
+
+/// Everything that sets how the world steps and how the robot is driven.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PhysicsConfig {
+    /// Physics step [s]. 1/500 s: measured 0.5 mm slip vs 1.3 mm at 1/240 s for a carried box.
+    pub dt: f64,
+    /// Control rate at which joint targets change [Hz]. 100 Hz: within the RealMan arm's
+    /// 200 Hz servo interface, and the paper's retargeted trajectories are 30 Hz.
+    pub control_hz: f64,
+    /// Rapier `num_solver_iterations`. 4: grasp slip doubles at 2 and is unchanged at 8.
+    pub solver_iterations: usize,
+    /// Rapier `num_internal_pgs_iterations`.
+    pub pgs_iterations: usize,
+    /// Rapier `num_internal_stabilization_iterations`; 0 makes grasps slip or drop.
+    pub stabilization_iterations: usize,
+    /// Contact spring natural frequency [Hz] between dynamic bodies (Rapier default 30 Hz).
+    pub contact_hz: f64,
+    /// Contact spring damping ratio (Rapier default 10; measured insensitive from 0.5 to 20).
+    pub contact_damping_ratio: f64,
+    /// Contact spring natural frequency [Hz] against fixed bodies (Rapier default 60 Hz).
+    pub static_contact_hz: f64,
+    /// Reuse contact manifolds between steps (Rapier default on). Off: exact contact geometry,
+    /// and a drawer does not jam on stale manifolds.
+    pub contact_recycling: bool,
+    /// Rapier `length_unit` [m]: sets its internal tolerances; 1 = scene in metres.
+    pub length_unit: f64,
+    /// Friction coefficient of finger and palm surfaces (rubber-like pads: 0.8–1.0).
+    pub finger_friction: f64,
+    /// Friction coefficient of arm links and the torso (painted aluminium).
+    pub arm_friction: f64,
+    /// Friction coefficient of the table top (laminate/wood; the spike used 0.6).
+    pub table_friction: f64,
+    /// Arm joint motors. Acceleration-based k = 10⁴ s⁻², c = 200 s⁻¹: a critically damped
+    /// 16 Hz servo per joint (the spike measured k 8000–30000, c 180–350 as working).
+    pub arm: MotorGains,
+    /// Finger joint motors: force-based k 5 N·m/rad, c 0.05 N·m·s/rad (measured to grasp
+    /// 150 g–1 kg with the URDF torque limits).
+    pub finger: MotorGains,
+    /// The robot's controller compensates the weight of the robot's own links (as RealMan's
+    /// controller does with its dynamic model): robot links get gravity scale 0. Loads carried
+    /// by the hand still weigh on the motors.
+    pub robot_gravity_compensation: bool,
+}
+
+impl Default for PhysicsConfig {
+    fn default() -> Self {
+        Self {
+            dt: 1.0 / 500.0,
+            control_hz: 100.0,
+            solver_iterations: 4,
+            pgs_iterations: 1,
+            stabilization_iterations: 1,
+            contact_hz: 120.0,
+            contact_damping_ratio: 10.0,
+            static_contact_hz: 240.0,
+            contact_recycling: false,
+            length_unit: 1.0,
+            finger_friction: 1.0,
+            arm_friction: 0.5,
+            table_friction: 0.6,
+            arm: MotorGains {
+                stiffness: 1.0e4,
+                damping: 200.0,
+                force_based: false,
+            },
+            finger: MotorGains {
+                stiffness: 5.0,
+                damping: 0.05,
+                force_based: true,
+            },
+            robot_gravity_compensation: true,
+        }
+    }
+}
+
+/// A configuration value out of its valid range.
+#[derive(Debug, thiserror::Error)]
+#[error("physics config field '{field}' = {value}: expected {expected}")]
+pub struct ConfigError {
+    pub field: &'static str,
+    pub value: String,
+    pub expected: &'static str,
+}
+
+impl PhysicsConfig {
+    /// Number of physics steps per control tick (the control period must be a whole number
+    /// of steps).
+    pub fn steps_per_control(&self) -> usize {
+        (1.0 / (self.control_hz * self.dt)).round().max(1.0) as usize
+    }
+
+    /// The control period actually used [s] (a whole number of physics steps).
+    pub fn control_dt(&self) -> f64 {
+        self.steps_per_control() as f64 * self.dt
+    }
+
+    /// Checks every field's range.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let pos = |field: &'static str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(ConfigError {
+                    field,
+                    value: v.to_string(),
+                    expected: "a finite number > 0",
+                })
+            }
+        };
+        let nonneg = |field: &'static str, v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(ConfigError {
+                    field,
+                    value: v.to_string(),
+                    expected: "a finite number ≥ 0",
+                })
+            }
+        };
+        pos("dt", self.dt)?;
+        pos("control_hz", self.control_hz)?;
+        if self.control_hz * self.dt > 1.0 + 1e-9 {
+            return Err(ConfigError {
+                field: "control_hz",
+                value: self.control_hz.to_string(),
+                expected: "at most 1/dt (a control tick spans whole physics steps)",
+            });
+        }
+        if self.solver_iterations == 0 {
+            return Err(ConfigError {
+                field: "solver_iterations",
+                value: "0".into(),
+                expected: "≥ 1",
+            });
+        }
+        pos("contact_hz", self.contact_hz)?;
+        pos("contact_damping_ratio", self.contact_damping_ratio)?;
+        pos("static_contact_hz", self.static_contact_hz)?;
+        pos("length_unit", self.length_unit)?;
+        nonneg("finger_friction", self.finger_friction)?;
+        nonneg("arm_friction", self.arm_friction)?;
+        nonneg("table_friction", self.table_friction)?;
+        for (f, g) in [("arm", &self.arm), ("finger", &self.finger)] {
+            nonneg(
+                if f == "arm" {
+                    "arm.stiffness"
+                } else {
+                    "finger.stiffness"
+                },
+                g.stiffness,
+            )?;
+            nonneg(
+                if f == "arm" {
+                    "arm.damping"
+                } else {
+                    "finger.damping"
+                },
+                g.damping,
+            )?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_is_valid_and_ticks_are_whole_steps() {
+        let c = PhysicsConfig::default();
+        c.validate().unwrap();
+        assert_eq!(c.steps_per_control(), 5);
+        assert!((c.control_dt() - 0.01).abs() < 1e-12);
+    }
+
+    #[test]
+    fn bad_values_name_the_field() {
+        let c = PhysicsConfig {
+            dt: -1.0,
+            ..Default::default()
+        };
+        assert!(c.validate().unwrap_err().to_string().contains("'dt'"));
+        let c = PhysicsConfig {
+            control_hz: 1000.0,
+            ..Default::default()
+        };
+        assert!(
+            c.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("'control_hz'")
+        );
+        let c = PhysicsConfig {
+            finger: MotorGains {
+                stiffness: f64::NAN,
+                damping: 0.0,
+                force_based: true,
+            },
+            ..Default::default()
+        };
+        assert!(
+            c.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("finger.stiffness")
+        );
+    }
+}

@@ -1,0 +1,761 @@
+//! Kinematic model of any URDF robot (f64, nalgebra): the link tree, forward kinematics of every
+//! link, geometric Jacobians, joint limits and mimic joints.
+//!
+//! The configuration vector `q` holds one value per *independent* movable joint (revolute,
+//! continuous or prismatic joints without `<mimic>`), in the order the joints appear in the URDF.
+//! A mimic joint's value is `multiplier · q[source] + offset`; its motion is accumulated into the
+//! source joint's Jacobian column, scaled by the multiplier.
+
+use nalgebra::{Isometry3, Matrix3, Matrix6xX, Translation3, Unit, UnitQuaternion, Vector3};
+use std::collections::HashMap;
+
+/// A URDF that cannot be turned into a kinematic model. Each variant names the element at fault.
+#[derive(Debug, thiserror::Error)]
+pub enum KinematicsError {
+    #[error("{source_name}: not a valid URDF: {message}")]
+    Parse {
+        source_name: String,
+        message: String,
+    },
+    #[error(
+        "{source_name}: joint '{joint}' names {role} link '{link}', which the URDF does not define"
+    )]
+    UnknownLink {
+        source_name: String,
+        joint: String,
+        role: &'static str,
+        link: String,
+    },
+    #[error(
+        "{source_name}: link '{link}' is the child of more than one joint ('{first}' and '{second}')"
+    )]
+    TwoParents {
+        source_name: String,
+        link: String,
+        first: String,
+        second: String,
+    },
+    #[error(
+        "{source_name}: expected exactly one root link (a link that is no joint's child), found {found:?}"
+    )]
+    Root {
+        source_name: String,
+        found: Vec<String>,
+    },
+    #[error(
+        "{source_name}: joint '{joint}' has type {kind}, expected fixed, revolute, continuous or prismatic"
+    )]
+    UnsupportedJoint {
+        source_name: String,
+        joint: String,
+        kind: String,
+    },
+    #[error("{source_name}: joint '{joint}' <axis xyz> has zero length, expected a direction")]
+    BadAxis { source_name: String, joint: String },
+    #[error("{source_name}: joint '{joint}' <limit> lower {lower} > upper {upper}")]
+    BadLimit {
+        source_name: String,
+        joint: String,
+        lower: f64,
+        upper: f64,
+    },
+    #[error(
+        "{source_name}: joint '{joint}' <mimic joint='{mimicked}'>: expected the name of a movable joint"
+    )]
+    BadMimic {
+        source_name: String,
+        joint: String,
+        mimicked: String,
+    },
+    #[error(
+        "{source_name}: link '{link}' <collision> uses {what}, expected box, cylinder, sphere or capsule"
+    )]
+    UnsupportedGeometry {
+        source_name: String,
+        link: String,
+        what: String,
+    },
+    #[error("{source_name}: link '{link}' <inertial>: {message}")]
+    BadInertial {
+        source_name: String,
+        link: String,
+        message: String,
+    },
+}
+
+/// Type of a joint.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointKind {
+    Fixed,
+    Revolute,
+    Continuous,
+    Prismatic,
+}
+
+impl JointKind {
+    /// Revolute or continuous.
+    pub fn is_rotational(self) -> bool {
+        matches!(self, JointKind::Revolute | JointKind::Continuous)
+    }
+}
+
+/// How a joint's value is obtained from the configuration vector.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum JointDrive {
+    /// Not movable.
+    Fixed,
+    /// An independent coordinate: `q[dof]`.
+    Dof(usize),
+    /// `multiplier · q[dof] + offset` (a URDF mimic joint, chains resolved to the independent source).
+    Mimic {
+        dof: usize,
+        multiplier: f64,
+        offset: f64,
+    },
+}
+
+/// A collision primitive in its link's frame. Cylinders and capsules lie along the local z axis;
+/// a capsule's `length` is the distance between its two hemisphere centres.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shape {
+    Box { half_extents: Vector3<f64> },
+    Cylinder { radius: f64, length: f64 },
+    Capsule { radius: f64, length: f64 },
+    Sphere { radius: f64 },
+}
+
+/// Mass properties of a link, in its frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inertial {
+    pub mass: f64,
+    /// Centre of mass and principal frame orientation.
+    pub com: Isometry3<f64>,
+    /// Inertia tensor about the com, in the `com` frame [kg·m²].
+    pub inertia: Matrix3<f64>,
+}
+
+/// A link of the tree.
+#[derive(Debug, Clone)]
+pub struct Link {
+    pub name: String,
+    /// Joint whose child this link is (`None` for the root).
+    pub parent_joint: Option<usize>,
+    pub inertial: Inertial,
+    pub collisions: Vec<(Isometry3<f64>, Shape)>,
+}
+
+/// A joint of the tree.
+#[derive(Debug, Clone)]
+pub struct Joint {
+    pub name: String,
+    pub kind: JointKind,
+    pub parent: usize,
+    pub child: usize,
+    /// Pose of the joint frame (= the child link frame at zero motion) in the parent link frame.
+    pub origin: Isometry3<f64>,
+    /// Motion axis in the joint frame.
+    pub axis: Unit<Vector3<f64>>,
+    pub lower: f64,
+    pub upper: f64,
+    /// Velocity limit [rad/s or m/s] (infinite if the URDF gives none).
+    pub velocity: f64,
+    /// Effort limit [N·m or N] (infinite if the URDF gives none).
+    pub effort: f64,
+    pub drive: JointDrive,
+}
+
+/// Kinematic tree built from a URDF.
+#[derive(Debug, Clone)]
+pub struct KinematicModel {
+    pub name: String,
+    links: Vec<Link>,
+    joints: Vec<Joint>,
+    /// Joints sorted so that every joint comes after the joint of its parent link.
+    order: Vec<usize>,
+    /// Joint index of each independent coordinate.
+    dofs: Vec<usize>,
+    link_index: HashMap<String, usize>,
+    joint_index: HashMap<String, usize>,
+}
+
+fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
+    let [x, y, z] = p.xyz.0;
+    let [r, pi, ya] = p.rpy.0;
+    Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        UnitQuaternion::from_euler_angles(r, pi, ya),
+    )
+}
+
+impl KinematicModel {
+    /// Builds the model from URDF text; `source_name` (a path or label) prefixes every error.
+    pub fn from_urdf_str(text: &str, source_name: &str) -> Result<Self, KinematicsError> {
+        let robot = urdf_rs::read_from_string(text).map_err(|e| KinematicsError::Parse {
+            source_name: source_name.to_string(),
+            message: e.to_string(),
+        })?;
+        Self::from_urdf(&robot, source_name)
+    }
+
+    /// Builds the model from a parsed urdf-rs robot.
+    pub fn from_urdf(robot: &urdf_rs::Robot, source_name: &str) -> Result<Self, KinematicsError> {
+        let sn = || source_name.to_string();
+        let mut link_index = HashMap::new();
+        let mut links = Vec::with_capacity(robot.links.len());
+        for l in &robot.links {
+            let mut collisions = vec![];
+            for c in &l.collision {
+                let shape = match &c.geometry {
+                    urdf_rs::Geometry::Box { size } => Shape::Box {
+                        half_extents: Vector3::new(size[0], size[1], size[2]) * 0.5,
+                    },
+                    urdf_rs::Geometry::Cylinder { radius, length } => Shape::Cylinder {
+                        radius: *radius,
+                        length: *length,
+                    },
+                    urdf_rs::Geometry::Capsule { radius, length } => Shape::Capsule {
+                        radius: *radius,
+                        length: *length,
+                    },
+                    urdf_rs::Geometry::Sphere { radius } => Shape::Sphere { radius: *radius },
+                    urdf_rs::Geometry::Mesh { filename, .. } => {
+                        return Err(KinematicsError::UnsupportedGeometry {
+                            source_name: sn(),
+                            link: l.name.clone(),
+                            what: format!("mesh '{filename}'"),
+                        });
+                    }
+                };
+                collisions.push((iso(&c.origin), shape));
+            }
+            let i = &l.inertial.inertia;
+            let inertia = Matrix3::new(
+                i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
+            );
+            let mass = l.inertial.mass.value;
+            if !(mass.is_finite() && mass >= 0.0) || inertia.iter().any(|v| !v.is_finite()) {
+                return Err(KinematicsError::BadInertial {
+                    source_name: sn(),
+                    link: l.name.clone(),
+                    message: format!("mass {mass} and inertia must be finite and mass ≥ 0"),
+                });
+            }
+            link_index.insert(l.name.clone(), links.len());
+            links.push(Link {
+                name: l.name.clone(),
+                parent_joint: None,
+                inertial: Inertial {
+                    mass,
+                    com: iso(&l.inertial.origin),
+                    inertia,
+                },
+                collisions,
+            });
+        }
+        let mut joints = Vec::with_capacity(robot.joints.len());
+        let mut joint_index = HashMap::new();
+        for (ji, j) in robot.joints.iter().enumerate() {
+            let find = |name: &str, role: &'static str| {
+                link_index
+                    .get(name)
+                    .copied()
+                    .ok_or_else(|| KinematicsError::UnknownLink {
+                        source_name: sn(),
+                        joint: j.name.clone(),
+                        role,
+                        link: name.to_string(),
+                    })
+            };
+            let parent = find(&j.parent.link, "parent")?;
+            let child = find(&j.child.link, "child")?;
+            if let Some(prev) = links[child].parent_joint {
+                return Err(KinematicsError::TwoParents {
+                    source_name: sn(),
+                    link: links[child].name.clone(),
+                    first: robot.joints[prev].name.clone(),
+                    second: j.name.clone(),
+                });
+            }
+            links[child].parent_joint = Some(ji);
+            let kind = match j.joint_type {
+                urdf_rs::JointType::Fixed => JointKind::Fixed,
+                urdf_rs::JointType::Revolute => JointKind::Revolute,
+                urdf_rs::JointType::Continuous => JointKind::Continuous,
+                urdf_rs::JointType::Prismatic => JointKind::Prismatic,
+                ref other => {
+                    return Err(KinematicsError::UnsupportedJoint {
+                        source_name: sn(),
+                        joint: j.name.clone(),
+                        kind: format!("{other:?}").to_lowercase(),
+                    });
+                }
+            };
+            let a = Vector3::from(j.axis.xyz.0);
+            let axis = Unit::try_new(a, 1e-12).ok_or_else(|| KinematicsError::BadAxis {
+                source_name: sn(),
+                joint: j.name.clone(),
+            })?;
+            let (lower, upper) = match kind {
+                JointKind::Revolute | JointKind::Prismatic => (j.limit.lower, j.limit.upper),
+                _ => (f64::NEG_INFINITY, f64::INFINITY),
+            };
+            if lower > upper {
+                return Err(KinematicsError::BadLimit {
+                    source_name: sn(),
+                    joint: j.name.clone(),
+                    lower,
+                    upper,
+                });
+            }
+            let pos = |v: f64| if v > 0.0 { v } else { f64::INFINITY };
+            joint_index.insert(j.name.clone(), ji);
+            joints.push(Joint {
+                name: j.name.clone(),
+                kind,
+                parent,
+                child,
+                origin: iso(&j.origin),
+                axis,
+                lower,
+                upper,
+                velocity: pos(j.limit.velocity),
+                effort: pos(j.limit.effort),
+                drive: JointDrive::Fixed,
+            });
+        }
+        let roots: Vec<usize> = (0..links.len())
+            .filter(|&i| links[i].parent_joint.is_none())
+            .collect();
+        if roots.len() != 1 {
+            return Err(KinematicsError::Root {
+                source_name: sn(),
+                found: roots.iter().map(|&i| links[i].name.clone()).collect(),
+            });
+        }
+        // Topological order: breadth-first from the root (also rejects cycles: a cycle's links
+        // would all have parents, so they are never reached and the count check fails).
+        let mut children: Vec<Vec<usize>> = vec![vec![]; links.len()];
+        for (ji, j) in joints.iter().enumerate() {
+            children[j.parent].push(ji);
+        }
+        let mut order = Vec::with_capacity(joints.len());
+        let mut frontier = vec![roots[0]];
+        while let Some(l) = frontier.pop() {
+            for &ji in children[l].iter().rev() {
+                order.push(ji);
+                frontier.push(joints[ji].child);
+            }
+        }
+        if order.len() != joints.len() {
+            return Err(KinematicsError::Root {
+                source_name: sn(),
+                found: vec!["(links in a cycle)".into()],
+            });
+        }
+        // Independent coordinates in URDF order, then mimic laws resolved to them.
+        let mut dofs = vec![];
+        for (ji, j) in robot.joints.iter().enumerate() {
+            if joints[ji].kind != JointKind::Fixed && j.mimic.is_none() {
+                joints[ji].drive = JointDrive::Dof(dofs.len());
+                dofs.push(ji);
+            }
+        }
+        for (ji, j) in robot.joints.iter().enumerate() {
+            let Some(m) = &j.mimic else { continue };
+            if joints[ji].kind == JointKind::Fixed {
+                continue;
+            }
+            let (mut mul, mut off) = (m.multiplier.unwrap_or(1.0), m.offset.unwrap_or(0.0));
+            let mut src = m.joint.clone();
+            let mut hops = 0;
+            let dof = loop {
+                let bad = || KinematicsError::BadMimic {
+                    source_name: sn(),
+                    joint: j.name.clone(),
+                    mimicked: m.joint.clone(),
+                };
+                let &si = joint_index.get(&src).ok_or_else(bad)?;
+                if joints[si].kind == JointKind::Fixed || hops > robot.joints.len() {
+                    return Err(bad());
+                }
+                match &robot.joints[si].mimic {
+                    None => {
+                        break match joints[si].drive {
+                            JointDrive::Dof(d) => d,
+                            _ => return Err(bad()),
+                        };
+                    }
+                    Some(m2) => {
+                        // value = mul·(m2.mul·q + m2.off) + off
+                        off += mul * m2.offset.unwrap_or(0.0);
+                        mul *= m2.multiplier.unwrap_or(1.0);
+                        src = m2.joint.clone();
+                        hops += 1;
+                    }
+                }
+            };
+            joints[ji].drive = JointDrive::Mimic {
+                dof,
+                multiplier: mul,
+                offset: off,
+            };
+        }
+        Ok(Self {
+            name: robot.name.clone(),
+            links,
+            joints,
+            order,
+            dofs,
+            link_index,
+            joint_index,
+        })
+    }
+
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+    /// Number of independent coordinates.
+    pub fn ndof(&self) -> usize {
+        self.dofs.len()
+    }
+    /// The joint behind independent coordinate `dof`.
+    pub fn dof_joint(&self, dof: usize) -> &Joint {
+        &self.joints[self.dofs[dof]]
+    }
+    pub fn link_id(&self, name: &str) -> Option<usize> {
+        self.link_index.get(name).copied()
+    }
+    pub fn joint_id(&self, name: &str) -> Option<usize> {
+        self.joint_index.get(name).copied()
+    }
+    /// Index of the independent coordinate driving the named joint (`None` for fixed or mimic).
+    pub fn dof_of(&self, joint_name: &str) -> Option<usize> {
+        match self.joints[self.joint_id(joint_name)?].drive {
+            JointDrive::Dof(d) => Some(d),
+            _ => None,
+        }
+    }
+    /// Joints in topological order (parents first).
+    pub fn topological_joints(&self) -> &[usize] {
+        &self.order
+    }
+    /// Lower and upper limits of every independent coordinate.
+    pub fn dof_limits(&self) -> (Vec<f64>, Vec<f64>) {
+        self.dofs
+            .iter()
+            .map(|&j| (self.joints[j].lower, self.joints[j].upper))
+            .unzip()
+    }
+
+    /// Value of joint `j` at configuration `q` (0 for fixed joints).
+    pub fn joint_value(&self, j: usize, q: &[f64]) -> f64 {
+        match self.joints[j].drive {
+            JointDrive::Fixed => 0.0,
+            JointDrive::Dof(d) => q[d],
+            JointDrive::Mimic {
+                dof,
+                multiplier,
+                offset,
+            } => multiplier * q[dof] + offset,
+        }
+    }
+
+    /// Pose of the child frame of joint `j` relative to its parent link for joint value `v`.
+    pub fn joint_transform(&self, j: usize, v: f64) -> Isometry3<f64> {
+        let jt = &self.joints[j];
+        match jt.kind {
+            JointKind::Fixed => jt.origin,
+            JointKind::Revolute | JointKind::Continuous => {
+                jt.origin * UnitQuaternion::from_axis_angle(&jt.axis, v)
+            }
+            JointKind::Prismatic => jt.origin * Translation3::from(jt.axis.into_inner() * v),
+        }
+    }
+
+    /// Forward kinematics: `world_T_link` for every link (the root link's frame is the world).
+    ///
+    /// # Panics
+    /// If `q.len() != self.ndof()` (a programming error, not input data).
+    pub fn fk(&self, q: &[f64]) -> Vec<Isometry3<f64>> {
+        assert_eq!(q.len(), self.ndof(), "configuration length");
+        let values: Vec<f64> = (0..self.joints.len())
+            .map(|j| self.joint_value(j, q))
+            .collect();
+        self.fk_joint_values(&values)
+    }
+
+    /// Forward kinematics from one value per joint (mimic laws not applied: e.g. measured
+    /// values of a simulated hand whose mimic joints lag their source).
+    pub fn fk_joint_values(&self, values: &[f64]) -> Vec<Isometry3<f64>> {
+        assert_eq!(values.len(), self.joints.len(), "one value per joint");
+        let mut poses = vec![Isometry3::identity(); self.links.len()];
+        for &j in &self.order {
+            let jt = &self.joints[j];
+            poses[jt.child] = poses[jt.parent] * self.joint_transform(j, values[j]);
+        }
+        poses
+    }
+
+    /// Geometric Jacobian of a point fixed in `link` (given in the link frame), with respect to
+    /// every independent coordinate: rows 0–2 linear velocity, rows 3–5 angular velocity, both
+    /// in the world frame. `poses` must be `self.fk(q)` for the same `q`.
+    pub fn jacobian(
+        &self,
+        poses: &[Isometry3<f64>],
+        link: usize,
+        point: &Vector3<f64>,
+    ) -> Matrix6xX<f64> {
+        let mut jac = Matrix6xX::zeros(self.ndof());
+        let p = poses[link] * nalgebra::Point3::from(*point);
+        let mut cur = link;
+        while let Some(j) = self.links[cur].parent_joint {
+            let jt = &self.joints[j];
+            let (col, scale) = match jt.drive {
+                JointDrive::Fixed => (None, 0.0),
+                JointDrive::Dof(d) => (Some(d), 1.0),
+                JointDrive::Mimic {
+                    dof, multiplier, ..
+                } => (Some(dof), multiplier),
+            };
+            if let Some(c) = col {
+                let frame = &poses[jt.child];
+                let a = frame.rotation * jt.axis.into_inner();
+                if jt.kind.is_rotational() {
+                    let lin = a.cross(&(p.coords - frame.translation.vector));
+                    for r in 0..3 {
+                        jac[(r, c)] += scale * lin[r];
+                        jac[(r + 3, c)] += scale * a[r];
+                    }
+                } else {
+                    for r in 0..3 {
+                        jac[(r, c)] += scale * a[r];
+                    }
+                }
+            }
+            cur = jt.parent;
+        }
+        jac
+    }
+
+    /// True if `ancestor` is on the path from the root to `link` (or is `link`).
+    pub fn is_ancestor(&self, ancestor: usize, link: usize) -> bool {
+        let mut cur = link;
+        loop {
+            if cur == ancestor {
+                return true;
+            }
+            match self.links[cur].parent_joint {
+                Some(j) => cur = self.joints[j].parent,
+                None => return false,
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::description::DEFAULT_URDF;
+    use rand::{Rng, SeedableRng};
+
+    fn model() -> KinematicModel {
+        KinematicModel::from_urdf_str(DEFAULT_URDF, "default").unwrap()
+    }
+
+    fn random_q(m: &KinematicModel, rng: &mut impl Rng) -> Vec<f64> {
+        let (lo, hi) = m.dof_limits();
+        lo.iter()
+            .zip(&hi)
+            .map(|(l, h)| rng.random_range(l.max(-3.0)..=h.min(3.0)))
+            .collect()
+    }
+
+    #[test]
+    fn counts_dofs_and_mimics() {
+        let m = model();
+        assert_eq!(m.ndof(), 24, "2 × (6 arm + 6 hand actuators)");
+        let mimics = m
+            .joints()
+            .iter()
+            .filter(|j| matches!(j.drive, JointDrive::Mimic { .. }))
+            .count();
+        assert_eq!(mimics, 12);
+    }
+
+    #[test]
+    fn arm_reach_matches_datasheet() {
+        // With the arm stretched (joint 2 = -offset... found numerically): the flange is at most
+        // 256 + 210 + 144 = 610 mm from the shoulder (joint 2 axis point).
+        let m = model();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let sh = m.link_id("left_link2").unwrap();
+        let fl = m.link_id("left_link6").unwrap();
+        let mut best: f64 = 0.0;
+        for _ in 0..20000 {
+            let q = random_q(&m, &mut rng);
+            let p = m.fk(&q);
+            best = best.max((p[fl].translation.vector - p[sh].translation.vector).norm());
+        }
+        assert!(best <= 0.610 + 1e-9, "reach {best}");
+        assert!(
+            best > 0.59,
+            "random search should get near full reach, got {best}"
+        );
+    }
+
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        let m = model();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for name in [
+            "left_index_tip",
+            "right_thumb_tip",
+            "right_link6",
+            "left_palm_center",
+        ] {
+            let link = m.link_id(name).unwrap();
+            let pt = Vector3::new(0.01, -0.02, 0.03);
+            for _ in 0..5 {
+                let q = random_q(&m, &mut rng);
+                let poses = m.fk(&q);
+                let jac = m.jacobian(&poses, link, &pt);
+                let h = 1e-6;
+                for d in 0..m.ndof() {
+                    let mut qp = q.clone();
+                    qp[d] += h;
+                    let mut qm = q.clone();
+                    qm[d] -= h;
+                    let (pp, pm) = (m.fk(&qp)[link], m.fk(&qm)[link]);
+                    let lin = (pp * nalgebra::Point3::from(pt) - pm * nalgebra::Point3::from(pt))
+                        / (2.0 * h);
+                    let dr = pp.rotation * pm.rotation.inverse();
+                    let ang = dr.scaled_axis() / (2.0 * h);
+                    for r in 0..3 {
+                        assert!((lin[r] - jac[(r, d)]).abs() < 1e-6, "{name} lin dof {d}");
+                        assert!(
+                            (ang[r] - jac[(r + 3, d)]).abs() < 1e-6,
+                            "{name} ang dof {d}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn open_hand_matches_inspire_distances() {
+        let m = model();
+        let q = vec![0.0; m.ndof()];
+        let p = m.fk(&q);
+        let base = p[m.link_id("right_hand_base").unwrap()];
+        let tip = |n: &str| {
+            base.inverse_transform_point(&p[m.link_id(n).unwrap()].translation.vector.into())
+                .coords
+        };
+        let thumb = tip("right_thumb_tip");
+        let index = tip("right_index_tip");
+        // dex-urdf FK of the real hand: |base→thumb tip| = 169 mm, thumb–index 134 mm,
+        // |base→index tip| = 216 mm (our intermediate joint sits at its -0.045 rad mimic offset).
+        assert!(
+            (thumb.norm() - 0.169).abs() < 0.002,
+            "thumb {}",
+            thumb.norm()
+        );
+        assert!(
+            ((thumb - index).norm() - 0.134).abs() < 0.003,
+            "thumb–index {}",
+            (thumb - index).norm()
+        );
+        assert!(
+            (index.norm() - 0.216).abs() < 0.003,
+            "index {}",
+            index.norm()
+        );
+        // Left hand is the mirror image: index at -y, thumb at -y.
+        let lb = p[m.link_id("left_hand_base").unwrap()];
+        let li = lb
+            .inverse_transform_point(
+                &p[m.link_id("left_index_tip").unwrap()]
+                    .translation
+                    .vector
+                    .into(),
+            )
+            .coords;
+        assert!((li.y + index.y).abs() < 1e-9 && (li.x - index.x).abs() < 1e-9);
+    }
+
+    #[test]
+    fn fingers_flex_towards_the_palm_side() {
+        let m = model();
+        let mut q = vec![0.0; m.ndof()];
+        for side in ["left", "right"] {
+            let d = m.dof_of(&format!("{side}_index_proximal_joint")).unwrap();
+            q[d] = 1.0;
+            let t = m
+                .dof_of(&format!("{side}_thumb_proximal_yaw_joint"))
+                .unwrap();
+            q[t] = 1.0;
+        }
+        let p = m.fk(&q);
+        for side in ["left", "right"] {
+            let base = p[m.link_id(&format!("{side}_hand_base")).unwrap()];
+            let tip = base
+                .inverse_transform_point(
+                    &p[m.link_id(&format!("{side}_index_tip")).unwrap()]
+                        .translation
+                        .vector
+                        .into(),
+                )
+                .coords;
+            assert!(
+                tip.x > 0.03,
+                "{side} index flexes to +x (palm normal): {tip:?}"
+            );
+            let th = base
+                .inverse_transform_point(
+                    &p[m.link_id(&format!("{side}_thumb_tip")).unwrap()]
+                        .translation
+                        .vector
+                        .into(),
+                )
+                .coords;
+            assert!(th.x > 0.05, "{side} thumb yaws across the palm: {th:?}");
+        }
+    }
+
+    #[test]
+    fn bad_urdfs_name_the_element() {
+        let cases = [
+            (
+                "<robot name='r'><link name='a'/><joint name='j' type='fixed'><parent link='a'/><child link='zz'/></joint></robot>",
+                "'zz'",
+            ),
+            (
+                "<robot name='r'><link name='a'/><link name='b'/></robot>",
+                "exactly one root",
+            ),
+            (
+                "<robot name='r'><link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 0'/><limit lower='0' upper='1' effort='1' velocity='1'/></joint></robot>",
+                "'j' <axis",
+            ),
+            (
+                "<robot name='r'><link name='a'><collision><geometry><mesh filename='x.stl'/></geometry></collision></link></robot>",
+                "mesh 'x.stl'",
+            ),
+            (
+                "<robot name='r'><link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/><child link='b'/><limit lower='0' upper='1' effort='1' velocity='1'/><mimic joint='nope'/></joint></robot>",
+                "mimic joint='nope'",
+            ),
+            ("not xml", "not a valid URDF"),
+        ];
+        for (text, needle) in cases {
+            let e = KinematicModel::from_urdf_str(text, "case.urdf")
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("case.urdf") && e.contains(needle), "{e}");
+        }
+    }
+}

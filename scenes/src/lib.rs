@@ -1,0 +1,14 @@
+//! `scenes`: the physical world of objretarget-sim.
+//!
+//! - [`description`]: the dual-arm RealMan RM65-B + Inspire RH56 robot, written as URDF.
+//! - [`kinematics`]: a kinematic model of any URDF (FK, Jacobians, limits, mimic joints).
+//! - [`robot`]: the kinematic model with named chains (arms, hands, fingertips).
+//! - [`config`]: physics and control settings with their sources.
+//! - [`objects`]: physical object descriptions.
+//! - [`world`]: the Rapier world (robot multibodies, objects, contacts, rays).
+pub mod config;
+pub mod description;
+pub mod kinematics;
+pub mod objects;
+pub mod robot;
+pub mod world;

@@ -1,0 +1,955 @@
+//! The Rapier world: table, floor, the robot built from its URDF (one reduced-coordinate
+//! multibody per arm with its hand, position motors on every joint, mimic joints as motors with
+//! proportional targets), objects, contacts and ray casts.
+//!
+//! Kinematics run in f64; Rapier runs in f32. This module is the only place that converts.
+
+use crate::config::{ConfigError, PhysicsConfig};
+use crate::kinematics::{JointDrive, JointKind, Shape};
+use crate::objects::{Mobility, ObjectError, ObjectShape, ObjectSpec};
+use crate::robot::{DofGroup, RobotModel};
+use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
+use rapier3d::prelude::*;
+use std::sync::Arc;
+
+/// Collision groups.
+const G_ENV: Group = Group::GROUP_1;
+const G_TORSO: Group = Group::GROUP_2;
+const G_LEFT: Group = Group::GROUP_3;
+const G_RIGHT: Group = Group::GROUP_4;
+const G_OBJECT: Group = Group::GROUP_5;
+
+/// What a collider belongs to (stored in the collider's `user_data`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Tag {
+    /// A robot link (kinematic model link index).
+    Robot(usize),
+    /// An object (index in the world's object list).
+    Object(usize),
+    Table,
+    Floor,
+}
+
+impl Tag {
+    fn encode(self) -> u128 {
+        match self {
+            Tag::Robot(i) => (1u128 << 64) | i as u128,
+            Tag::Object(i) => (2u128 << 64) | i as u128,
+            Tag::Table => 3u128 << 64,
+            Tag::Floor => 4u128 << 64,
+        }
+    }
+    fn decode(v: u128) -> Option<Self> {
+        let i = (v & u64::MAX as u128) as usize;
+        match v >> 64 {
+            1 => Some(Tag::Robot(i)),
+            2 => Some(Tag::Object(i)),
+            3 => Some(Tag::Table),
+            4 => Some(Tag::Floor),
+            _ => None,
+        }
+    }
+}
+
+/// The table: a fixed box whose top is the world's z = 0 plane.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct TableSpec {
+    /// Near and far edge along x [m].
+    pub x_range: [f64; 2],
+    /// Half width along y [m].
+    pub half_width: f64,
+    /// Top plate thickness [m].
+    pub thickness: f64,
+    /// Height of the top above the floor [m] (a standard 0.75 m lab table).
+    pub height: f64,
+}
+
+impl Default for TableSpec {
+    fn default() -> Self {
+        Self {
+            x_range: [0.10, 0.90],
+            half_width: 0.60,
+            thickness: 0.04,
+            height: 0.75,
+        }
+    }
+}
+
+/// Where a URDF link lives in Rapier: its body, and the link frame in the body frame.
+#[derive(Debug, Clone, Copy)]
+struct LinkBody {
+    body: RigidBodyHandle,
+    body_t_link: Isometry3<f64>,
+}
+
+/// A robot joint in Rapier.
+#[derive(Debug, Clone, Copy)]
+struct MotorJoint {
+    /// Kinematic joint index.
+    joint: usize,
+    handle: MultibodyJointHandle,
+    axis: JointAxis,
+    /// Target = multiplier · q[dof] + offset.
+    dof: usize,
+    multiplier: f64,
+    offset: f64,
+    stiffness: f64,
+    damping: f64,
+}
+
+/// One touching point of a contact pair.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactPoint {
+    /// World position [m] (on the first collider's surface).
+    pub point: Vector3<f64>,
+    /// Signed distance [m]; negative = penetration.
+    pub distance: f64,
+    /// Normal impulse of the last step [N·s].
+    pub normal_impulse: f64,
+}
+
+/// Touching contacts between two tagged colliders.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Contact {
+    pub a: Tag,
+    pub b: Tag,
+    /// World normal, from `a` towards `b`.
+    pub normal: Vector3<f64>,
+    pub points: Vec<ContactPoint>,
+}
+
+/// A ray hit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RayHit {
+    pub tag: Tag,
+    pub distance: f64,
+    pub normal: Vector3<f64>,
+}
+
+/// A world that cannot be built.
+#[derive(Debug, thiserror::Error)]
+pub enum WorldError {
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    #[error(transparent)]
+    Object(#[from] ObjectError),
+    #[error("robot: {0}")]
+    Robot(String),
+}
+
+struct ObjectEntry {
+    spec: ObjectSpec,
+    body: RigidBodyHandle,
+}
+
+/// The simulated world.
+pub struct World {
+    pw: PhysicsWorld,
+    config: PhysicsConfig,
+    robot: Arc<RobotModel>,
+    links: Vec<LinkBody>,
+    motors: Vec<MotorJoint>,
+    /// Per kinematic joint: index into `motors`.
+    joint_motor: Vec<Option<usize>>,
+    robot_dynamic_bodies: Vec<RigidBodyHandle>,
+    objects: Vec<ObjectEntry>,
+    time: f64,
+    steps: u64,
+}
+
+fn pose32(i: &Isometry3<f64>) -> Pose {
+    Pose::from(i.cast::<f32>())
+}
+
+fn iso64(p: &Pose) -> Isometry3<f64> {
+    Isometry3::<f32>::from(*p).cast::<f64>()
+}
+
+fn v32(v: &Vector3<f64>) -> Vector {
+    Vector::new(v.x as f32, v.y as f32, v.z as f32)
+}
+
+fn v64(v: Vector) -> Vector3<f64> {
+    Vector3::new(v.x as f64, v.y as f64, v.z as f64)
+}
+
+/// Rotation taking the x axis onto `axis` (Rapier's free joint axis is the local x axis).
+fn align_x(axis: &Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::rotation_between(&Vector3::x(), axis).unwrap_or_else(|| {
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI)
+    })
+}
+
+fn collider_for(shape: &Shape) -> ColliderBuilder {
+    match *shape {
+        Shape::Box { half_extents: h } => {
+            ColliderBuilder::cuboid(h.x as f32, h.y as f32, h.z as f32)
+        }
+        Shape::Sphere { radius } => ColliderBuilder::ball(radius as f32),
+        Shape::Capsule { radius, length } => {
+            ColliderBuilder::capsule_z((length * 0.5) as f32, radius as f32)
+        }
+        Shape::Cylinder { radius, length } => {
+            ColliderBuilder::cylinder((length * 0.5) as f32, radius as f32)
+        }
+    }
+}
+
+/// Rapier cylinders lie along y; URDF cylinders along z.
+fn shape_frame(shape: &Shape) -> Isometry3<f64> {
+    match shape {
+        Shape::Cylinder { .. } => Isometry3::rotation(Vector3::x() * std::f64::consts::FRAC_PI_2),
+        _ => Isometry3::identity(),
+    }
+}
+
+fn object_shape(s: &ObjectShape) -> Option<SharedShape> {
+    Some(match s {
+        ObjectShape::Cuboid { half_extents: h } => {
+            SharedShape::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
+        }
+        ObjectShape::Sphere { radius } => SharedShape::ball(*radius as f32),
+        ObjectShape::Cylinder {
+            radius,
+            half_height,
+        } => {
+            // Rapier's cylinder is along y: wrap it so the object's z axis is the cylinder axis.
+            SharedShape::compound(vec![(
+                pose32(&Isometry3::rotation(
+                    Vector3::x() * std::f64::consts::FRAC_PI_2,
+                )),
+                SharedShape::cylinder(*half_height as f32, *radius as f32),
+            )])
+        }
+        ObjectShape::Capsule {
+            radius,
+            half_height,
+        } => SharedShape::capsule_z(*half_height as f32, *radius as f32),
+        ObjectShape::ConvexHull { points } => {
+            let pts: Vec<Vector> = points
+                .iter()
+                .map(|p| Vector::new(p[0] as f32, p[1] as f32, p[2] as f32))
+                .collect();
+            SharedShape::convex_hull(&pts)?
+        }
+        ObjectShape::Compound { parts } => {
+            let mut v = vec![];
+            for (pose, part) in parts {
+                v.push((pose32(&pose.to_isometry()), object_shape(part)?));
+            }
+            SharedShape::compound(v)
+        }
+    })
+}
+
+impl World {
+    /// Builds the world with the robot at `q0` (its configuration vector), at rest.
+    pub fn new(
+        robot: Arc<RobotModel>,
+        config: PhysicsConfig,
+        table: TableSpec,
+        q0: &[f64],
+    ) -> Result<Self, WorldError> {
+        config.validate()?;
+        if q0.len() != robot.ndof() || q0.iter().any(|v| !v.is_finite()) {
+            return Err(WorldError::Robot(format!(
+                "initial configuration: expected {} finite values, got {:?}",
+                robot.ndof(),
+                q0
+            )));
+        }
+        let mut pw = PhysicsWorld::new();
+        pw.gravity = Vector::new(0.0, 0.0, -9.81);
+        {
+            let p = &mut pw.integration_parameters;
+            p.dt = config.dt as f32;
+            p.num_solver_iterations = config.solver_iterations;
+            p.num_internal_pgs_iterations = config.pgs_iterations;
+            p.num_internal_stabilization_iterations = config.stabilization_iterations;
+            p.contact_softness = SpringCoefficients::new(
+                config.contact_hz as f32,
+                config.contact_damping_ratio as f32,
+            );
+            p.static_contact_softness = SpringCoefficients::new(
+                config.static_contact_hz as f32,
+                config.contact_damping_ratio as f32,
+            );
+            p.contact_recycling = config.contact_recycling;
+            p.length_unit = config.length_unit as f32;
+        }
+        // Table and floor.
+        let env_groups =
+            InteractionGroups::new(G_ENV, G_LEFT | G_RIGHT | G_OBJECT, InteractionTestMode::And);
+        let tx = (table.x_range[0] + table.x_range[1]) * 0.5;
+        let thx = (table.x_range[1] - table.x_range[0]) * 0.5;
+        let tb = pw.insert_body(
+            RigidBodyBuilder::fixed().pose(pose32(&Isometry3::translation(
+                tx,
+                0.0,
+                -table.thickness * 0.5,
+            ))),
+        );
+        pw.insert_collider(
+            ColliderBuilder::cuboid(
+                thx as f32,
+                table.half_width as f32,
+                (table.thickness * 0.5) as f32,
+            )
+            .friction(config.table_friction as f32)
+            .collision_groups(env_groups)
+            .user_data(Tag::Table.encode()),
+            Some(tb),
+        );
+        let fb = pw.insert_body(
+            RigidBodyBuilder::fixed().pose(pose32(&Isometry3::translation(
+                0.5,
+                0.0,
+                -table.height - 0.05,
+            ))),
+        );
+        pw.insert_collider(
+            ColliderBuilder::cuboid(3.0, 3.0, 0.05)
+                .friction(config.table_friction as f32)
+                .collision_groups(env_groups)
+                .user_data(Tag::Floor.encode()),
+            Some(fb),
+        );
+
+        let mut world = Self {
+            pw,
+            config,
+            robot: robot.clone(),
+            links: vec![],
+            motors: vec![],
+            joint_motor: vec![None; robot.kinematics.joints().len()],
+            robot_dynamic_bodies: vec![],
+            objects: vec![],
+            time: 0.0,
+            steps: 0,
+        };
+        world.build_robot(q0)?;
+        Ok(world)
+    }
+
+    /// The project's robot at its home configuration on the default table.
+    pub fn with_default_robot(config: PhysicsConfig) -> Result<Self, WorldError> {
+        let robot = Arc::new(RobotModel::project_default());
+        let q0 = robot.home_configuration();
+        Self::new(robot, config, TableSpec::default(), &q0)
+    }
+
+    fn build_robot(&mut self, q0: &[f64]) -> Result<(), WorldError> {
+        let robot = self.robot.clone();
+        let kin = &robot.kinematics;
+        let poses = kin.fk(q0);
+        let nl = kin.links().len();
+        // Which links are fixed to the world (root, or connected to it only by fixed joints).
+        let mut world_fixed = vec![false; nl];
+        let root = (0..nl)
+            .find(|&l| kin.links()[l].parent_joint.is_none())
+            .unwrap_or(0);
+        world_fixed[root] = true;
+        for &j in kin.topological_joints() {
+            let jt = &kin.joints()[j];
+            if jt.kind == JointKind::Fixed && world_fixed[jt.parent] {
+                world_fixed[jt.child] = true;
+            }
+        }
+        // Side of every link, for collision groups.
+        let group_of = |link: usize| -> Group {
+            for s in crate::description::Side::BOTH {
+                let c = robot.side(s);
+                let base_of_arm = c.arm_dofs.first().map(|&d| kin.dof_joint(d).parent);
+                if let Some(b) = base_of_arm {
+                    if kin.is_ancestor(b, link) {
+                        return if s == crate::description::Side::Left {
+                            G_LEFT
+                        } else {
+                            G_RIGHT
+                        };
+                    }
+                }
+            }
+            G_TORSO
+        };
+        let hand_links: Vec<bool> = (0..nl)
+            .map(|l| {
+                crate::description::Side::BOTH
+                    .iter()
+                    .any(|&s| kin.is_ancestor(robot.side(s).hand_base, l))
+            })
+            .collect();
+        // Create bodies in topological order.
+        let mut links: Vec<Option<LinkBody>> = vec![None; nl];
+        let mut mass: Vec<Option<MassProperties>> = vec![None; nl];
+        let gravity_comp = self.config.robot_gravity_compensation;
+        let make_body = |pw: &mut PhysicsWorld, link: usize, fixed: bool| -> RigidBodyHandle {
+            let rb = if fixed {
+                RigidBodyBuilder::fixed()
+            } else {
+                RigidBodyBuilder::dynamic()
+            };
+            let mut rb = rb.pose(pose32(&poses[link])).can_sleep(false);
+            if gravity_comp {
+                rb = rb.gravity_scale(0.0);
+            }
+            pw.insert_body(rb)
+        };
+        let root_body = make_body(&mut self.pw, root, true);
+        links[root] = Some(LinkBody {
+            body: root_body,
+            body_t_link: Isometry3::identity(),
+        });
+        let mut body_link: Vec<(RigidBodyHandle, usize)> = vec![(root_body, root)];
+        for &j in kin.topological_joints() {
+            let jt = &kin.joints()[j];
+            let child = jt.child;
+            let lb = if jt.kind == JointKind::Fixed && !world_fixed[child] {
+                let parent = links[jt.parent].expect("parents first");
+                LinkBody {
+                    body: parent.body,
+                    body_t_link: parent.body_t_link * jt.origin,
+                }
+            } else {
+                let h = make_body(&mut self.pw, child, world_fixed[child]);
+                body_link.push((h, child));
+                LinkBody {
+                    body: h,
+                    body_t_link: Isometry3::identity(),
+                }
+            };
+            links[child] = Some(lb);
+        }
+        let links: Vec<LinkBody> = links
+            .into_iter()
+            .map(|l| l.expect("tree is connected"))
+            .collect();
+        // Colliders and mass properties.
+        for (li, link) in kin.links().iter().enumerate() {
+            let lb = links[li];
+            let own = group_of(li);
+            let filter = match own {
+                g if g == G_LEFT => G_ENV | G_RIGHT | G_OBJECT,
+                g if g == G_RIGHT => G_ENV | G_LEFT | G_OBJECT,
+                _ => G_OBJECT,
+            };
+            let friction = if hand_links[li] {
+                self.config.finger_friction
+            } else {
+                self.config.arm_friction
+            };
+            for (origin, shape) in &link.collisions {
+                let pose = lb.body_t_link * origin * shape_frame(shape);
+                let c = collider_for(shape)
+                    .position(pose32(&pose))
+                    .density(0.0)
+                    .friction(friction as f32)
+                    .collision_groups(InteractionGroups::new(
+                        own,
+                        filter,
+                        InteractionTestMode::And,
+                    ))
+                    .user_data(Tag::Robot(li).encode());
+                self.pw.insert_collider(c, Some(lb.body));
+            }
+            let inr = &link.inertial;
+            if inr.mass > 0.0 {
+                let r = inr.com.rotation.to_rotation_matrix();
+                let i_link: Matrix3<f64> = r.matrix() * inr.inertia * r.matrix().transpose();
+                let i32m = i_link.cast::<f32>();
+                let mp = MassProperties::with_inertia_matrix(
+                    v32(&inr.com.translation.vector),
+                    inr.mass as f32,
+                    rapier3d::math::Matrix::from_cols_array(&[
+                        i32m[(0, 0)],
+                        i32m[(1, 0)],
+                        i32m[(2, 0)],
+                        i32m[(0, 1)],
+                        i32m[(1, 1)],
+                        i32m[(2, 1)],
+                        i32m[(0, 2)],
+                        i32m[(1, 2)],
+                        i32m[(2, 2)],
+                    ]),
+                )
+                .transform_by(&pose32(&lb.body_t_link));
+                let (_, owner) = body_link
+                    .iter()
+                    .find(|(h, _)| *h == lb.body)
+                    .copied()
+                    .expect("body");
+                mass[owner] = Some(match mass[owner] {
+                    Some(m) => m + mp,
+                    None => mp,
+                });
+            }
+        }
+        for &(h, l) in &body_link {
+            if let Some(mp) = mass[l] {
+                if let Some(b) = self.pw.bodies.get_mut(h) {
+                    if b.is_dynamic() {
+                        b.set_additional_mass_properties(mp, true);
+                    }
+                }
+            }
+            if self.pw.bodies.get(h).is_some_and(|b| b.is_dynamic()) {
+                self.robot_dynamic_bodies.push(h);
+            }
+        }
+        // Joints: one multibody per arm (each arm's base is its own fixed body).
+        for &j in kin.topological_joints() {
+            let jt = &kin.joints()[j];
+            if jt.kind == JointKind::Fixed {
+                continue;
+            }
+            let parent = links[jt.parent];
+            let child = links[jt.child];
+            let a = align_x(&jt.axis.into_inner());
+            let frame1 =
+                parent.body_t_link * jt.origin * Isometry3::from_parts(Default::default(), a);
+            let frame2 = Isometry3::from_parts(Default::default(), a);
+            let (mask, axis) = if jt.kind.is_rotational() {
+                (JointAxesMask::LOCKED_REVOLUTE_AXES, JointAxis::AngX)
+            } else {
+                (JointAxesMask::LOCKED_PRISMATIC_AXES, JointAxis::LinX)
+            };
+            let group = robot.joint_group(j);
+            let gains = match group {
+                DofGroup::Hand(_) => self.config.finger,
+                _ => self.config.arm,
+            };
+            let (dof, multiplier, offset) = match jt.drive {
+                JointDrive::Dof(d) => (d, 1.0, 0.0),
+                JointDrive::Mimic {
+                    dof,
+                    multiplier,
+                    offset,
+                } => (dof, multiplier, offset),
+                JointDrive::Fixed => unreachable!(),
+            };
+            let target = multiplier * q0[dof] + offset;
+            let mut b = GenericJointBuilder::new(mask)
+                .local_frame1(pose32(&frame1))
+                .local_frame2(pose32(&frame2))
+                .contacts_enabled(false)
+                .motor_model(
+                    axis,
+                    if gains.force_based {
+                        MotorModel::ForceBased
+                    } else {
+                        MotorModel::AccelerationBased
+                    },
+                )
+                .motor_position(
+                    axis,
+                    target as f32,
+                    gains.stiffness as f32,
+                    gains.damping as f32,
+                );
+            if jt.effort.is_finite() {
+                b = b.motor_max_force(axis, jt.effort as f32);
+            }
+            if jt.lower.is_finite() && jt.upper.is_finite() {
+                b = b.limits(axis, [jt.lower as f32, jt.upper as f32]);
+            }
+            let handle = self
+                .pw
+                .multibody_joints
+                .insert(parent.body, child.body, b.build(), true)
+                .ok_or_else(|| {
+                    WorldError::Robot(format!(
+                        "joint '{}': Rapier rejected the multibody joint",
+                        jt.name
+                    ))
+                })?;
+            self.joint_motor[j] = Some(self.motors.len());
+            self.motors.push(MotorJoint {
+                joint: j,
+                handle,
+                axis,
+                dof,
+                multiplier,
+                offset,
+                stiffness: gains.stiffness,
+                damping: gains.damping,
+            });
+        }
+        self.links = links;
+        // Self-contacts off, then move every multibody to q0.
+        let mut seen = vec![];
+        for m in &self.motors {
+            let Some(link_id) = self
+                .pw
+                .multibody_joints
+                .rigid_body_link(self.links[kin.joints()[m.joint].child].body)
+                .copied()
+            else {
+                continue;
+            };
+            if seen.contains(&link_id.multibody) {
+                continue;
+            }
+            seen.push(link_id.multibody);
+        }
+        for mbi in seen {
+            let mb = self
+                .pw
+                .multibody_joints
+                .get_multibody_mut(mbi)
+                .expect("multibody");
+            mb.set_self_contacts_enabled(false);
+            mb.forward_kinematics(&self.pw.bodies, true);
+        }
+        self.set_configuration(q0);
+        Ok(())
+    }
+
+    /// Puts the robot at configuration `q` with zero velocity, motor targets at `q`. For world
+    /// construction and resets only: it moves robot links, never objects.
+    fn set_configuration(&mut self, q: &[f64]) {
+        let kin = &self.robot.kinematics;
+        let mut per_mb: Vec<(MultibodyIndex, Vec<(usize, f64)>)> = vec![];
+        for m in &self.motors {
+            let (mb, link_id) = self.pw.multibody_joints.get(m.handle).expect("joint");
+            let link = mb.link(link_id).expect("link");
+            let cur = link.joint().coords()[if m.axis == JointAxis::AngX { 3 } else { 0 }] as f64;
+            let target = kin.joint_value(m.joint, q);
+            let child = self.links[kin.joints()[m.joint].child].body;
+            let mbi = self
+                .pw
+                .multibody_joints
+                .rigid_body_link(child)
+                .expect("link")
+                .multibody;
+            let entry = match per_mb.iter_mut().find(|(i, _)| *i == mbi) {
+                Some(e) => e,
+                None => {
+                    per_mb.push((mbi, vec![]));
+                    per_mb.last_mut().expect("pushed")
+                }
+            };
+            entry.1.push((link.assembly_id(), target - cur));
+        }
+        for (mbi, disps) in per_mb {
+            let mb = self
+                .pw
+                .multibody_joints
+                .get_multibody_mut(mbi)
+                .expect("multibody");
+            let mut disp = vec![0.0f32; mb.ndofs()];
+            for (a, d) in disps {
+                disp[a] = d as f32;
+            }
+            mb.apply_displacements(&disp);
+            mb.forward_kinematics(&self.pw.bodies, true);
+            mb.update_rigid_bodies(&mut self.pw.bodies, true);
+            mb.generalized_velocity_mut().fill(0.0);
+        }
+        let zero = vec![0.0; q.len()];
+        self.set_targets(q, &zero);
+    }
+
+    /// Adds an object; returns its index.
+    pub fn add_object(&mut self, spec: ObjectSpec) -> Result<usize, WorldError> {
+        spec.validate()?;
+        let shape = object_shape(&spec.shape).ok_or_else(|| ObjectError {
+            object: spec.name.clone(),
+            field: "shape",
+            value: "degenerate convex hull".into(),
+            expected: "points spanning a volume",
+        })?;
+        let idx = self.objects.len();
+        let rb = match spec.mobility {
+            Mobility::Dynamic => RigidBodyBuilder::dynamic()
+                .linear_damping(spec.linear_damping as f32)
+                .angular_damping(spec.angular_damping as f32)
+                .linvel(v32(&spec.linear_velocity)),
+            Mobility::Fixed => RigidBodyBuilder::fixed(),
+        }
+        .pose(pose32(&spec.pose));
+        let body = self.pw.insert_body(rb);
+        let mut c = ColliderBuilder::new(shape)
+            .friction(spec.friction as f32)
+            .restitution(spec.restitution as f32)
+            .collision_groups(InteractionGroups::new(
+                G_OBJECT,
+                Group::ALL,
+                InteractionTestMode::And,
+            ))
+            .user_data(Tag::Object(idx).encode());
+        if spec.mobility == Mobility::Dynamic {
+            c = c.mass(spec.mass as f32);
+        }
+        self.pw.insert_collider(c, Some(body));
+        self.objects.push(ObjectEntry { spec, body });
+        Ok(idx)
+    }
+
+    /// Sets joint position targets (configuration vector) and velocity feed-forward.
+    /// Mimic joints get `multiplier · target + offset`.
+    pub fn set_targets(&mut self, q: &[f64], qd: &[f64]) {
+        for m in &self.motors {
+            let target = m.multiplier * q[m.dof] + m.offset;
+            let vel = m.multiplier * qd[m.dof];
+            if let Some((mb, link_id)) = self.pw.multibody_joints.get_mut(m.handle) {
+                if let Some(link) = mb.link_mut(link_id) {
+                    link.joint.data.set_motor(
+                        m.axis,
+                        target as f32,
+                        vel as f32,
+                        m.stiffness as f32,
+                        m.damping as f32,
+                    );
+                }
+            }
+        }
+    }
+
+    /// Advances the physics by one step.
+    pub fn step(&mut self) {
+        self.pw.step();
+        self.steps += 1;
+        self.time = self.steps as f64 * self.config.dt;
+    }
+
+    /// Simulated time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn config(&self) -> &PhysicsConfig {
+        &self.config
+    }
+    pub fn robot(&self) -> &Arc<RobotModel> {
+        &self.robot
+    }
+
+    /// Measured value of kinematic joint `j` (0 for fixed joints).
+    pub fn joint_value(&self, j: usize) -> f64 {
+        let Some(mi) = self.joint_motor[j] else {
+            return 0.0;
+        };
+        let m = &self.motors[mi];
+        let (mb, link_id) = self.pw.multibody_joints.get(m.handle).expect("joint");
+        mb.link(link_id).expect("link").joint().coords()
+            [if m.axis == JointAxis::AngX { 3 } else { 0 }] as f64
+    }
+
+    /// Measured velocity of kinematic joint `j`.
+    pub fn joint_velocity(&self, j: usize) -> f64 {
+        let Some(mi) = self.joint_motor[j] else {
+            return 0.0;
+        };
+        let m = &self.motors[mi];
+        let (mb, link_id) = self.pw.multibody_joints.get(m.handle).expect("joint");
+        let a = mb.link(link_id).expect("link").assembly_id();
+        mb.generalized_velocity()[a] as f64
+    }
+
+    /// Measured value of every kinematic joint (mimic joints as simulated, not by their law).
+    pub fn joint_values(&self) -> Vec<f64> {
+        (0..self.joint_motor.len())
+            .map(|j| self.joint_value(j))
+            .collect()
+    }
+
+    /// Measured configuration vector (independent joints).
+    pub fn configuration(&self) -> Vec<f64> {
+        let kin = &self.robot.kinematics;
+        (0..kin.ndof())
+            .map(|d| self.joint_value(kin.joint_id(&kin.dof_joint(d).name).expect("dof joint")))
+            .collect()
+    }
+
+    /// World pose of a robot link. For multibody links this is the multibody's own forward
+    /// kinematics of its joint coordinates (the reduced-coordinate state): in rare steps with
+    /// violent contacts Rapier 0.36 leaves a link's rigid-body pose a few mm off it.
+    pub fn link_pose(&self, link: usize) -> Isometry3<f64> {
+        let lb = self.links[link];
+        if let Some(li) = self.pw.multibody_joints.rigid_body_link(lb.body) {
+            if let Some(l) = self
+                .pw
+                .multibody_joints
+                .get_multibody(li.multibody)
+                .and_then(|mb| mb.link(li.id))
+            {
+                return iso64(l.local_to_world()) * lb.body_t_link;
+            }
+        }
+        iso64(self.pw.bodies[lb.body].position()) * lb.body_t_link
+    }
+
+    /// World poses of every robot link.
+    pub fn link_poses(&self) -> Vec<Isometry3<f64>> {
+        (0..self.links.len()).map(|l| self.link_pose(l)).collect()
+    }
+
+    pub fn num_objects(&self) -> usize {
+        self.objects.len()
+    }
+    pub fn object_spec(&self, i: usize) -> &ObjectSpec {
+        &self.objects[i].spec
+    }
+    /// Index of the object with this name.
+    pub fn object_id(&self, name: &str) -> Option<usize> {
+        self.objects.iter().position(|o| o.spec.name == name)
+    }
+    pub fn object_pose(&self, i: usize) -> Isometry3<f64> {
+        iso64(self.pw.bodies[self.objects[i].body].position())
+    }
+    /// Linear and angular velocity of an object's centre of mass (world frame).
+    pub fn object_velocity(&self, i: usize) -> (Vector3<f64>, Vector3<f64>) {
+        let b = &self.pw.bodies[self.objects[i].body];
+        (v64(b.linvel()), v64(b.angvel()))
+    }
+    /// Kinetic energy of an object [J].
+    pub fn object_kinetic_energy(&self, i: usize) -> f64 {
+        self.pw.bodies[self.objects[i].body].kinetic_energy() as f64
+    }
+    /// Mass of an object as simulated [kg].
+    pub fn object_mass(&self, i: usize) -> f64 {
+        self.pw.bodies[self.objects[i].body].mass() as f64
+    }
+    /// World position of an object's centre of mass.
+    pub fn object_com(&self, i: usize) -> Vector3<f64> {
+        v64(self.pw.bodies[self.objects[i].body].center_of_mass())
+    }
+
+    /// Every touching contact (distance ≤ 0) that involves the robot or an object.
+    pub fn contacts(&self) -> Vec<Contact> {
+        let mut out = vec![];
+        for pair in self.pw.narrow_phase.contact_pairs() {
+            if !pair.has_any_active_contact() {
+                continue;
+            }
+            let (Some(c1), Some(c2)) = (
+                self.pw.colliders.get(pair.collider1),
+                self.pw.colliders.get(pair.collider2),
+            ) else {
+                continue;
+            };
+            let (Some(a), Some(b)) = (Tag::decode(c1.user_data), Tag::decode(c2.user_data)) else {
+                continue;
+            };
+            for m in pair.manifolds() {
+                let points: Vec<ContactPoint> = m
+                    .points
+                    .iter()
+                    .filter(|p| p.dist <= 0.0)
+                    .map(|p| ContactPoint {
+                        point: v64(c1.position().transform_point(p.local_p1)),
+                        distance: p.dist as f64,
+                        normal_impulse: p.data.impulse as f64,
+                    })
+                    .collect();
+                if !points.is_empty() {
+                    out.push(Contact {
+                        a,
+                        b,
+                        normal: v64(m.data.normal),
+                        points,
+                    });
+                }
+            }
+        }
+        out.sort_by(|x, y| (x.a, x.b).cmp(&(y.a, y.b)));
+        out
+    }
+
+    /// Casts a ray from `origin` along `dir` (normalised here); the nearest hit within `max_dist`.
+    pub fn cast_ray(
+        &self,
+        origin: &Point3<f64>,
+        dir: &Vector3<f64>,
+        max_dist: f64,
+    ) -> Option<RayHit> {
+        let d = dir.try_normalize(1e-12)?;
+        let ray = Ray::new(v32(&origin.coords), v32(&d));
+        let (h, hit) =
+            self.pw
+                .cast_ray_and_get_normal(&ray, max_dist as f32, true, QueryFilter::default())?;
+        let tag = Tag::decode(self.pw.colliders.get(h)?.user_data)?;
+        Some(RayHit {
+            tag,
+            distance: hit.time_of_impact as f64,
+            normal: v64(hit.normal),
+        })
+    }
+
+    /// Handles of robot bodies that move (for health checks and logging).
+    pub(crate) fn robot_dynamic_bodies(&self) -> &[RigidBodyHandle] {
+        &self.robot_dynamic_bodies
+    }
+    pub(crate) fn physics(&self) -> &PhysicsWorld {
+        &self.pw
+    }
+    #[cfg(test)]
+    pub(crate) fn physics_mut(&mut self) -> &mut PhysicsWorld {
+        &mut self.pw
+    }
+    pub(crate) fn object_body(&self, i: usize) -> RigidBodyHandle {
+        self.objects[i].body
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    fn random_q(robot: &RobotModel, rng: &mut impl Rng) -> Vec<f64> {
+        let (lo, hi) = robot.kinematics.dof_limits();
+        lo.iter()
+            .zip(&hi)
+            .map(|(l, h)| rng.random_range(l.max(-3.0)..=h.min(3.0)))
+            .collect()
+    }
+
+    /// The kinematic model and the Rapier multibodies agree link by link at random
+    /// configurations, at construction and after one physics step held by the motors.
+    #[test]
+    fn fk_agrees_with_rapier_links() {
+        let robot = Arc::new(RobotModel::project_default());
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for _ in 0..5 {
+            let q = random_q(&robot, &mut rng);
+            let mut w = World::new(
+                robot.clone(),
+                PhysicsConfig::default(),
+                TableSpec::default(),
+                &q,
+            )
+            .unwrap();
+            let fk = robot.kinematics.fk(&q);
+            for (l, want) in fk.iter().enumerate() {
+                let got = w.link_pose(l);
+                let dp = (got.translation.vector - want.translation.vector).norm();
+                let da = got.rotation.angle_to(&want.rotation);
+                assert!(
+                    dp < 1e-4 && da < 1e-3,
+                    "link {} at build: dp {dp} da {da}",
+                    robot.kinematics.links()[l].name
+                );
+            }
+            let meas = w.configuration();
+            for d in 0..q.len() {
+                assert!(
+                    (meas[d] - q[d]).abs() < 1e-4,
+                    "dof {d}: {} vs {}",
+                    meas[d],
+                    q[d]
+                );
+            }
+            w.step();
+            let fk = robot.kinematics.fk_joint_values(&w.joint_values());
+            for (l, want) in fk.iter().enumerate() {
+                let got = w.link_pose(l);
+                let dp = (got.translation.vector - want.translation.vector).norm();
+                assert!(
+                    dp < 1e-4,
+                    "link {} after a step: {dp} m",
+                    robot.kinematics.links()[l].name
+                );
+            }
+        }
+    }
+}

@@ -349,11 +349,11 @@
   <joint name="left_thumb_proximal_yaw_joint" type="revolute">
     <origin xyz="0.017 -0.0205 0.0691" rpy="0 0 0"/>
     <parent link="left_hand_base"/><child link="left_thumb_yaw"/>
-    <axis xyz="0 0 1"/>
+    <axis xyz="-0.8100926 0.217060697 -0.544641748"/>
     <limit lower="0" upper="1.308" effort="0.55" velocity="2"/>
   </joint>
   <joint name="left_thumb_proximal_pitch_joint" type="revolute">
-    <origin xyz="0.0109 -0.0088 -0.0093" rpy="0.982478162 0.05955725 0.088986427"/>
+    <origin xyz="0.0109 -0.0088 -0.0093" rpy="0.848943902 -0.576499645 0.576090568"/>
     <parent link="left_thumb_yaw"/><child link="left_thumb_proximal"/>
     <axis xyz="0 1 0"/>
     <limit lower="0" upper="0.6" effort="1.3416" velocity="2"/>
@@ -495,11 +495,11 @@
   <joint name="right_thumb_proximal_yaw_joint" type="revolute">
     <origin xyz="0.017 0.0205 0.0691" rpy="0 0 0"/>
     <parent link="right_hand_base"/><child link="right_thumb_yaw"/>
-    <axis xyz="0 0 -1"/>
+    <axis xyz="0.8100926 0.217060697 0.544641748"/>
     <limit lower="0" upper="1.308" effort="0.55" velocity="2"/>
   </joint>
   <joint name="right_thumb_proximal_pitch_joint" type="revolute">
-    <origin xyz="0.0109 0.0088 -0.0093" rpy="-0.982478162 0.05955725 -0.088986427"/>
+    <origin xyz="0.0109 0.0088 -0.0093" rpy="-0.848943902 -0.576499645 -0.576090568"/>
     <parent link="right_thumb_yaw"/><child link="right_thumb_proximal"/>
     <axis xyz="0 1 0"/>
     <limit lower="0" upper="0.6" effort="1.3416" velocity="2"/>

@@ -128,6 +128,12 @@ const THUMB_RADIUS: f64 = 0.0085;
 /// dex-urdf hold: |base → thumb tip| = 169 mm and |thumb tip − index tip| = 134 mm, with the
 /// thumb pointing sideways and forward as on the real hand.
 const THUMB_DIR_OPEN: [f64; 3] = [0.10683, 0.82565, 0.55398];
+/// Thumb yaw axis (base frame) and thumb bending axis at yaw = 0 (base frame; perpendicular
+/// to [`THUMB_DIR_OPEN`]). Fitted by grid search so that the published dex-urdf FK facts hold:
+/// minimum thumb–index tip distance ≈ 3 mm at (yaw 1.21, pitch 0.30, index 0.81 rad) and
+/// thumb–index 61 mm with everything closed at yaw max.
+const THUMB_YAW_AXIS: [f64; 3] = [0.81009, 0.21706, 0.54464];
+const THUMB_BEND_AXIS_OPEN: [f64; 3] = [0.70306, 0.33125, -0.62927];
 /// Thumb limits [rad]: yaw, pitch; intermediate = 1.334 × pitch, distal = 0.667 × pitch.
 const THUMB_YAW_LIMIT: (f64, f64) = (0.0, 1.308);
 const THUMB_PITCH_LIMIT: (f64, f64) = (0.0, 0.6);
@@ -475,7 +481,7 @@ fn hand(p: &str, side: Side, links: &mut Vec<LinkSpec>, joints: &mut Vec<JointSp
             THUMB_YAW_POS[1],
             THUMB_YAW_POS[2],
         )),
-        axis: mir.axis([0.0, 0.0, -1.0]),
+        axis: mir.axis(Vector3::from(THUMB_YAW_AXIS).normalize().into()),
         limit: Some((
             THUMB_YAW_LIMIT.0,
             THUMB_YAW_LIMIT.1,
@@ -485,7 +491,8 @@ fn hand(p: &str, side: Side, links: &mut Vec<LinkSpec>, joints: &mut Vec<JointSp
         mimic: None,
     });
     let d0 = Vector3::from(THUMB_DIR_OPEN).normalize();
-    let bend = d0.cross(&Vector3::x()).normalize();
+    let bend = Vector3::from(THUMB_BEND_AXIS_OPEN);
+    let bend = (bend - d0 * d0.dot(&bend)).normalize();
     let xax = bend.cross(&d0);
     let thumb_rot =
         UnitQuaternion::from_rotation_matrix(&Rotation3::from_basis_unchecked(&[xax, bend, d0]));

@@ -8,6 +8,7 @@
 //! - [`world`]: the Rapier world (robot multibodies, objects, contacts, rays).
 pub mod config;
 pub mod description;
+pub mod ik;
 pub mod kinematics;
 pub mod objects;
 pub mod robot;

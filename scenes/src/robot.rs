@@ -234,13 +234,11 @@ impl RobotModel {
             .collect()
     }
 
-    /// A comfortable start pose: elbows bent, hands in front of the torso above the table,
-    /// palms facing each other, hands open. Used as the default initial configuration.
+    /// A start pose with elbows out and the open hands above the table front, palms down. Used as the default initial configuration.
     pub fn home_configuration(&self) -> Vec<f64> {
         let mut q = self.zero_configuration();
         for s in Side::BOTH {
             let c = self.side(s);
-            // Found with the kinematic model: palm centre ≈ 0.3 m ahead, 0.2 m above the table.
             let arm = HOME_ARM;
             for (k, &d) in c.arm_dofs.iter().enumerate() {
                 q[d] = arm[k]
@@ -265,8 +263,10 @@ impl RobotModel {
     }
 }
 
-/// Home arm joint angles [rad] for the left arm (the right arm mirrors joints 1, 4 and 6).
-const HOME_ARM: [f64; 6] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+/// Home arm joint angles [rad] for the left arm (the right arm mirrors joints 1, 4 and 6):
+/// the IK solution with the widest joint-limit margin that puts the palm centre at
+/// (0.38, ±0.18, 0.18) m facing down with the fingers pointing forward.
+const HOME_ARM: [f64; 6] = [-2.62, 1.637, 2.051, -2.549, 2.039, -2.061];
 
 #[cfg(test)]
 mod tests {

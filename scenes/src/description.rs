@@ -37,6 +37,10 @@ pub struct MountParams {
     pub base_height: f64,
     /// x position of the arm bases (the torso stands at the table's near edge) [m].
     pub base_x: f64,
+    /// Rotation of each arm base about its own first-joint axis [rad] (right arm; the left arm
+    /// mirrors it): sets which joint-1 angle points the arm forward. Not published; chosen so
+    /// that reaching the table front needs joint 1 near the middle of its range.
+    pub base_yaw: f64,
 }
 
 impl Default for MountParams {
@@ -46,6 +50,7 @@ impl Default for MountParams {
             tilt: FRAC_PI_4,
             base_height: 0.20,
             base_x: 0.0,
+            base_yaw: 0.0,
         }
     }
 }
@@ -89,9 +94,11 @@ pub const RM65B_MDH: [(f64, f64, f64, f64); 6] = [
     (0.0, -FRAC_PI_2, 0.0, 0.0),
     (0.0, FRAC_PI_2, 0.144, 0.0),
 ];
-/// RM65-B joint limits [rad] (URDF `rm_65.urdf`).
+/// RM65-B joint limits [rad] (URDF `rm_65.urdf`; 6.28 is RealMan's figure, not 2π).
+#[allow(clippy::approx_constant)]
 pub const RM65B_LIMITS: [f64; 6] = [3.1, 2.268, 2.355, 3.1, 2.233, 6.28];
 /// RM65-B maximum joint speeds [rad/s] (datasheet 180, 180, 225, 225, 225, 225 °/s).
+#[allow(clippy::approx_constant)]
 pub const RM65B_VELOCITY: [f64; 6] = [3.1416, 3.1416, 3.927, 3.927, 3.927, 3.927];
 /// RM65-B joint efforts [N·m] (URDF `rm_65.urdf`).
 pub const RM65B_EFFORT: [f64; 6] = [60.0, 60.0, 30.0, 10.0, 10.0, 10.0];
@@ -131,9 +138,11 @@ const THUMB_DIR_OPEN: [f64; 3] = [0.10683, 0.82565, 0.55398];
 /// Thumb yaw axis (base frame) and thumb bending axis at yaw = 0 (base frame; perpendicular
 /// to [`THUMB_DIR_OPEN`]). Fitted by grid search so that the published dex-urdf FK facts hold:
 /// minimum thumb–index tip distance ≈ 3 mm at (yaw 1.21, pitch 0.30, index 0.81 rad) and
-/// thumb–index 61 mm with everything closed at yaw max.
-const THUMB_YAW_AXIS: [f64; 3] = [0.81009, 0.21706, 0.54464];
-const THUMB_BEND_AXIS_OPEN: [f64; 3] = [0.70306, 0.33125, -0.62927];
+/// thumb–index 61 mm with everything closed at yaw max, and that the two tips approach each
+/// other from opposite sides there (pads opposing, as a working pinch needs). The fit puts the
+/// yaw axis close to the palm's long axis, as on the real hand.
+const THUMB_YAW_AXIS: [f64; 3] = [-0.13912, -0.15451, -0.97815];
+const THUMB_BEND_AXIS_OPEN: [f64; 3] = [0.97917, 0.00939, -0.20282];
 /// Thumb limits [rad]: yaw, pitch; intermediate = 1.334 × pitch, distal = 0.667 × pitch.
 const THUMB_YAW_LIMIT: (f64, f64) = (0.0, 1.308);
 const THUMB_PITCH_LIMIT: (f64, f64) = (0.0, 0.6);
@@ -235,6 +244,20 @@ fn capsule_link(name: String, mass: f64, r: f64, a: [f64; 3], b: [f64; 3]) -> Li
         inertia: [full[(0, 0)], full[(1, 1)], full[(2, 2)]],
         shapes: vec![(f, Prim::Capsule { r, len })],
     }
+}
+
+/// Fingertip pad size (thickness, width, length) [m]: a flat rubber pad on the flexion side of
+/// the distal segment, as on the RH56 fingertips. A flat pad touches a flat face with an area
+/// (several contact points), which resists twisting about the contact normal; a bare capsule
+/// touches at one point and lets a pinched object spin.
+const PAD_SIZE: [f64; 3] = [0.003, 0.012, 0.018];
+
+/// The pad of a distal segment of radius `r` whose capsule axis ends at `end` (link frame):
+/// on the flexion side (+x), protruding 1 mm beyond the capsule, just short of the tip.
+fn pad(r: f64, end: f64) -> (Isometry3<f64>, Prim) {
+    let x = r + 0.001 - PAD_SIZE[0] * 0.5;
+    let z = end - PAD_SIZE[2] * 0.5;
+    (Isometry3::translation(x, 0.0, z), Prim::Box(PAD_SIZE))
 }
 
 fn mdh_origin(row: (f64, f64, f64, f64)) -> Isometry3<f64> {
@@ -437,13 +460,14 @@ fn hand(p: &str, side: Side, links: &mut Vec<LinkSpec>, joints: &mut Vec<JointSp
             limit: Some((lo, hi, force * (FINGER_PROXIMAL_LEN + dl), HAND_VELOCITY)),
             mimic: None,
         });
-        let il = capsule_link(
+        let mut il = capsule_link(
             inter.clone(),
             FINGER_MASS.1,
             FINGER_RADIUS,
             [0.0; 3],
             [0.0, 0.0, dl - FINGER_RADIUS],
         );
+        il.shapes.push(pad(FINGER_RADIUS, dl - FINGER_RADIUS));
         links.push(il);
         let (ilo, ihi) = FINGER_INTERMEDIATE_LIMIT;
         joints.push(JointSpec {
@@ -516,6 +540,9 @@ fn hand(p: &str, side: Side, links: &mut Vec<LinkSpec>, joints: &mut Vec<JointSp
             [0.0; 3],
             [0.0, 0.0, end],
         );
+        if k == 2 {
+            ls.shapes.push(pad(THUMB_RADIUS, end));
+        }
         ls.shapes = ls
             .shapes
             .into_iter()
@@ -616,7 +643,11 @@ pub fn robot_urdf(mount: &MountParams) -> String {
                 side.sign() * mount.spacing * 0.5,
                 mount.base_height,
             ),
-            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -side.sign() * mount.tilt),
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -side.sign() * mount.tilt)
+                * UnitQuaternion::from_axis_angle(
+                    &Vector3::z_axis(),
+                    -side.sign() * mount.base_yaw,
+                ),
         );
         joints.push(JointSpec {
             name: format!("{p}_base_joint"),
@@ -664,11 +695,12 @@ pub fn robot_urdf(mount: &MountParams) -> String {
     let _ = writeln!(s, "<?xml version=\"1.0\"?>");
     let _ = writeln!(
         s,
-        "<!-- Generated by scenes::description::robot_urdf (spacing {} m, tilt {} rad, base height {} m, base x {} m). Do not edit by hand. -->",
+        "<!-- Generated by scenes::description::robot_urdf (spacing {} m, tilt {} rad, base height {} m, base x {} m, base yaw {} rad). Do not edit by hand. -->",
         f(mount.spacing),
         f(mount.tilt),
         f(mount.base_height),
-        f(mount.base_x)
+        f(mount.base_x),
+        f(mount.base_yaw)
     );
     let _ = writeln!(s, "<robot name=\"realman_dual_rm65b_inspire\">");
     for l in &links {

@@ -35,7 +35,12 @@ pub struct IkOptions {
 
 impl Default for IkOptions {
     fn default() -> Self {
-        Self { max_iterations: 100, position_tolerance: 1e-4, rotation_tolerance: 1e-3, posture_weight: 1e-3 }
+        Self {
+            max_iterations: 100,
+            position_tolerance: 1e-4,
+            rotation_tolerance: 1e-3,
+            posture_weight: 1e-3,
+        }
     }
 }
 
@@ -50,7 +55,14 @@ pub struct IkSolution {
     pub iterations: usize,
 }
 
-fn residual(model: &KinematicModel, q: &[f64], dofs: &[usize], t: &IkTarget, rest: &[f64], w_post: f64) -> (DVector<f64>, DMatrix<f64>, f64, f64) {
+fn residual(
+    model: &KinematicModel,
+    q: &[f64],
+    dofs: &[usize],
+    t: &IkTarget,
+    rest: &[f64],
+    w_post: f64,
+) -> (DVector<f64>, DMatrix<f64>, f64, f64) {
     let poses = model.fk(q);
     let frame = poses[t.link] * t.link_t_frame;
     let dp = frame.translation.vector - t.world_t_frame.translation.vector;
@@ -76,17 +88,28 @@ fn residual(model: &KinematicModel, q: &[f64], dofs: &[usize], t: &IkTarget, res
 
 /// Solves for the `dofs` of `seed` so the target frame reaches its pose; `rest` is the posture
 /// the regulariser pulls towards (usually the seed). Joint limits are never violated.
-pub fn solve(model: &KinematicModel, dofs: &[usize], seed: &[f64], rest: &[f64], target: &IkTarget, opts: &IkOptions) -> IkSolution {
+pub fn solve(
+    model: &KinematicModel,
+    dofs: &[usize],
+    seed: &[f64],
+    rest: &[f64],
+    target: &IkTarget,
+    opts: &IkOptions,
+) -> IkSolution {
     let (lo, hi) = model.dof_limits();
     let mut q = seed.to_vec();
     for &d in dofs {
         q[d] = q[d].clamp(lo[d], hi[d]);
     }
-    let (mut r, mut j, mut pe, mut re) = residual(model, &q, dofs, target, rest, opts.posture_weight);
+    let (mut r, mut j, mut pe, mut re) =
+        residual(model, &q, dofs, target, rest, opts.posture_weight);
     let mut cost = r.norm_squared();
     let mut lambda = 1e-3;
     let mut it = 0;
-    let done = |pe: f64, re: f64| pe < opts.position_tolerance && (target.rotation_weight == 0.0 || re < opts.rotation_tolerance);
+    let done = |pe: f64, re: f64| {
+        pe < opts.position_tolerance
+            && (target.rotation_weight == 0.0 || re < opts.rotation_tolerance)
+    };
     while it < opts.max_iterations && !done(pe, re) {
         it += 1;
         let jt = j.transpose();
@@ -120,11 +143,22 @@ pub fn solve(model: &KinematicModel, dofs: &[usize], seed: &[f64], rest: &[f64],
             }
         }
     }
-    IkSolution { converged: done(pe, re), q, position_error: pe, rotation_error: re, iterations: it }
+    IkSolution {
+        converged: done(pe, re),
+        q,
+        position_error: pe,
+        rotation_error: re,
+        iterations: it,
+    }
 }
 
 /// World position of a point given in a link frame.
-pub fn point_in_world(model: &KinematicModel, q: &[f64], link: usize, p: &Vector3<f64>) -> Vector3<f64> {
+pub fn point_in_world(
+    model: &KinematicModel,
+    q: &[f64],
+    link: usize,
+    p: &Vector3<f64>,
+) -> Vector3<f64> {
     (model.fk(q)[link] * Point3::from(*p)).coords
 }
 
@@ -145,7 +179,12 @@ mod tests {
         }
         let goal = kin.fk(&truth)[r.right.palm_center];
         let seed = r.home_configuration();
-        let t = IkTarget { link: r.right.palm_center, link_t_frame: Isometry3::identity(), world_t_frame: goal, rotation_weight: 0.2 };
+        let t = IkTarget {
+            link: r.right.palm_center,
+            link_t_frame: Isometry3::identity(),
+            world_t_frame: goal,
+            rotation_weight: 0.2,
+        };
         let s = solve(kin, arm, &seed, &seed, &t, &IkOptions::default());
         assert!(s.converged, "{s:?}");
         let (lo, hi) = kin.dof_limits();
@@ -164,9 +203,24 @@ mod tests {
     fn unreachable_target_is_reported_not_converged() {
         let r = RobotModel::project_default();
         let seed = r.home_configuration();
-        let far = Isometry3::from_parts(Vector3::new(2.0, 0.0, 0.5).into(), UnitQuaternion::identity());
-        let t = IkTarget { link: r.left.palm_center, link_t_frame: Isometry3::identity(), world_t_frame: far, rotation_weight: 0.0 };
-        let s = solve(&r.kinematics, &r.left.arm_dofs, &seed, &seed, &t, &IkOptions::default());
+        let far = Isometry3::from_parts(
+            Vector3::new(2.0, 0.0, 0.5).into(),
+            UnitQuaternion::identity(),
+        );
+        let t = IkTarget {
+            link: r.left.palm_center,
+            link_t_frame: Isometry3::identity(),
+            world_t_frame: far,
+            rotation_weight: 0.0,
+        };
+        let s = solve(
+            &r.kinematics,
+            &r.left.arm_dofs,
+            &seed,
+            &seed,
+            &t,
+            &IkOptions::default(),
+        );
         assert!(!s.converged);
         assert!(s.position_error > 1.0);
     }

@@ -695,22 +695,41 @@ mod tests {
         for side in ["left", "right"] {
             let dist = |yaw: f64, pitch: f64, index: f64| {
                 let mut q = vec![0.0; m.ndof()];
-                q[m.dof_of(&format!("{side}_thumb_proximal_yaw_joint")).unwrap()] = yaw;
-                q[m.dof_of(&format!("{side}_thumb_proximal_pitch_joint")).unwrap()] = pitch;
+                q[m.dof_of(&format!("{side}_thumb_proximal_yaw_joint"))
+                    .unwrap()] = yaw;
+                q[m.dof_of(&format!("{side}_thumb_proximal_pitch_joint"))
+                    .unwrap()] = pitch;
                 q[m.dof_of(&format!("{side}_index_proximal_joint")).unwrap()] = index;
                 let p = m.fk(&q);
-                let t = p[m.link_id(&format!("{side}_thumb_tip")).unwrap()].translation.vector;
-                let i = p[m.link_id(&format!("{side}_index_tip")).unwrap()].translation.vector;
+                let t = p[m.link_id(&format!("{side}_thumb_tip")).unwrap()]
+                    .translation
+                    .vector;
+                let i = p[m.link_id(&format!("{side}_index_tip")).unwrap()]
+                    .translation
+                    .vector;
                 (t - i).norm()
             };
-            assert!(dist(1.21, 0.30, 0.81) < 0.008, "{side} pinch {}", dist(1.21, 0.30, 0.81));
-            assert!((dist(1.308, 0.6, 1.47) - 0.061).abs() < 0.005, "{side} closed {}", dist(1.308, 0.6, 1.47));
+            assert!(
+                dist(1.21, 0.30, 0.81) < 0.008,
+                "{side} pinch {}",
+                dist(1.21, 0.30, 0.81)
+            );
+            assert!(
+                (dist(1.308, 0.6, 1.47) - 0.061).abs() < 0.005,
+                "{side} closed {}",
+                dist(1.308, 0.6, 1.47)
+            );
             // Fingers flex towards the palm normal (+x of the hand base).
             let mut q = vec![0.0; m.ndof()];
             q[m.dof_of(&format!("{side}_index_proximal_joint")).unwrap()] = 1.0;
             let p = m.fk(&q);
             let base = p[m.link_id(&format!("{side}_hand_base")).unwrap()];
-            let tip = base.inverse_transform_point(&p[m.link_id(&format!("{side}_index_tip")).unwrap()].translation.vector.into());
+            let tip = base.inverse_transform_point(
+                &p[m.link_id(&format!("{side}_index_tip")).unwrap()]
+                    .translation
+                    .vector
+                    .into(),
+            );
             assert!(tip.x > 0.03, "{side} index flexes to +x: {tip:?}");
         }
     }

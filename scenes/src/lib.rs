@@ -6,10 +6,19 @@
 //! - [`config`]: physics and control settings with their sources.
 //! - [`objects`]: physical object descriptions.
 //! - [`world`]: the Rapier world (robot multibodies, objects, contacts, rays).
+//! - [`executor`]: plays a [`executor::RobotPlan`] with the health monitor, recording an
+//!   [`executor::EpisodeLog`].
+//! - [`ik`]: per-frame box-constrained inverse kinematics.
+//! - [`script`]: plans from Cartesian waypoints (minimum-jerk palm moves, hand blends).
+//! - [`scenario`]: reference physics scenarios (box grasps, a dropped box) for the self-check,
+//!   the physics tests and the benchmarks.
 pub mod config;
 pub mod description;
+pub mod executor;
 pub mod ik;
 pub mod kinematics;
 pub mod objects;
 pub mod robot;
+pub mod scenario;
+pub mod script;
 pub mod world;

@@ -151,10 +151,11 @@ pub struct World {
     motors: Vec<MotorJoint>,
     /// Per kinematic joint: index into `motors`.
     joint_motor: Vec<Option<usize>>,
-    robot_dynamic_bodies: Vec<RigidBodyHandle>,
     objects: Vec<ObjectEntry>,
     time: f64,
     steps: u64,
+    /// Rapier neutralised a non-finite body in some step (sticky).
+    quarantined: bool,
 }
 
 fn pose32(i: &Isometry3<f64>) -> Pose {
@@ -322,10 +323,10 @@ impl World {
             links: vec![],
             motors: vec![],
             joint_motor: vec![None; robot.kinematics.joints().len()],
-            robot_dynamic_bodies: vec![],
             objects: vec![],
             time: 0.0,
             steps: 0,
+            quarantined: false,
         };
         world.build_robot(q0)?;
         Ok(world)
@@ -360,14 +361,14 @@ impl World {
             for s in crate::description::Side::BOTH {
                 let c = robot.side(s);
                 let base_of_arm = c.arm_dofs.first().map(|&d| kin.dof_joint(d).parent);
-                if let Some(b) = base_of_arm {
-                    if kin.is_ancestor(b, link) {
-                        return if s == crate::description::Side::Left {
-                            G_LEFT
-                        } else {
-                            G_RIGHT
-                        };
-                    }
+                if let Some(b) = base_of_arm
+                    && kin.is_ancestor(b, link)
+                {
+                    return if s == crate::description::Side::Left {
+                        G_LEFT
+                    } else {
+                        G_RIGHT
+                    };
                 }
             }
             G_TORSO
@@ -485,15 +486,11 @@ impl World {
             }
         }
         for &(h, l) in &body_link {
-            if let Some(mp) = mass[l] {
-                if let Some(b) = self.pw.bodies.get_mut(h) {
-                    if b.is_dynamic() {
-                        b.set_additional_mass_properties(mp, true);
-                    }
-                }
-            }
-            if self.pw.bodies.get(h).is_some_and(|b| b.is_dynamic()) {
-                self.robot_dynamic_bodies.push(h);
+            if let Some(mp) = mass[l]
+                && let Some(b) = self.pw.bodies.get_mut(h)
+                && b.is_dynamic()
+            {
+                b.set_additional_mass_properties(mp, true);
             }
         }
         // Joints: one multibody per arm (each arm's base is its own fixed body).
@@ -691,16 +688,16 @@ impl World {
         for m in &self.motors {
             let target = m.multiplier * q[m.dof] + m.offset;
             let vel = m.multiplier * qd[m.dof];
-            if let Some((mb, link_id)) = self.pw.multibody_joints.get_mut(m.handle) {
-                if let Some(link) = mb.link_mut(link_id) {
-                    link.joint.data.set_motor(
-                        m.axis,
-                        target as f32,
-                        vel as f32,
-                        m.stiffness as f32,
-                        m.damping as f32,
-                    );
-                }
+            if let Some((mb, link_id)) = self.pw.multibody_joints.get_mut(m.handle)
+                && let Some(link) = mb.link_mut(link_id)
+            {
+                link.joint.data.set_motor(
+                    m.axis,
+                    target as f32,
+                    vel as f32,
+                    m.stiffness as f32,
+                    m.damping as f32,
+                );
             }
         }
     }
@@ -708,8 +705,14 @@ impl World {
     /// Advances the physics by one step.
     pub fn step(&mut self) {
         self.pw.step();
+        self.quarantined |= !self.pw.quarantine().is_empty();
         self.steps += 1;
         self.time = self.steps as f64 * self.config.dt;
+    }
+
+    /// Whether Rapier has quarantined a body whose state went non-finite (since construction).
+    pub fn quarantined(&self) -> bool {
+        self.quarantined
     }
 
     /// Simulated time [s].
@@ -765,15 +768,14 @@ impl World {
     /// violent contacts Rapier 0.36 leaves a link's rigid-body pose a few mm off it.
     pub fn link_pose(&self, link: usize) -> Isometry3<f64> {
         let lb = self.links[link];
-        if let Some(li) = self.pw.multibody_joints.rigid_body_link(lb.body) {
-            if let Some(l) = self
+        if let Some(li) = self.pw.multibody_joints.rigid_body_link(lb.body)
+            && let Some(l) = self
                 .pw
                 .multibody_joints
                 .get_multibody(li.multibody)
                 .and_then(|mb| mb.link(li.id))
-            {
-                return iso64(l.local_to_world()) * lb.body_t_link;
-            }
+        {
+            return iso64(l.local_to_world()) * lb.body_t_link;
         }
         iso64(self.pw.bodies[lb.body].position()) * lb.body_t_link
     }
@@ -851,7 +853,7 @@ impl World {
                 }
             }
         }
-        out.sort_by(|x, y| (x.a, x.b).cmp(&(y.a, y.b)));
+        out.sort_by_key(|c| (c.a, c.b));
         out
     }
 
@@ -873,21 +875,6 @@ impl World {
             distance: hit.time_of_impact as f64,
             normal: v64(hit.normal),
         })
-    }
-
-    /// Handles of robot bodies that move (for health checks and logging).
-    pub(crate) fn robot_dynamic_bodies(&self) -> &[RigidBodyHandle] {
-        &self.robot_dynamic_bodies
-    }
-    pub(crate) fn physics(&self) -> &PhysicsWorld {
-        &self.pw
-    }
-    #[cfg(test)]
-    pub(crate) fn physics_mut(&mut self) -> &mut PhysicsWorld {
-        &mut self.pw
-    }
-    pub(crate) fn object_body(&self, i: usize) -> RigidBodyHandle {
-        self.objects[i].body
     }
 }
 

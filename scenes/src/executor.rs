@@ -1,0 +1,359 @@
+//! Playing a [`RobotPlan`] in the world: joint position targets at the control rate, the
+//! physics at its finer step, the health monitor after every step, and an [`EpisodeLog`] of
+//! what happened (link and object poses, contacts, commanded vs measured joints).
+//!
+//! The privileged oracle (tasks) and every retargeting method share this one executor.
+
+use crate::world::{Tag, World};
+use nalgebra::{Isometry3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// A named segment of a plan (reach, grasp, lift, …) starting at a control tick.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Phase {
+    pub name: String,
+    pub start_tick: usize,
+}
+
+/// What a method returns: joint targets (one configuration vector per control tick, in the
+/// robot model's configuration order) and the phases it planned.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RobotPlan {
+    /// Time between consecutive targets [s].
+    pub control_dt: f64,
+    pub targets: Vec<Vec<f64>>,
+    pub phases: Vec<Phase>,
+}
+
+/// A plan the executor refuses to play.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum PlanError {
+    #[error("plan: control_dt {got} s: expected the world's control period {expected} s")]
+    ControlDt { got: f64, expected: f64 },
+    #[error("plan: tick {tick}: expected {expected} joint targets, got {got}")]
+    Width {
+        tick: usize,
+        expected: usize,
+        got: usize,
+    },
+    #[error("plan: tick {tick}, joint '{joint}': target {value} is not a finite number")]
+    NonFinite {
+        tick: usize,
+        joint: String,
+        value: f64,
+    },
+    #[error("plan: has no targets")]
+    Empty,
+}
+
+impl RobotPlan {
+    /// Duration [s].
+    pub fn duration(&self) -> f64 {
+        self.targets.len() as f64 * self.control_dt
+    }
+
+    /// Checks the plan against the world's robot and control rate.
+    pub fn validate(&self, world: &World) -> Result<(), PlanError> {
+        let expected = world.config().control_dt();
+        if (self.control_dt - expected).abs() > 1e-9 {
+            return Err(PlanError::ControlDt {
+                got: self.control_dt,
+                expected,
+            });
+        }
+        if self.targets.is_empty() {
+            return Err(PlanError::Empty);
+        }
+        let kin = &world.robot().kinematics;
+        for (tick, t) in self.targets.iter().enumerate() {
+            if t.len() != kin.ndof() {
+                return Err(PlanError::Width {
+                    tick,
+                    expected: kin.ndof(),
+                    got: t.len(),
+                });
+            }
+            if let Some((d, v)) = t.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(PlanError::NonFinite {
+                    tick,
+                    joint: kin.dof_joint(d).name.clone(),
+                    value: *v,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Thresholds of the physics health monitor. A trial whose physics crosses one is labelled
+/// physics-invalid instead of being scored.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HealthLimits {
+    /// Deepest allowed contact penetration [m]. Measured grasps peak at 1–7 mm; 2 cm means the
+    /// solver lost a contact.
+    pub max_penetration: f64,
+    /// Fastest plausible object speed [m/s]: the RM65 TCP tops out at 1.8 m/s, and nothing on
+    /// a table falls faster than ~4 m/s from table height.
+    pub max_object_speed: f64,
+    /// Fastest plausible object spin [rad/s].
+    pub max_object_spin: f64,
+    /// A joint faster than this multiple of its URDF velocity limit is a blow-up.
+    pub joint_velocity_factor: f64,
+}
+
+impl Default for HealthLimits {
+    fn default() -> Self {
+        Self {
+            max_penetration: 0.02,
+            max_object_speed: 5.0,
+            max_object_spin: 60.0,
+            joint_velocity_factor: 4.0,
+        }
+    }
+}
+
+/// What the health monitor found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HealthKind {
+    NonFinite,
+    Penetration,
+    EnergySpike,
+    JointVelocitySpike,
+}
+
+/// The first health violation of an episode.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HealthIssue {
+    pub kind: HealthKind,
+    /// Simulated time [s].
+    pub time: f64,
+    pub detail: String,
+}
+
+/// Checks the world's current state; `None` if healthy.
+pub fn check_health(world: &World, limits: &HealthLimits) -> Option<HealthIssue> {
+    let t = world.time();
+    let issue = |kind, detail: String| {
+        Some(HealthIssue {
+            kind,
+            time: t,
+            detail,
+        })
+    };
+    let kin = &world.robot().kinematics;
+    for (i, _) in (0..world.num_objects()).map(|i| (i, ())) {
+        let p = world.object_pose(i);
+        let (v, w) = world.object_velocity(i);
+        let name = &world.object_spec(i).name;
+        if !(p.translation.vector.iter().all(|x| x.is_finite())
+            && v.iter().chain(w.iter()).all(|x| x.is_finite()))
+        {
+            return issue(
+                HealthKind::NonFinite,
+                format!("object '{name}' state is not finite"),
+            );
+        }
+        if v.norm() > limits.max_object_speed {
+            return issue(
+                HealthKind::EnergySpike,
+                format!("object '{name}' speed {:.2} m/s", v.norm()),
+            );
+        }
+        if w.norm() > limits.max_object_spin {
+            return issue(
+                HealthKind::EnergySpike,
+                format!("object '{name}' spin {:.1} rad/s", w.norm()),
+            );
+        }
+    }
+    if world.quarantined() {
+        return issue(
+            HealthKind::NonFinite,
+            "Rapier quarantined a body with a non-finite pose".into(),
+        );
+    }
+    for (j, jt) in kin.joints().iter().enumerate() {
+        if jt.kind == crate::kinematics::JointKind::Fixed {
+            continue;
+        }
+        let (q, qd) = (world.joint_value(j), world.joint_velocity(j));
+        if !(q.is_finite() && qd.is_finite()) {
+            return issue(
+                HealthKind::NonFinite,
+                format!("joint '{}' state is not finite", jt.name),
+            );
+        }
+        let lim = jt.velocity * limits.joint_velocity_factor;
+        if qd.abs() > lim {
+            return issue(
+                HealthKind::JointVelocitySpike,
+                format!(
+                    "joint '{}' at {:.2} (limit {:.2} ×{})",
+                    jt.name, qd, jt.velocity, limits.joint_velocity_factor
+                ),
+            );
+        }
+    }
+    for c in world.contacts() {
+        let deepest = c.points.iter().map(|p| p.distance).fold(0.0, f64::min);
+        if -deepest > limits.max_penetration {
+            return issue(
+                HealthKind::Penetration,
+                format!("{:?}–{:?} penetrate {:.1} mm", c.a, c.b, -deepest * 1e3),
+            );
+        }
+    }
+    None
+}
+
+/// Contacts between one robot link and one object at one record time.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LinkContact {
+    /// Kinematic link index.
+    pub link: usize,
+    /// Object index.
+    pub object: usize,
+    /// Mean contact point (world) [m].
+    pub point: Vector3<f64>,
+    /// Deepest penetration [m] (≥ 0).
+    pub penetration: f64,
+    /// Summed normal impulse of the last step [N·s].
+    pub normal_impulse: f64,
+}
+
+/// One recorded instant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Frame {
+    pub time: f64,
+    pub commanded: Vec<f64>,
+    pub measured: Vec<f64>,
+    /// World pose of every robot link.
+    pub links: Vec<Isometry3<f64>>,
+    /// World pose of every object.
+    pub objects: Vec<Isometry3<f64>>,
+    pub contacts: Vec<LinkContact>,
+}
+
+/// Everything recorded while playing a plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeLog {
+    pub frames: Vec<Frame>,
+    /// The first health violation; the episode stops there.
+    pub health: Option<HealthIssue>,
+    /// Simulated time at the end [s].
+    pub sim_time: f64,
+}
+
+/// Executor settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ExecOptions {
+    /// Record a frame every this many control ticks (1 = at the control rate).
+    pub record_every: usize,
+    /// Keep stepping with the last targets for this long after the plan ends [s] (settle time
+    /// before success is judged).
+    pub settle_time: f64,
+    pub health: HealthLimits,
+    /// Run the health monitor every this many physics steps.
+    pub health_every: usize,
+}
+
+impl Default for ExecOptions {
+    fn default() -> Self {
+        Self {
+            record_every: 2,
+            settle_time: 0.0,
+            health: HealthLimits::default(),
+            health_every: 1,
+        }
+    }
+}
+
+fn record(world: &World, commanded: &[f64]) -> Frame {
+    let mut contacts: Vec<LinkContact> = vec![];
+    for c in world.contacts() {
+        let (link, object) = match (c.a, c.b) {
+            (Tag::Robot(l), Tag::Object(o)) | (Tag::Object(o), Tag::Robot(l)) => (l, o),
+            _ => continue,
+        };
+        let n = c.points.len() as f64;
+        let point = c.points.iter().map(|p| p.point).sum::<Vector3<f64>>() / n;
+        let penetration = -c.points.iter().map(|p| p.distance).fold(0.0, f64::min);
+        let normal_impulse = c.points.iter().map(|p| p.normal_impulse).sum();
+        match contacts
+            .iter_mut()
+            .find(|x| x.link == link && x.object == object)
+        {
+            Some(x) => {
+                x.penetration = x.penetration.max(penetration);
+                x.normal_impulse += normal_impulse;
+            }
+            None => contacts.push(LinkContact {
+                link,
+                object,
+                point,
+                penetration,
+                normal_impulse,
+            }),
+        }
+    }
+    Frame {
+        time: world.time(),
+        commanded: commanded.to_vec(),
+        measured: world.configuration(),
+        links: world.link_poses(),
+        objects: (0..world.num_objects())
+            .map(|i| world.object_pose(i))
+            .collect(),
+        contacts,
+    }
+}
+
+/// Plays `plan` in `world` and records the episode. Stops early at the first health issue.
+pub fn execute(
+    world: &mut World,
+    plan: &RobotPlan,
+    opts: &ExecOptions,
+) -> Result<EpisodeLog, PlanError> {
+    plan.validate(world)?;
+    let steps = world.config().steps_per_control();
+    let dt = plan.control_dt;
+    let settle_ticks = (opts.settle_time / dt).round() as usize;
+    let n = plan.targets.len();
+    let mut frames = vec![record(world, &plan.targets[0])];
+    let mut health = None;
+    let mut step_count = 0usize;
+    'outer: for tick in 0..n + settle_ticks {
+        let k = tick.min(n - 1);
+        let q = &plan.targets[k];
+        // Velocity feed-forward: central difference of the targets (zero while settling).
+        let qd: Vec<f64> = if tick >= n - 1 || n < 2 {
+            vec![0.0; q.len()]
+        } else {
+            let prev = &plan.targets[k.saturating_sub(1)];
+            let next = &plan.targets[k + 1];
+            let span = if k == 0 { dt } else { 2.0 * dt };
+            next.iter().zip(prev).map(|(a, b)| (a - b) / span).collect()
+        };
+        world.set_targets(q, &qd);
+        for _ in 0..steps {
+            world.step();
+            step_count += 1;
+            if step_count.is_multiple_of(opts.health_every.max(1))
+                && let Some(h) = check_health(world, &opts.health)
+            {
+                health = Some(h);
+                frames.push(record(world, q));
+                break 'outer;
+            }
+        }
+        if (tick + 1) % opts.record_every.max(1) == 0 {
+            frames.push(record(world, q));
+        }
+    }
+    Ok(EpisodeLog {
+        frames,
+        health,
+        sim_time: world.time(),
+    })
+}

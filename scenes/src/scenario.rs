@@ -1,0 +1,299 @@
+//! Reference physics scenarios: a scripted grasp, lift, carry and set-down of a 150 g box with
+//! the right hand (a four-finger power wrap against the palm, or a thumb–index pinch), and a
+//! box dropped on the table. The robot self-check, the grasp tests and the benchmarks run these.
+//!
+//! The script knows the box's true pose (it is a physics check, not a retargeting method).
+//! Nothing holds the box but contacts: no joint, no teleport, no velocity clamp.
+
+use crate::config::PhysicsConfig;
+use crate::description::Side;
+use crate::executor::{EpisodeLog, ExecOptions, HealthIssue, execute};
+use crate::objects::ObjectSpec;
+use crate::robot::RobotModel;
+use crate::script::{PlanBuilder, ReachError};
+use crate::world::{TableSpec, World, WorldError};
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use std::sync::Arc;
+
+/// Which grasp.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Grasp {
+    /// Four fingers wrap a 29 × 50 × 80 mm box against the palm (palm facing sideways).
+    Power,
+    /// Thumb tip and index tip squeeze a 20 × 40 × 60 mm box (fingers horizontal, index low).
+    Pinch,
+}
+
+/// Settings of one grasp run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GraspScenario {
+    pub grasp: Grasp,
+    pub physics: PhysicsConfig,
+    /// Friction coefficient of the box (the fingers use `physics.finger_friction`).
+    pub box_friction: f64,
+    /// Box mass [kg].
+    pub box_mass: f64,
+    /// Lift height [m].
+    pub lift: f64,
+    /// Carry distance along −y [m] and its duration [s] (peak speed = 1.875 · d / T).
+    pub carry: f64,
+    pub carry_time: f64,
+}
+
+impl GraspScenario {
+    /// The issue's protocol: 150 g box, lift 15 cm, carry 30 cm with a 0.31 m/s peak.
+    pub fn new(grasp: Grasp) -> Self {
+        Self {
+            grasp,
+            physics: PhysicsConfig::default(),
+            box_friction: 1.0,
+            box_mass: 0.15,
+            lift: 0.15,
+            carry: 0.30,
+            carry_time: 1.8,
+        }
+    }
+
+    /// The same with both finger and box friction set to `mu`.
+    pub fn with_friction(mut self, mu: f64) -> Self {
+        self.physics.finger_friction = mu;
+        self.box_friction = mu;
+        self
+    }
+}
+
+/// What happened.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GraspOutcome {
+    /// Highest box centre rise above its start [m].
+    pub max_rise: f64,
+    /// Box displacement in the palm frame from the start of the lift to the end of the
+    /// set-down (before the hand opens) [m].
+    pub net_slip: f64,
+    /// Summed displacement in the palm frame over lift, carry, hold and set-down [m].
+    pub cumulative_slip: f64,
+    /// Box position when the episode ended.
+    pub final_position: Vector3<f64>,
+    /// Where the script set the box down (its start moved by the carry).
+    pub place_target: Vector3<f64>,
+    pub health: Option<HealthIssue>,
+    /// Simulated time [s].
+    pub sim_time: f64,
+    pub log: EpisodeLog,
+}
+
+/// A scenario that could not be set up.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    #[error(transparent)]
+    World(#[from] WorldError),
+    #[error(transparent)]
+    Reach(#[from] ReachError),
+    #[error(transparent)]
+    Plan(#[from] crate::executor::PlanError),
+}
+
+fn frame(x: Vector3<f64>, y: Vector3<f64>, z: Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(Matrix3::from_columns(
+        &[x, y, z],
+    )))
+}
+
+/// Builds the world, the box and the plan; the palm-frame box pose bookkeeping is left to
+/// [`run_grasp`].
+pub struct GraspSetup {
+    pub world: World,
+    pub plan: crate::executor::RobotPlan,
+    pub box_id: usize,
+    /// Plan tick where the lift starts and where the hand starts to open.
+    pub lift_tick: usize,
+    pub release_tick: usize,
+    pub place_target: Vector3<f64>,
+}
+
+/// Sets up a grasp scenario (world with the box on the table, and the scripted plan).
+pub fn setup_grasp(s: &GraspScenario) -> Result<GraspSetup, ScenarioError> {
+    let robot = Arc::new(RobotModel::project_default());
+    let q0 = robot.home_configuration();
+    let mut world = World::new(robot.clone(), s.physics.clone(), TableSpec::default(), &q0)?;
+    let side = Side::Right;
+    // Box placement, hand orientation and the box pose in the hand-base frame. The power wrap
+    // puts the box against the palm below the MCP line; the pinch puts its centre midway
+    // between the thumb and index tips where they meet with opposing pads (yaw 1.308,
+    // pitch ≈ 0.19, index ≈ 0.67 rad, found with the kinematic model).
+    let (rot, hand_t_box, half, start_xy, yaw, preshape_pitch, closed) = match s.grasp {
+        Grasp::Power => {
+            let rot = frame(Vector3::y(), Vector3::z(), Vector3::x());
+            // Box axes: world x = hand z, world y = hand x, world z = hand y.
+            let hand_r_box = frame(Vector3::z(), Vector3::x(), Vector3::y());
+            let t = Isometry3::from_parts(Translation3::new(0.035, -0.005, 0.105), hand_r_box);
+            (
+                rot,
+                t,
+                [0.025, 0.0145, 0.040],
+                [0.45, -0.15],
+                0.0,
+                0.3,
+                [0.0, 0.6, 1.47, 1.47, 1.47, 1.47],
+            )
+        }
+        Grasp::Pinch => {
+            let psi = std::f64::consts::FRAC_PI_4;
+            let hz = Vector3::new(psi.cos(), psi.sin(), 0.0);
+            let hy = -Vector3::z();
+            let rot = frame(hy.cross(&hz), hy, hz);
+            let d = Vector3::new(-0.65, 0.0, 0.76).normalize();
+            let bz = -Vector3::y();
+            let hand_r_box = frame(d, bz.cross(&d), bz);
+            let t = Isometry3::from_parts(Translation3::new(0.076, 0.032, 0.158), hand_r_box);
+            // Targets a little past contact: the motors squeeze with k·Δ instead of pushing
+            // the box across the table at full torque before the other digit arrives.
+            (
+                rot,
+                t,
+                [0.010, 0.020, 0.030],
+                [0.40, -0.02],
+                1.308,
+                0.0,
+                [1.308, 0.31, 1.02, 0.0, 0.0, 0.0],
+            )
+        }
+    };
+    let box_rot = rot * hand_t_box.rotation;
+    let box_center = Vector3::new(start_xy[0], start_xy[1], half[2]);
+    let box_id = world.add_object(ObjectSpec::cuboid(
+        "box",
+        half,
+        s.box_mass,
+        s.box_friction,
+        Isometry3::from_parts(Translation3::from(box_center), box_rot),
+    ))?;
+    let hand_pose = Isometry3::from_parts(
+        Translation3::from(box_center - rot * hand_t_box.translation.vector),
+        rot,
+    );
+    let kin = &robot.kinematics;
+    let c = robot.side(side);
+    let fk0 = kin.fk(&q0);
+    let palm_goal = hand_pose * (fk0[c.hand_base].inverse() * fk0[c.palm_center]);
+    let at = |p: Vector3<f64>| Isometry3::from_parts(Translation3::from(p), rot);
+    // Approach direction: power from the palm side (hand −x), pinch from the open side
+    // between thumb and index (box −y axis).
+    let away = match s.grasp {
+        Grasp::Power => -(rot * Vector3::x()),
+        Grasp::Pinch => rot * (hand_t_box.rotation * Vector3::y()),
+    };
+    let g = palm_goal.translation.vector;
+    let mut b = PlanBuilder::new(&robot, s.physics.control_dt(), &q0);
+    b.reach_tolerance = 5e-3;
+    let open = [yaw, preshape_pitch, 0.0, 0.0, 0.0, 0.0];
+    b.phase("preshape").move_hand(side, &open, 0.5);
+    b.phase("approach").move_palm_joint_space(
+        side,
+        at(g + away * 0.08 + Vector3::new(0.0, 0.0, 0.03)),
+        1.5,
+        "pre-grasp",
+    )?;
+    b.move_palm(side, at(g + away * 0.06), 0.5, "pre-grasp")?;
+    b.move_palm(side, at(g), 1.0, "grasp")?;
+    b.phase("close").move_hand(side, &closed, 0.8).hold(0.4);
+    let lift_tick = b.build().targets.len();
+    let up = g + Vector3::new(0.0, 0.0, s.lift);
+    b.phase("lift").move_palm(side, at(up), 1.0, "lift")?;
+    let carried = up - Vector3::new(0.0, s.carry, 0.0);
+    b.phase("carry")
+        .move_palm(side, at(carried), s.carry_time, "carry")?;
+    b.phase("hold").hold(0.5);
+    b.phase("lower").move_palm_joint_space(
+        side,
+        at(carried - Vector3::new(0.0, 0.0, s.lift)),
+        1.0,
+        "set-down",
+    )?;
+    let release_tick = b.build().targets.len();
+    b.phase("release").move_hand(side, &open, 0.5);
+    let plan = b.build();
+    Ok(GraspSetup {
+        world,
+        plan,
+        box_id,
+        lift_tick,
+        release_tick,
+        place_target: box_center - Vector3::new(0.0, s.carry, 0.0),
+    })
+}
+
+/// Runs a grasp scenario and measures lift and slip.
+pub fn run_grasp(s: &GraspScenario) -> Result<GraspOutcome, ScenarioError> {
+    let mut setup = setup_grasp(s)?;
+    let opts = ExecOptions {
+        record_every: 1,
+        settle_time: 0.5,
+        ..ExecOptions::default()
+    };
+    let log = execute(&mut setup.world, &setup.plan, &opts)?;
+    let palm = setup.world.robot().right.palm_center;
+    let frames = &log.frames;
+    let rel = |k: usize| {
+        frames[k].links[palm]
+            .inverse_transform_point(&frames[k].objects[setup.box_id].translation.vector.into())
+            .coords
+    };
+    // Frame k is recorded after tick k-1 (frame 0 is the start).
+    let first = setup.lift_tick.min(frames.len() - 1);
+    let last = setup.release_tick.min(frames.len() - 1);
+    let z0 = frames[0].objects[setup.box_id].translation.z;
+    let mut cumulative = 0.0;
+    let mut max_rise: f64 = 0.0;
+    for k in first + 1..=last {
+        cumulative += (rel(k) - rel(k - 1)).norm();
+    }
+    for f in frames {
+        max_rise = max_rise.max(f.objects[setup.box_id].translation.z - z0);
+    }
+    let final_position = frames
+        .last()
+        .map(|f| f.objects[setup.box_id].translation.vector)
+        .unwrap_or_default();
+    Ok(GraspOutcome {
+        max_rise,
+        net_slip: (rel(last) - rel(first)).norm(),
+        cumulative_slip: cumulative,
+        final_position,
+        place_target: setup.place_target,
+        health: log.health.clone(),
+        sim_time: log.sim_time,
+        log,
+    })
+}
+
+/// A box dropped from `height` onto the table: returns (time [s], speed [m/s], energy [J])
+/// samples at the control rate over `duration`.
+pub fn drop_box(
+    physics: PhysicsConfig,
+    height: f64,
+    duration: f64,
+) -> Result<Vec<(f64, f64, f64)>, ScenarioError> {
+    let robot = Arc::new(RobotModel::project_default());
+    let q0 = robot.home_configuration();
+    let mut world = World::new(robot, physics, TableSpec::default(), &q0)?;
+    let half = [0.03, 0.03, 0.06];
+    let pose = Isometry3::from_parts(
+        Translation3::new(0.55, 0.25, half[2] + height),
+        UnitQuaternion::from_euler_angles(0.3, 0.2, 0.1),
+    );
+    let id = world.add_object(ObjectSpec::cuboid("box", half, 0.15, 0.8, pose))?;
+    let m = world.object_mass(id);
+    let steps = world.config().steps_per_control();
+    let mut out = vec![];
+    let n = (duration / world.config().control_dt()).round() as usize;
+    for _ in 0..n {
+        for _ in 0..steps {
+            world.step();
+        }
+        let (v, _) = world.object_velocity(id);
+        let e = world.object_kinetic_energy(id) + m * 9.81 * world.object_com(id).z;
+        out.push((world.time(), v.norm(), e));
+    }
+    Ok(out)
+}

@@ -1,0 +1,286 @@
+//! Building joint-target plans from Cartesian waypoints: minimum-jerk palm motions solved with
+//! per-tick IK, hand posture blends, holds and named phases. Used by the privileged oracle and
+//! by tests; methods may use it too.
+
+use crate::description::Side;
+use crate::executor::{Phase, RobotPlan};
+use crate::ik::{self, IkOptions, IkTarget};
+use crate::robot::RobotModel;
+use nalgebra::{Isometry3, Translation3};
+
+/// Minimum-jerk time scaling s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ on τ ∈ [0, 1].
+pub fn min_jerk(tau: f64) -> f64 {
+    let t = tau.clamp(0.0, 1.0);
+    t * t * t * (10.0 - 15.0 * t + 6.0 * t * t)
+}
+
+/// A waypoint the IK could not reach.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error(
+    "plan builder: {side:?} arm cannot reach segment '{segment}' at tick {tick}: position error {position_error:.4} m, rotation error {rotation_error:.4} rad"
+)]
+pub struct ReachError {
+    pub side: Side,
+    pub segment: String,
+    pub tick: usize,
+    pub position_error: f64,
+    pub rotation_error: f64,
+}
+
+/// IK restarts tried by joint-space moves.
+const RESTARTS: usize = 40;
+
+/// Accumulates a plan tick by tick from the robot's current configuration.
+#[derive(Debug, Clone)]
+pub struct PlanBuilder<'a> {
+    robot: &'a RobotModel,
+    control_dt: f64,
+    q: Vec<f64>,
+    targets: Vec<Vec<f64>>,
+    phases: Vec<Phase>,
+    /// Weight of orientation in the IK residual [m/rad].
+    pub rotation_weight: f64,
+    /// Position tolerance under which an IK result is accepted [m].
+    pub reach_tolerance: f64,
+}
+
+impl<'a> PlanBuilder<'a> {
+    pub fn new(robot: &'a RobotModel, control_dt: f64, q0: &[f64]) -> Self {
+        Self {
+            robot,
+            control_dt,
+            q: q0.to_vec(),
+            targets: vec![],
+            phases: vec![],
+            rotation_weight: 0.2,
+            reach_tolerance: 2e-3,
+        }
+    }
+
+    /// The configuration at the end of the plan so far.
+    pub fn configuration(&self) -> &[f64] {
+        &self.q
+    }
+
+    /// World pose of a link at the end of the plan so far.
+    pub fn link_pose(&self, link: usize) -> Isometry3<f64> {
+        self.robot.kinematics.fk(&self.q)[link]
+    }
+
+    /// Starts a named phase at the next tick.
+    pub fn phase(&mut self, name: &str) -> &mut Self {
+        self.phases.push(Phase {
+            name: name.to_string(),
+            start_tick: self.targets.len(),
+        });
+        self
+    }
+
+    fn ticks(&self, duration: f64) -> usize {
+        (duration / self.control_dt).round().max(1.0) as usize
+    }
+
+    /// Holds the current targets for `duration` seconds.
+    pub fn hold(&mut self, duration: f64) -> &mut Self {
+        for _ in 0..self.ticks(duration) {
+            self.targets.push(self.q.clone());
+        }
+        self
+    }
+
+    /// Moves `link_t_frame` of `link` (on arm `side`) to `goal` along a straight line with a
+    /// minimum-jerk profile (orientation slerped), solving IK each tick. Hand joints may blend
+    /// to `hand` over the same time.
+    pub fn move_frame(
+        &mut self,
+        side: Side,
+        link: usize,
+        link_t_frame: Isometry3<f64>,
+        goal: Isometry3<f64>,
+        duration: f64,
+        segment: &str,
+    ) -> Result<&mut Self, ReachError> {
+        let kin = &self.robot.kinematics;
+        let arm = self.robot.side(side).arm_dofs.clone();
+        let start = kin.fk(&self.q)[link] * link_t_frame;
+        let n = self.ticks(duration);
+        let opts = IkOptions::default();
+        for k in 1..=n {
+            let s = min_jerk(k as f64 / n as f64);
+            let p = start.translation.vector.lerp(&goal.translation.vector, s);
+            let r = start.rotation.slerp(&goal.rotation, s);
+            let target = IkTarget {
+                link,
+                link_t_frame,
+                world_t_frame: Isometry3::from_parts(Translation3::from(p), r),
+                rotation_weight: self.rotation_weight,
+            };
+            let sol = ik::solve(kin, &arm, &self.q, &self.q, &target, &opts);
+            if sol.position_error > self.reach_tolerance
+                || sol.rotation_error > 20.0 * self.reach_tolerance
+            {
+                return Err(ReachError {
+                    side,
+                    segment: segment.to_string(),
+                    tick: self.targets.len(),
+                    position_error: sol.position_error,
+                    rotation_error: sol.rotation_error,
+                });
+            }
+            self.q = sol.q;
+            self.targets.push(self.q.clone());
+        }
+        Ok(self)
+    }
+
+    /// Moves `link_t_frame` of `link` to `goal` by a minimum-jerk motion in joint space (for
+    /// free-space moves): IK from the current configuration and from deterministic restarts,
+    /// keeping the converged solution closest to the current arm configuration.
+    pub fn move_frame_joint_space(
+        &mut self,
+        side: Side,
+        link: usize,
+        link_t_frame: Isometry3<f64>,
+        goal: Isometry3<f64>,
+        duration: f64,
+        segment: &str,
+    ) -> Result<&mut Self, ReachError> {
+        let kin = &self.robot.kinematics;
+        let arm = self.robot.side(side).arm_dofs.clone();
+        let (lo, hi) = kin.dof_limits();
+        let target = IkTarget {
+            link,
+            link_t_frame,
+            world_t_frame: goal,
+            rotation_weight: self.rotation_weight,
+        };
+        let opts = IkOptions {
+            max_iterations: 300,
+            ..IkOptions::default()
+        };
+        let mut best: Option<(f64, Vec<f64>)> = None;
+        let mut closest_miss = (f64::INFINITY, f64::INFINITY);
+        for k in 0..RESTARTS {
+            let mut seed = self.q.clone();
+            if k > 0 {
+                // Deterministic spread of seeds over each joint's range (a low-discrepancy walk).
+                for (i, &d) in arm.iter().enumerate() {
+                    let u = ((k * 7 + i * 13 + k * k * 3) % 23) as f64 / 22.0;
+                    let (l, h) = (lo[d].max(-3.1), hi[d].min(3.1));
+                    seed[d] = l + (h - l) * u;
+                }
+            }
+            let sol = ik::solve(kin, &arm, &seed, &seed, &target, &opts);
+            if sol.converged {
+                let dist: f64 = arm.iter().map(|&d| (sol.q[d] - self.q[d]).powi(2)).sum();
+                if best.as_ref().is_none_or(|(b, _)| dist < *b) {
+                    best = Some((dist, sol.q));
+                }
+            } else if sol.position_error < closest_miss.0 {
+                closest_miss = (sol.position_error, sol.rotation_error);
+            }
+        }
+        let Some((_, q_goal)) = best else {
+            return Err(ReachError {
+                side,
+                segment: segment.to_string(),
+                tick: self.targets.len(),
+                position_error: closest_miss.0,
+                rotation_error: closest_miss.1,
+            });
+        };
+        let start = self.q.clone();
+        let n = self.ticks(duration);
+        for k in 1..=n {
+            let s = min_jerk(k as f64 / n as f64);
+            for &d in &arm {
+                self.q[d] = start[d] + (q_goal[d] - start[d]) * s;
+            }
+            self.targets.push(self.q.clone());
+        }
+        Ok(self)
+    }
+
+    /// [`Self::move_frame_joint_space`] for the palm centre.
+    pub fn move_palm_joint_space(
+        &mut self,
+        side: Side,
+        goal: Isometry3<f64>,
+        duration: f64,
+        segment: &str,
+    ) -> Result<&mut Self, ReachError> {
+        let link = self.robot.side(side).palm_center;
+        self.move_frame_joint_space(side, link, Isometry3::identity(), goal, duration, segment)
+    }
+
+    /// Moves the palm centre of `side` to `goal`.
+    pub fn move_palm(
+        &mut self,
+        side: Side,
+        goal: Isometry3<f64>,
+        duration: f64,
+        segment: &str,
+    ) -> Result<&mut Self, ReachError> {
+        let link = self.robot.side(side).palm_center;
+        self.move_frame(side, link, Isometry3::identity(), goal, duration, segment)
+    }
+
+    /// Blends the hand actuators of `side` to `hand` (one value per actuator) with a
+    /// minimum-jerk profile.
+    pub fn move_hand(&mut self, side: Side, hand: &[f64], duration: f64) -> &mut Self {
+        let dofs = self.robot.side(side).hand_dofs.clone();
+        let start: Vec<f64> = dofs.iter().map(|&d| self.q[d]).collect();
+        let n = self.ticks(duration);
+        for k in 1..=n {
+            let s = min_jerk(k as f64 / n as f64);
+            for (i, &d) in dofs.iter().enumerate() {
+                self.q[d] = start[i] + (hand[i] - start[i]) * s;
+            }
+            self.targets.push(self.q.clone());
+        }
+        self
+    }
+
+    /// The finished plan.
+    pub fn build(&self) -> RobotPlan {
+        RobotPlan {
+            control_dt: self.control_dt,
+            targets: self.targets.clone(),
+            phases: self.phases.clone(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn min_jerk_is_smooth_and_monotone() {
+        assert_eq!(min_jerk(0.0), 0.0);
+        assert_eq!(min_jerk(1.0), 1.0);
+        assert!((min_jerk(0.5) - 0.5).abs() < 1e-12);
+        let mut prev = 0.0;
+        for i in 1..=100 {
+            let v = min_jerk(i as f64 / 100.0);
+            assert!(v >= prev);
+            prev = v;
+        }
+    }
+
+    #[test]
+    fn straight_palm_move_ends_at_the_goal() {
+        let r = RobotModel::project_default();
+        let q0 = r.home_configuration();
+        let mut b = PlanBuilder::new(&r, 0.01, &q0);
+        let start = b.link_pose(r.right.palm_center);
+        let goal = Isometry3::from_parts(
+            Translation3::from(start.translation.vector + nalgebra::Vector3::new(0.05, 0.0, -0.05)),
+            start.rotation,
+        );
+        b.move_palm(Side::Right, goal, 1.0, "test").unwrap();
+        let end = b.link_pose(r.right.palm_center);
+        assert!((end.translation.vector - goal.translation.vector).norm() < 2e-3);
+        assert_eq!(b.build().targets.len(), 100);
+    }
+}

@@ -1,1 +1,72 @@
-fn main() {}
+//! Physics and kinematics benchmarks (`cargo bench -p scenes`).
+//!
+//! Each physics benchmark iteration is 100 steps (0.5 s simulated at the default dt 1/200 s); divan's
+//! `items/s` column is steps per second, so real-time factor = steps/s × dt.
+
+use divan::counter::ItemsCount;
+use nalgebra::{Isometry3, Vector3};
+use scenes::config::PhysicsConfig;
+use scenes::executor::{ExecOptions, RobotPlan, execute};
+use scenes::objects::ObjectSpec;
+use scenes::robot::RobotModel;
+use scenes::scenario::{Grasp, GraspScenario, setup_grasp};
+use scenes::world::World;
+
+const STEPS: usize = 100;
+
+fn main() {
+    divan::main();
+}
+
+/// FK of every link plus the palm-centre Jacobian (one arm's chain is a part of the tree).
+#[divan::bench]
+fn fk_and_jacobian(bencher: divan::Bencher) {
+    let r = RobotModel::project_default();
+    let q = r.home_configuration();
+    bencher.bench_local(|| {
+        let poses = r.kinematics.fk(divan::black_box(&q));
+        r.kinematics
+            .jacobian(&poses, r.right.palm_center, &Vector3::zeros())
+    });
+}
+
+/// The full dual-arm robot alone, holding its home pose.
+#[divan::bench(sample_count = 20)]
+fn step_robot_alone(bencher: divan::Bencher) {
+    let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+    bencher.counter(ItemsCount::new(STEPS)).bench_local(|| {
+        for _ in 0..STEPS {
+            w.step();
+        }
+    });
+}
+
+/// The robot, ten dynamic objects on the table, and the right hand holding a box it has
+/// just grasped (contacts between four fingers, the thumb, the palm and the box).
+#[divan::bench(sample_count = 20)]
+fn step_robot_ten_objects_grasping(bencher: divan::Bencher) {
+    let mut setup = setup_grasp(&GraspScenario::new(Grasp::Power)).unwrap();
+    for i in 0..9 {
+        let (x, y) = (0.30 + 0.09 * (i % 3) as f64, 0.05 + 0.09 * (i / 3) as f64);
+        let spec = ObjectSpec::cuboid(
+            &format!("clutter{i}"),
+            [0.025, 0.025, 0.025],
+            0.1,
+            0.8,
+            Isometry3::translation(x, y, 0.025),
+        );
+        setup.world.add_object(spec).unwrap();
+    }
+    let grasped = RobotPlan {
+        targets: setup.plan.targets[..setup.lift_tick].to_vec(),
+        ..setup.plan.clone()
+    };
+    let log = execute(&mut setup.world, &grasped, &ExecOptions::default()).unwrap();
+    assert!(log.health.is_none());
+    let mut w = setup.world;
+    bencher.counter(ItemsCount::new(STEPS)).bench_local(|| {
+        for _ in 0..STEPS {
+            w.step();
+        }
+    });
+}

@@ -1,8 +1,8 @@
 //! Physics and control configuration of the simulated world, with the source of every default.
 //!
 //! Defaults follow the project's measured Rapier 0.36 findings for honest grasping: each arm
-//! with its hand one reduced-coordinate multibody, dt 1/500 s, 4 solver iterations with one
-//! stabilization iteration (zero drops objects), contact softness 120 Hz (the 30 Hz default
+//! with its hand one reduced-coordinate multibody, one stabilization iteration (zero drops
+//! objects), contact softness 120 Hz (the 30 Hz default
 //! lets fingers sink 8–9 mm), finger motors force-based with torque limits from the URDF, stiff
 //! acceleration-based arm motors with gravity compensation, contact recycling off (recycled
 //! manifolds report stale distances on curved objects).
@@ -25,14 +25,19 @@ pub struct MotorGains {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PhysicsConfig {
-    /// Physics step [s]. 1/500 s: measured 0.5 mm slip vs 1.3 mm at 1/240 s for a carried box.
+    /// Physics step [s]. 1/200 s with one substep and 8 PGS iterations grasps as well as
+    /// 1/500 s with 4 substeps in the reference scenarios (net slip 1.6–3.1 mm power,
+    /// 2.3–2.6 mm pinch, vs 3.4–3.7 and 9.3–10.1 mm) at 5–8× the speed; 1/100 s drops the box
+    /// (`cargo run --release -p scenes --example settings_sweep`).
     pub dt: f64,
     /// Control rate at which joint targets change [Hz]. 100 Hz: within the RealMan arm's
     /// 200 Hz servo interface, and the paper's retargeted trajectories are 30 Hz.
     pub control_hz: f64,
-    /// Rapier `num_solver_iterations`. 4: grasp slip doubles at 2 and is unchanged at 8.
+    /// Rapier `num_solver_iterations`: in Rapier 0.36 these are substeps, and each one
+    /// recomputes every multibody's mass matrix (55 % of a step for the two 18-link arms,
+    /// callgrind), so they cost far more than PGS iterations.
     pub solver_iterations: usize,
-    /// Rapier `num_internal_pgs_iterations`.
+    /// Rapier `num_internal_pgs_iterations` per substep: cheap velocity iterations.
     pub pgs_iterations: usize,
     /// Rapier `num_internal_stabilization_iterations`; 0 makes grasps slip or drop.
     pub stabilization_iterations: usize,
@@ -68,10 +73,10 @@ pub struct PhysicsConfig {
 impl Default for PhysicsConfig {
     fn default() -> Self {
         Self {
-            dt: 1.0 / 500.0,
+            dt: 1.0 / 200.0,
             control_hz: 100.0,
-            solver_iterations: 4,
-            pgs_iterations: 1,
+            solver_iterations: 1,
+            pgs_iterations: 8,
             stabilization_iterations: 1,
             contact_hz: 120.0,
             contact_damping_ratio: 10.0,
@@ -194,7 +199,7 @@ mod tests {
     fn default_is_valid_and_ticks_are_whole_steps() {
         let c = PhysicsConfig::default();
         c.validate().unwrap();
-        assert_eq!(c.steps_per_control(), 5);
+        assert_eq!(c.steps_per_control(), 2);
         assert!((c.control_dt() - 0.01).abs() < 1e-12);
     }
 

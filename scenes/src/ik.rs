@@ -188,13 +188,11 @@ mod tests {
         let s = solve(kin, arm, &seed, &seed, &t, &IkOptions::default());
         assert!(s.converged, "{s:?}");
         let (lo, hi) = kin.dof_limits();
-        for d in 0..s.q.len() {
-            assert!(s.q[d] >= lo[d] && s.q[d] <= hi[d]);
-        }
-        // Only the requested dofs moved.
-        for d in 0..s.q.len() {
+        for (d, v) in s.q.iter().enumerate() {
+            assert!(*v >= lo[d] && *v <= hi[d]);
+            // Only the requested dofs moved.
             if !arm.contains(&d) {
-                assert_eq!(s.q[d], seed[d]);
+                assert_eq!(*v, seed[d]);
             }
         }
     }

@@ -38,6 +38,8 @@ pub struct GraspScenario {
     /// Carry distance along −y [m] and its duration [s] (peak speed = 1.875 · d / T).
     pub carry: f64,
     pub carry_time: f64,
+    /// Shift of the box's start position on the table [m] (the script follows it).
+    pub offset: [f64; 2],
 }
 
 impl GraspScenario {
@@ -51,6 +53,7 @@ impl GraspScenario {
             lift: 0.15,
             carry: 0.30,
             carry_time: 1.8,
+            offset: [0.0, 0.0],
         }
     }
 
@@ -160,7 +163,11 @@ pub fn setup_grasp(s: &GraspScenario) -> Result<GraspSetup, ScenarioError> {
         }
     };
     let box_rot = rot * hand_t_box.rotation;
-    let box_center = Vector3::new(start_xy[0], start_xy[1], half[2]);
+    let box_center = Vector3::new(
+        start_xy[0] + s.offset[0],
+        start_xy[1] + s.offset[1],
+        half[2],
+    );
     let box_id = world.add_object(ObjectSpec::cuboid(
         "box",
         half,
@@ -296,4 +303,42 @@ pub fn drop_box(
         out.push((world.time(), v.norm(), e));
     }
     Ok(out)
+}
+
+/// Largest disagreement between the kinematic model and the Rapier multibodies over `n`
+/// random configurations (seeded), after one physics step: (position [m], angle [rad]).
+pub fn fk_agreement(seed: u64, n: usize) -> Result<(f64, f64), ScenarioError> {
+    let robot = Arc::new(RobotModel::project_default());
+    let (lo, hi) = robot.kinematics.dof_limits();
+    // A small deterministic generator (SplitMix64): no RNG dependency in the library.
+    let mut state = seed;
+    let mut next = move || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        (z ^ (z >> 31)) as f64 / u64::MAX as f64
+    };
+    let (mut dp, mut da) = (0.0f64, 0.0f64);
+    for _ in 0..n {
+        let q: Vec<f64> = lo
+            .iter()
+            .zip(&hi)
+            .map(|(l, h)| l.max(-3.0) + (h.min(3.0) - l.max(-3.0)) * next())
+            .collect();
+        let mut w = World::new(
+            robot.clone(),
+            PhysicsConfig::default(),
+            TableSpec::default(),
+            &q,
+        )?;
+        w.step();
+        let fk = robot.kinematics.fk_joint_values(&w.joint_values());
+        for (l, want) in fk.iter().enumerate() {
+            let got = w.link_pose(l);
+            dp = dp.max((got.translation.vector - want.translation.vector).norm());
+            da = da.max(got.rotation.angle_to(&want.rotation));
+        }
+    }
+    Ok((dp, da))
 }

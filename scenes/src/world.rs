@@ -151,6 +151,8 @@ pub struct World {
     motors: Vec<MotorJoint>,
     /// Per kinematic joint: index into `motors`.
     joint_motor: Vec<Option<usize>>,
+    /// Last (target, velocity) sent to each motor (a change wakes a sleeping arm).
+    last_command: Vec<Option<(f32, f32)>>,
     objects: Vec<ObjectEntry>,
     time: f64,
     steps: u64,
@@ -323,6 +325,7 @@ impl World {
             links: vec![],
             motors: vec![],
             joint_motor: vec![None; robot.kinematics.joints().len()],
+            last_command: vec![],
             objects: vec![],
             time: 0.0,
             steps: 0,
@@ -572,6 +575,7 @@ impl World {
             });
         }
         self.links = links;
+        self.last_command = vec![None; self.motors.len()];
         // Self-contacts off, then move every multibody to q0.
         let mut seen = vec![];
         for m in &self.motors {
@@ -684,10 +688,25 @@ impl World {
 
     /// Sets joint position targets (configuration vector) and velocity feed-forward.
     /// Mimic joints get `multiplier · target + offset`.
+    ///
+    /// Robot bodies never sleep: in Rapier 0.36.1 letting the idle arm's multibody fall asleep
+    /// made the other arm drop a box it held (measured with the power-grasp scenario), so the
+    /// idle-arm saving (≈ 490 → 10 µs/step for the idle robot at dt 1/500 s with 4 substeps) is
+    /// not taken. A changed target
+    /// still wakes a sleeping body, should one ever sleep.
     pub fn set_targets(&mut self, q: &[f64], qd: &[f64]) {
-        for m in &self.motors {
+        let kin = &self.robot.kinematics;
+        for (mi, m) in self.motors.iter().enumerate() {
             let target = m.multiplier * q[m.dof] + m.offset;
             let vel = m.multiplier * qd[m.dof];
+            let cmd = (target as f32, vel as f32);
+            if self.last_command[mi] != Some(cmd) {
+                self.last_command[mi] = Some(cmd);
+                let body = self.links[kin.joints()[m.joint].child].body;
+                if self.pw.bodies.get(body).is_some_and(|b| b.is_sleeping()) {
+                    self.pw.wake_up(body, true);
+                }
+            }
             if let Some((mb, link_id)) = self.pw.multibody_joints.get_mut(m.handle)
                 && let Some(link) = mb.link_mut(link_id)
             {
@@ -708,6 +727,26 @@ impl World {
         self.quarantined |= !self.pw.quarantine().is_empty();
         self.steps += 1;
         self.time = self.steps as f64 * self.config.dt;
+    }
+
+    /// Number of robot link bodies that are asleep (diagnostics).
+    pub fn sleeping_robot_bodies(&self) -> usize {
+        let mut hs: Vec<RigidBodyHandle> = self.links.iter().map(|l| l.body).collect();
+        hs.sort_by_key(|h| h.into_raw_parts());
+        hs.dedup();
+        hs.iter()
+            .filter(|h| self.pw.bodies.get(**h).is_some_and(|b| b.is_sleeping()))
+            .count()
+    }
+
+    /// Turns on Rapier's per-stage timers (for profiling; off by default).
+    pub fn enable_profiling(&mut self) {
+        self.pw.physics_pipeline.counters.enable();
+    }
+
+    /// Rapier's per-stage timings of the last step (when profiling is on).
+    pub fn profile_report(&self) -> String {
+        self.pw.physics_pipeline.counters.to_string()
     }
 
     /// Whether Rapier has quarantined a body whose state went non-finite (since construction).

@@ -25,10 +25,10 @@ pub struct MotorGains {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PhysicsConfig {
-    /// Physics step [s]. 1/200 s with one substep and 8 PGS iterations grasps as well as
-    /// 1/500 s with 4 substeps in the reference scenarios (net slip 1.6–3.1 mm power,
-    /// 2.3–2.6 mm pinch, vs 3.4–3.7 and 9.3–10.1 mm) at 5–8× the speed; 1/100 s drops the box
-    /// (`cargo run --release -p scenes --example settings_sweep`).
+    /// Physics step [s]. 1/200 s with one substep and 8 PGS iterations grasps at least as well
+    /// as 1/500 s with 4 substeps in the reference scenarios (net slip 1.1–5.7 mm power wrap,
+    /// 2.3–2.5 mm pinch, vs 3.7 mm to a slipped box and 9.3–10 mm) at 6–7× the speed; 1/100 s
+    /// drops the box (`cargo run --release -p scenes --example settings_sweep`, README).
     pub dt: f64,
     /// Control rate at which joint targets change [Hz]. 100 Hz: within the RealMan arm's
     /// 200 Hz servo interface, and the paper's retargeted trajectories are 30 Hz.

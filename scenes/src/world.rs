@@ -689,11 +689,9 @@ impl World {
     /// Sets joint position targets (configuration vector) and velocity feed-forward.
     /// Mimic joints get `multiplier · target + offset`.
     ///
-    /// Robot bodies never sleep: in Rapier 0.36.1 letting the idle arm's multibody fall asleep
-    /// made the other arm drop a box it held (measured with the power-grasp scenario), so the
-    /// idle-arm saving (≈ 490 → 10 µs/step for the idle robot at dt 1/500 s with 4 substeps) is
-    /// not taken. A changed target
-    /// still wakes a sleeping body, should one ever sleep.
+    /// Robot bodies never sleep (see the README's findings: letting them sleep put holding
+    /// arms to sleep, and even a stricter idle-arm policy went with more slipped grasps). A
+    /// changed target still wakes a sleeping body, should one ever sleep.
     pub fn set_targets(&mut self, q: &[f64], qd: &[f64]) {
         let kin = &self.robot.kinematics;
         for (mi, m) in self.motors.iter().enumerate() {

@@ -219,3 +219,53 @@ fn malformed_plans_are_rejected_with_the_tick_and_joint() {
         .to_string();
     assert!(e.contains("tick 3") && e.contains("expected 24"), "{e}");
 }
+
+#[test]
+fn rays_hit_the_table_and_objects_at_the_right_distance() {
+    let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+    let id = w
+        .add_object(ObjectSpec::cuboid(
+            "box",
+            [0.03, 0.03, 0.05],
+            0.15,
+            0.8,
+            Isometry3::translation(0.6, 0.3, 0.05),
+        ))
+        .unwrap();
+    w.step();
+    let down = Vector3::new(0.0, 0.0, -1.0);
+    let hit = w
+        .cast_ray(&nalgebra::Point3::new(0.6, -0.4, 0.5), &down, 2.0)
+        .expect("table");
+    assert_eq!(hit.tag, scenes::world::Tag::Table);
+    assert!((hit.distance - 0.5).abs() < 1e-4, "{hit:?}");
+    let hit = w
+        .cast_ray(&nalgebra::Point3::new(0.6, 0.3, 0.5), &down, 2.0)
+        .expect("box");
+    assert_eq!(hit.tag, scenes::world::Tag::Object(id));
+    assert!((hit.distance - 0.4).abs() < 2e-3, "{hit:?}");
+    assert!(
+        w.cast_ray(&nalgebra::Point3::new(0.6, 0.3, 0.5), &-down, 2.0)
+            .is_none()
+    );
+}
+
+#[test]
+fn a_held_box_is_in_contact_with_the_fingers() {
+    let o = run_grasp(&GraspScenario::new(Grasp::Power)).unwrap();
+    let robot = scenes::robot::RobotModel::project_default();
+    // Mid-carry: the box touches right-hand links only, with positive normal impulses.
+    let f = &o.log.frames[o.log.frames.len() * 6 / 10];
+    let hand = robot.right.hand_base;
+    let touching: Vec<_> = f
+        .contacts
+        .iter()
+        .filter(|c| robot.kinematics.is_ancestor(hand, c.link))
+        .collect();
+    assert!(touching.len() >= 3, "{:?}", f.contacts);
+    assert!(
+        touching
+            .iter()
+            .all(|c| c.normal_impulse > 0.0 && c.penetration < 0.005)
+    );
+}

@@ -152,6 +152,51 @@ pub fn solve(
     }
 }
 
+/// Solves from the current configuration and from `restarts − 1` deterministic seeds spread
+/// over each joint's range, and returns the converged solution closest to `current` on the
+/// `dofs` (for free-space moves, where the IK branch may change); `Err` holds the solve that
+/// came closest when none converged.
+pub fn solve_multistart(
+    model: &KinematicModel,
+    dofs: &[usize],
+    current: &[f64],
+    target: &IkTarget,
+    opts: &IkOptions,
+    restarts: usize,
+) -> Result<IkSolution, IkSolution> {
+    let (lo, hi) = model.dof_limits();
+    let mut best: Option<(f64, IkSolution)> = None;
+    let mut closest: Option<IkSolution> = None;
+    for k in 0..restarts.max(1) {
+        let mut seed = current.to_vec();
+        if k > 0 {
+            // A deterministic low-discrepancy walk over each joint's range (clipped to ±3.1 rad).
+            for (i, &d) in dofs.iter().enumerate() {
+                let u = ((k * 7 + i * 13 + k * k * 3) % 23) as f64 / 22.0;
+                let (l, h) = (lo[d].max(-3.1), hi[d].min(3.1));
+                seed[d] = l + (h - l) * u;
+            }
+        }
+        let sol = solve(model, dofs, &seed, &seed, target, opts);
+        if sol.converged {
+            let dist: f64 = dofs.iter().map(|&d| (sol.q[d] - current[d]).powi(2)).sum();
+            if best.as_ref().is_none_or(|(b, _)| dist < *b) {
+                best = Some((dist, sol));
+            }
+        } else if closest
+            .as_ref()
+            .is_none_or(|c| sol.position_error < c.position_error)
+        {
+            closest = Some(sol);
+        }
+    }
+    match (best, closest) {
+        (Some((_, s)), _) => Ok(s),
+        (None, Some(c)) => Err(c),
+        (None, None) => unreachable!("at least one solve ran"),
+    }
+}
+
 /// World position of a point given in a link frame.
 pub fn point_in_world(
     model: &KinematicModel,

@@ -147,7 +147,6 @@ impl<'a> PlanBuilder<'a> {
     ) -> Result<&mut Self, ReachError> {
         let kin = &self.robot.kinematics;
         let arm = self.robot.side(side).arm_dofs.clone();
-        let (lo, hi) = kin.dof_limits();
         let target = IkTarget {
             link,
             link_t_frame,
@@ -158,36 +157,17 @@ impl<'a> PlanBuilder<'a> {
             max_iterations: 300,
             ..IkOptions::default()
         };
-        let mut best: Option<(f64, Vec<f64>)> = None;
-        let mut closest_miss = (f64::INFINITY, f64::INFINITY);
-        for k in 0..RESTARTS {
-            let mut seed = self.q.clone();
-            if k > 0 {
-                // Deterministic spread of seeds over each joint's range (a low-discrepancy walk).
-                for (i, &d) in arm.iter().enumerate() {
-                    let u = ((k * 7 + i * 13 + k * k * 3) % 23) as f64 / 22.0;
-                    let (l, h) = (lo[d].max(-3.1), hi[d].min(3.1));
-                    seed[d] = l + (h - l) * u;
-                }
+        let q_goal = match ik::solve_multistart(kin, &arm, &self.q, &target, &opts, RESTARTS) {
+            Ok(sol) => sol.q,
+            Err(miss) => {
+                return Err(ReachError {
+                    side,
+                    segment: segment.to_string(),
+                    tick: self.targets.len(),
+                    position_error: miss.position_error,
+                    rotation_error: miss.rotation_error,
+                });
             }
-            let sol = ik::solve(kin, &arm, &seed, &seed, &target, &opts);
-            if sol.converged {
-                let dist: f64 = arm.iter().map(|&d| (sol.q[d] - self.q[d]).powi(2)).sum();
-                if best.as_ref().is_none_or(|(b, _)| dist < *b) {
-                    best = Some((dist, sol.q));
-                }
-            } else if sol.position_error < closest_miss.0 {
-                closest_miss = (sol.position_error, sol.rotation_error);
-            }
-        }
-        let Some((_, q_goal)) = best else {
-            return Err(ReachError {
-                side,
-                segment: segment.to_string(),
-                tick: self.targets.len(),
-                position_error: closest_miss.0,
-                rotation_error: closest_miss.1,
-            });
         };
         let start = self.q.clone();
         let n = self.ticks(duration);

@@ -25,28 +25,27 @@ fn main() {
             },
         ),
         (
+            "dt 1/500, 1 substep, 8 pgs",
+            PhysicsConfig {
+                dt: 1.0 / 500.0,
+                solver_iterations: 1,
+                pgs_iterations: 8,
+                ..base.clone()
+            },
+        ),
+        (
+            "dt 1/400, 1 substep, 4 pgs",
+            PhysicsConfig {
+                dt: 1.0 / 400.0,
+                solver_iterations: 1,
+                pgs_iterations: 4,
+                ..base.clone()
+            },
+        ),
+        (
             "dt 1/300, 1 substep, 4 pgs",
             PhysicsConfig {
                 dt: 1.0 / 300.0,
-                solver_iterations: 1,
-                pgs_iterations: 4,
-                ..base.clone()
-            },
-        ),
-        (
-            "dt 1/250, 1 substep, 4 pgs",
-            PhysicsConfig {
-                dt: 1.0 / 250.0,
-                control_hz: 125.0,
-                solver_iterations: 1,
-                pgs_iterations: 4,
-                ..base.clone()
-            },
-        ),
-        (
-            "dt 1/200, 1 substep, 4 pgs",
-            PhysicsConfig {
-                dt: 1.0 / 200.0,
                 solver_iterations: 1,
                 pgs_iterations: 4,
                 ..base.clone()
@@ -67,6 +66,16 @@ fn main() {
                 dt: 1.0 / 100.0,
                 solver_iterations: 1,
                 pgs_iterations: 8,
+                ..base.clone()
+            },
+        ),
+        (
+            "dt 1/500, 1 substep, 4 pgs, mimic as coupled linkage",
+            PhysicsConfig {
+                dt: 1.0 / 500.0,
+                solver_iterations: 1,
+                pgs_iterations: 4,
+                mimic: scenes::config::MimicModel::Coupled,
                 ..base.clone()
             },
         ),

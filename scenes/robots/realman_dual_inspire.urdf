@@ -302,7 +302,7 @@
     <origin xyz="-0.0003 -0.0323 0.1365" rpy="0 0 0"/>
     <parent link="left_hand_base"/><child link="left_index_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.47" effort="0.54954" velocity="2"/>
+    <limit lower="0" upper="1.47" effort="0.891751104" velocity="2"/>
   </joint>
   <joint name="left_index_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.0321" rpy="0 0 0"/>
@@ -319,7 +319,7 @@
     <origin xyz="-0.0003 -0.013 0.1371" rpy="0 0 0"/>
     <parent link="left_hand_base"/><child link="left_middle_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.47" effort="0.5226" velocity="2"/>
+    <limit lower="0" upper="1.47" effort="0.856639661" velocity="2"/>
   </joint>
   <joint name="left_middle_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.0321" rpy="0 0 0"/>
@@ -336,7 +336,7 @@
     <origin xyz="-0.0003 0.0063 0.1369" rpy="0 0 0"/>
     <parent link="left_hand_base"/><child link="left_ring_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.47" effort="0.5031" velocity="2"/>
+    <limit lower="0" upper="1.47" effort="0.816391856" velocity="2"/>
   </joint>
   <joint name="left_ring_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.0321" rpy="0 0 0"/>
@@ -353,7 +353,7 @@
     <origin xyz="-0.0003 0.0255 0.1357" rpy="0 0 0"/>
     <parent link="left_hand_base"/><child link="left_pinky_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.47" effort="0.4511" velocity="2"/>
+    <limit lower="0" upper="1.47" effort="0.709064376" velocity="2"/>
   </joint>
   <joint name="left_pinky_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.0321" rpy="0 0 0"/>
@@ -376,7 +376,7 @@
     <origin xyz="0.0109 -0.0088 -0.0093" rpy="0.350958272 -0.939812664 1.273774051"/>
     <parent link="left_thumb_yaw"/><child link="left_thumb_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="0.6" effort="1.3416" velocity="2"/>
+    <limit lower="0" upper="0.6" effort="2.38530159" velocity="2"/>
   </joint>
   <joint name="left_thumb_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.056" rpy="0 0 0"/>
@@ -448,7 +448,7 @@
     <origin xyz="-0.0003 0.0323 0.1365" rpy="0 0 0"/>
     <parent link="right_hand_base"/><child link="right_index_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.47" effort="0.54954" velocity="2"/>
+    <limit lower="0" upper="1.47" effort="0.891751104" velocity="2"/>
   </joint>
   <joint name="right_index_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.0321" rpy="0 0 0"/>
@@ -465,7 +465,7 @@
     <origin xyz="-0.0003 0.013 0.1371" rpy="0 0 0"/>
     <parent link="right_hand_base"/><child link="right_middle_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.47" effort="0.5226" velocity="2"/>
+    <limit lower="0" upper="1.47" effort="0.856639661" velocity="2"/>
   </joint>
   <joint name="right_middle_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.0321" rpy="0 0 0"/>
@@ -482,7 +482,7 @@
     <origin xyz="-0.0003 -0.0063 0.1369" rpy="0 0 0"/>
     <parent link="right_hand_base"/><child link="right_ring_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.47" effort="0.5031" velocity="2"/>
+    <limit lower="0" upper="1.47" effort="0.816391856" velocity="2"/>
   </joint>
   <joint name="right_ring_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.0321" rpy="0 0 0"/>
@@ -499,7 +499,7 @@
     <origin xyz="-0.0003 -0.0255 0.1357" rpy="0 0 0"/>
     <parent link="right_hand_base"/><child link="right_pinky_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.47" effort="0.4511" velocity="2"/>
+    <limit lower="0" upper="1.47" effort="0.709064376" velocity="2"/>
   </joint>
   <joint name="right_pinky_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.0321" rpy="0 0 0"/>
@@ -522,7 +522,7 @@
     <origin xyz="0.0109 0.0088 -0.0093" rpy="-0.350958272 -0.939812664 -1.273774051"/>
     <parent link="right_thumb_yaw"/><child link="right_thumb_proximal"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="0.6" effort="1.3416" velocity="2"/>
+    <limit lower="0" upper="0.6" effort="2.38530159" velocity="2"/>
   </joint>
   <joint name="right_thumb_intermediate_joint" type="revolute">
     <origin xyz="0 0 0.056" rpy="0 0 0"/>

@@ -21,14 +21,22 @@ pub struct MotorGains {
     pub force_based: bool,
 }
 
+/// How mimic joints are simulated (see [`PhysicsConfig::mimic`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MimicModel {
+    Coupled,
+    ProportionalMotors,
+}
+
 /// Everything that sets how the world steps and how the robot is driven.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PhysicsConfig {
-    /// Physics step [s]. 1/200 s with one substep and 8 PGS iterations grasps at least as well
-    /// as 1/500 s with 4 substeps in the reference scenarios (net slip 1.1–5.7 mm power wrap,
-    /// 2.3–2.5 mm pinch, vs 3.7 mm to a slipped box and 9.3–10 mm) at 6–7× the speed; 1/100 s
-    /// drops the box (`cargo run --release -p scenes --example settings_sweep`, README).
+    /// Physics step [s]. 1/500 s with one substep and 4 PGS iterations held the reference
+    /// grasps best of the settings swept (net slip 0.2–0.4 mm power wrap, 0.8 mm pinch over
+    /// three start offsets); 1/400, 1/300 and 1/200 s each let one or two power wraps slip out,
+    /// 1/100 s drops them all (`cargo run --release -p scenes --example settings_sweep`, README).
     pub dt: f64,
     /// Control rate at which joint targets change [Hz]. 100 Hz: within the RealMan arm's
     /// 200 Hz servo interface, and the paper's retargeted trajectories are 30 Hz.
@@ -64,6 +72,15 @@ pub struct PhysicsConfig {
     /// Finger joint motors: force-based k 5 N·m/rad, c 0.05 N·m·s/rad (measured to grasp
     /// 150 g–1 kg with the URDF torque limits).
     pub finger: MotorGains,
+    /// How mimic joints follow their source joint. `ProportionalMotors` (default): every mimic
+    /// joint gets its own motor aimed at `multiplier · target + offset`, so a blocked phalanx
+    /// lets the next one curl on (the real linkage cannot). `Coupled`: a rigid linkage, the
+    /// reduced-coordinate equality `q_mimic = multiplier · q_source + offset` (Rapier
+    /// `MultibodyDofCoupling`), only the source motorised, as on the real hand. Measured
+    /// (README): both grasp the reference boxes, proportional motors with less slip, and the
+    /// coupled fingers lag their targets by ~50 ms whatever the gains (0.064 vs 0.025 rad in
+    /// the tracking test) for a reason not yet found; so proportional is the default.
+    pub mimic: MimicModel,
     /// The robot's controller compensates the weight of the robot's own links (as RealMan's
     /// controller does with its dynamic model): robot links get gravity scale 0. Loads carried
     /// by the hand still weigh on the motors.
@@ -73,10 +90,10 @@ pub struct PhysicsConfig {
 impl Default for PhysicsConfig {
     fn default() -> Self {
         Self {
-            dt: 1.0 / 200.0,
+            dt: 1.0 / 500.0,
             control_hz: 100.0,
             solver_iterations: 1,
-            pgs_iterations: 8,
+            pgs_iterations: 4,
             stabilization_iterations: 1,
             contact_hz: 120.0,
             contact_damping_ratio: 10.0,
@@ -96,6 +113,7 @@ impl Default for PhysicsConfig {
                 damping: 0.05,
                 force_based: true,
             },
+            mimic: MimicModel::ProportionalMotors,
             robot_gravity_compensation: true,
         }
     }
@@ -199,7 +217,7 @@ mod tests {
     fn default_is_valid_and_ticks_are_whole_steps() {
         let c = PhysicsConfig::default();
         c.validate().unwrap();
-        assert_eq!(c.steps_per_control(), 2);
+        assert_eq!(c.steps_per_control(), 5);
         assert!((c.control_dt() - 0.01).abs() < 1e-12);
     }
 

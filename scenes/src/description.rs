@@ -457,7 +457,14 @@ fn hand(p: &str, side: Side, links: &mut Vec<LinkSpec>, joints: &mut Vec<JointSp
                     MCP_RIGHT[fi][2],
                 )),
             axis: mir.axis(flex),
-            limit: Some((lo, hi, force * (FINGER_PROXIMAL_LEN + dl), HAND_VELOCITY)),
+            // One actuator drives the linkage: by virtual work its torque for a tip force F is
+            // F · (lever of the proximal joint + multiplier · lever of the intermediate joint).
+            limit: Some((
+                lo,
+                hi,
+                force * (FINGER_PROXIMAL_LEN + dl + FINGER_MIMIC.0 * dl),
+                HAND_VELOCITY,
+            )),
             mimic: None,
         });
         let mut il = capsule_link(
@@ -554,7 +561,13 @@ fn hand(p: &str, side: Side, links: &mut Vec<LinkSpec>, joints: &mut Vec<JointSp
         } else {
             Isometry3::translation(0.0, 0.0, THUMB_LEN[k - 1])
         };
-        let lever: f64 = THUMB_LEN[k..].iter().sum();
+        let lever: f64 = if k == 0 {
+            // The pitch actuator drives the whole thumb linkage (virtual work, as for fingers).
+            let own = |i: usize| THUMB_LEN[i..].iter().sum::<f64>();
+            own(0) + THUMB_INTERMEDIATE.0 * own(1) + THUMB_DISTAL.0 * own(2)
+        } else {
+            THUMB_LEN[k..].iter().sum()
+        };
         let (limit, mimic) = match k {
             0 => ((THUMB_PITCH_LIMIT.0, THUMB_PITCH_LIMIT.1), None),
             1 => (THUMB_INTERMEDIATE.1, Some(THUMB_INTERMEDIATE.0)),

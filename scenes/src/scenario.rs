@@ -129,7 +129,7 @@ pub fn setup_grasp(s: &GraspScenario) -> Result<GraspSetup, ScenarioError> {
             let rot = frame(Vector3::y(), Vector3::z(), Vector3::x());
             // Box axes: world x = hand z, world y = hand x, world z = hand y.
             let hand_r_box = frame(Vector3::z(), Vector3::x(), Vector3::y());
-            let t = Isometry3::from_parts(Translation3::new(0.035, -0.005, 0.105), hand_r_box);
+            let t = Isometry3::from_parts(Translation3::new(0.035, -0.005, 0.135), hand_r_box);
             (
                 rot,
                 t,
@@ -155,10 +155,10 @@ pub fn setup_grasp(s: &GraspScenario) -> Result<GraspSetup, ScenarioError> {
                 rot,
                 t,
                 [0.010, 0.020, 0.030],
-                [0.40, -0.02],
+                [0.40, -0.08],
                 1.308,
                 0.0,
-                [1.308, 0.31, 1.02, 0.0, 0.0, 0.0],
+                [1.308, 0.40, 1.0, 0.0, 0.0, 0.0],
             )
         }
     };

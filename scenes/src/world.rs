@@ -4,7 +4,7 @@
 //!
 //! Kinematics run in f64; Rapier runs in f32. This module is the only place that converts.
 
-use crate::config::{ConfigError, PhysicsConfig};
+use crate::config::{ConfigError, MimicModel, PhysicsConfig};
 use crate::kinematics::{JointDrive, JointKind, Shape};
 use crate::objects::{Mobility, ObjectError, ObjectShape, ObjectSpec};
 use crate::robot::{DofGroup, RobotModel};
@@ -95,6 +95,8 @@ struct MotorJoint {
     offset: f64,
     stiffness: f64,
     damping: f64,
+    /// A mimic joint held to its source by a coupling constraint: no motor of its own.
+    coupled: bool,
 }
 
 /// One touching point of a contact pair.
@@ -528,28 +530,35 @@ impl World {
                 JointDrive::Fixed => unreachable!(),
             };
             let target = multiplier * q0[dof] + offset;
+            let coupled = matches!(jt.drive, JointDrive::Mimic { .. })
+                && self.config.mimic == MimicModel::Coupled;
             let mut b = GenericJointBuilder::new(mask)
                 .local_frame1(pose32(&frame1))
                 .local_frame2(pose32(&frame2))
-                .contacts_enabled(false)
-                .motor_model(
-                    axis,
-                    if gains.force_based {
-                        MotorModel::ForceBased
-                    } else {
-                        MotorModel::AccelerationBased
-                    },
-                )
-                .motor_position(
-                    axis,
-                    target as f32,
-                    gains.stiffness as f32,
-                    gains.damping as f32,
-                );
-            if jt.effort.is_finite() {
-                b = b.motor_max_force(axis, jt.effort as f32);
+                .contacts_enabled(false);
+            if !coupled {
+                b = b
+                    .motor_model(
+                        axis,
+                        if gains.force_based {
+                            MotorModel::ForceBased
+                        } else {
+                            MotorModel::AccelerationBased
+                        },
+                    )
+                    .motor_position(
+                        axis,
+                        target as f32,
+                        gains.stiffness as f32,
+                        gains.damping as f32,
+                    );
+                if jt.effort.is_finite() {
+                    b = b.motor_max_force(axis, jt.effort as f32);
+                }
             }
-            if jt.lower.is_finite() && jt.upper.is_finite() {
+            // A coupled joint's range follows from its source's limits through the linkage; a
+            // second limit on it would over-constrain the multibody.
+            if jt.lower.is_finite() && jt.upper.is_finite() && !coupled {
                 b = b.limits(axis, [jt.lower as f32, jt.upper as f32]);
             }
             let handle = self
@@ -572,6 +581,38 @@ impl World {
                 offset,
                 stiffness: gains.stiffness,
                 damping: gains.damping,
+                coupled,
+            });
+        }
+        // Mimic linkages: q_mimic − multiplier · q_source − offset = 0 in reduced coordinates.
+        for m in self.motors.iter().filter(|m| m.coupled) {
+            let src_joint = kin.joint_id(&kin.dof_joint(m.dof).name).expect("dof joint");
+            let src = self.joint_motor[src_joint].map(|i| self.motors[i].handle);
+            let Some(src) = src else {
+                return Err(WorldError::Robot(format!(
+                    "mimic joint '{}': its source has no Rapier joint",
+                    kin.joints()[m.joint].name
+                )));
+            };
+            let (Some((_, l1)), Some((_, l2))) = (
+                self.pw.multibody_joints.get(src),
+                self.pw.multibody_joints.get(m.handle),
+            ) else {
+                return Err(WorldError::Robot(
+                    "mimic coupling: joint not in a multibody".into(),
+                ));
+            };
+            let slot = if m.axis == JointAxis::AngX { 3 } else { 0 };
+            let (mb, _) = self.pw.multibody_joints.get_mut(m.handle).expect("joint");
+            mb.add_dof_coupling(MultibodyDofCoupling {
+                link1: l1,
+                dof1: 0,
+                axis1: slot,
+                link2: l2,
+                dof2: 0,
+                axis2: slot,
+                coeff: m.multiplier as f32,
+                offset: m.offset as f32,
             });
         }
         self.links = links;
@@ -698,6 +739,9 @@ impl World {
             let target = m.multiplier * q[m.dof] + m.offset;
             let vel = m.multiplier * qd[m.dof];
             let cmd = (target as f32, vel as f32);
+            if m.coupled {
+                continue;
+            }
             if self.last_command[mi] != Some(cmd) {
                 self.last_command[mi] = Some(cmd);
                 let body = self.links[kin.joints()[m.joint].child].body;

@@ -53,15 +53,24 @@ fn every_joint_tracks_a_smooth_trajectory() {
     .unwrap();
     assert!(log.health.is_none(), "{:?}", log.health);
     let (mut arm_err, mut hand_err) = (0.0f64, 0.0f64);
+    let mut worst = vec![0.0f64; q0.len()];
     for f in &log.frames[1..] {
         for d in 0..q0.len() {
             let e = (f.measured[d] - f.commanded[d]).abs();
+            worst[d] = worst[d].max(e);
             match robot.dof_group(d) {
                 scenes::robot::DofGroup::Hand(_) => hand_err = hand_err.max(e),
                 _ => arm_err = arm_err.max(e),
             }
         }
     }
+    eprintln!(
+        "per-dof worst {:?}",
+        worst
+            .iter()
+            .map(|v| (v * 1e3).round() / 1e3)
+            .collect::<Vec<_>>()
+    );
     // Peak speeds of the sin² profiles: amplitude · π.
     let arm_bound = LAG_TICKS * dt * 0.25 * std::f64::consts::PI;
     let hand_bound = LAG_TICKS * dt * 0.4 * 1.47 * std::f64::consts::PI;

@@ -6,7 +6,10 @@ use scenes::config::PhysicsConfig;
 use scenes::description::Side;
 use scenes::kinematics::JointDrive;
 use scenes::robot::RobotModel;
-use scenes::scenario::{Grasp, GraspScenario, drop_box, fk_agreement, run_grasp};
+use scenes::scenario::{
+    FAIL_MAX_RISE, FAIL_MIN_SLIP, Grasp, GraspScenario, HOLD_MAX_SLIP, HOLD_MIN_RISE, drop_box,
+    fk_agreement, run_grasp,
+};
 use std::time::Instant;
 
 /// One line of the report.
@@ -70,15 +73,15 @@ pub fn run() -> anyhow::Result<Report> {
     let (dp, da) = fk_agreement(1, 5)?;
     checks.push(check(
         "FK: kinematic model vs Rapier links",
-        dp < 1e-3,
+        dp < 1e-3 && da < 1e-3,
         format!("{:.2e} m, {:.2e} rad", dp, da),
-        "< 1 mm",
+        "< 1 mm and < 1 mrad",
     ));
     for grasp in [Grasp::Power, Grasp::Pinch] {
         let t = Instant::now();
         let o = run_grasp(&GraspScenario::new(grasp))?;
         let wall = t.elapsed().as_secs_f64();
-        let ok = o.health.is_none() && o.max_rise > 0.13 && o.net_slip < 0.01;
+        let ok = o.held();
         checks.push(check(
             &format!("{grasp:?} grasp: lift 15 cm, carry 30 cm, set down"),
             ok,
@@ -90,28 +93,36 @@ pub fn run() -> anyhow::Result<Report> {
                 o.health.as_ref().map_or("ok".into(), |h| format!("{:?}", h.kind)),
                 o.sim_time / wall
             ),
-            "rise > 0.13 m, net slip < 10 mm, healthy",
+            &format!("rise > {HOLD_MIN_RISE} m, net slip < {} mm, healthy", HOLD_MAX_SLIP * 1e3),
         ));
         let o = run_grasp(&GraspScenario::new(grasp).with_friction(0.1))?;
-        let failed = o.max_rise < 0.10 || o.net_slip > 0.02;
+        let failed = o.failed_honestly();
         checks.push(check(
             &format!("{grasp:?} grasp at friction 0.1 fails"),
             failed,
             format!("rise {:.3} m, slip {:.1} mm", o.max_rise, o.net_slip * 1e3),
-            "drops it (rise < 0.10 m) or slips > 20 mm",
+            &format!(
+                "healthy episode, drops it (rise < {FAIL_MAX_RISE} m) or slips > {} mm",
+                FAIL_MIN_SLIP * 1e3
+            ),
         ));
     }
     let samples = drop_box(PhysicsConfig::default(), 0.05, 1.5)?;
-    let settled = samples.iter().filter(|s| s.0 >= 1.0).all(|s| s.1 < 1e-3);
-    let gain = samples
-        .windows(2)
-        .map(|w| w[1].2 - w[0].2)
-        .fold(f64::NEG_INFINITY, f64::max);
+    let settled = samples
+        .iter()
+        .filter(|s| s.time >= 1.0)
+        .all(|s| s.speed < 1e-3 && s.spin < 1e-2);
+    let mut lowest = f64::INFINITY;
+    let mut gain: f64 = 0.0;
+    for s in &samples {
+        gain = gain.max(s.energy - lowest);
+        lowest = lowest.min(s.energy);
+    }
     checks.push(check(
         "box dropped 5 cm settles",
         settled && gain <= 1e-3,
-        format!("largest energy rise between ticks {:.2e} J", gain.max(0.0)),
-        "at rest (< 1 mm/s) 1 s after release, no energy gain",
+        format!("largest rise above the running energy minimum {gain:.2e} J"),
+        "at rest (< 1 mm/s, < 0.01 rad/s) 1 s after release; energy never 1 mJ above its minimum",
     ));
     Ok(Report {
         robot: summary,

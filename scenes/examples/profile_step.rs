@@ -6,7 +6,16 @@ use scenes::objects::ObjectSpec;
 use scenes::scenario::{Grasp, GraspScenario, setup_grasp};
 
 fn main() {
-    let n: usize = std::env::var("N").map_or(500, |v| v.parse().unwrap());
+    let n: usize = match std::env::var("N") {
+        Ok(v) => match v.parse() {
+            Ok(n) => n,
+            Err(_) => {
+                eprintln!("profile_step: N = '{v}': expected a whole number of steps");
+                std::process::exit(2);
+            }
+        },
+        Err(_) => 500,
+    };
     let mut setup = setup_grasp(&GraspScenario::new(Grasp::Power)).unwrap();
     for i in 0..9 {
         let (x, y) = (0.30 + 0.09 * (i % 3) as f64, 0.05 + 0.09 * (i / 3) as f64);

@@ -173,6 +173,14 @@ impl PhysicsConfig {
                 expected: "at most 1/dt (a control tick spans whole physics steps)",
             });
         }
+        let ratio = 1.0 / (self.control_hz * self.dt);
+        if (ratio - ratio.round()).abs() > 1e-6 {
+            return Err(ConfigError {
+                field: "control_hz",
+                value: self.control_hz.to_string(),
+                expected: "a rate whose period is a whole number of physics steps (1/(control_hz·dt) an integer)",
+            });
+        }
         if self.solver_iterations == 0 {
             return Err(ConfigError {
                 field: "solver_iterations",

@@ -15,7 +15,7 @@
 //!   lengths and MCP positions computed by FK of that URDF; palm box sizes from its collision
 //!   primitives; fingertip forces from the Correll lab RH56DFX characterization.
 //!
-//! Geometry uses boxes, cylinders, spheres and capsules. `<capsule>` is the one extension to
+//! Geometry uses boxes, cylinders and capsules. `<capsule>` is the one extension to
 //! URDF 1.0 used (urdf-rs, PyBullet and Drake read it).
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
@@ -38,8 +38,9 @@ pub struct MountParams {
     /// x position of the arm bases (the torso stands at the table's near edge) [m].
     pub base_x: f64,
     /// Rotation of each arm base about its own first-joint axis [rad] (right arm; the left arm
-    /// mirrors it): sets which joint-1 angle points the arm forward. Not published; chosen so
-    /// that reaching the table front needs joint 1 near the middle of its range.
+    /// mirrors it): sets which joint-1 angle points the arm forward. Not published; 0 (the
+    /// base x axis points forward). A reachability scan over ±1.2, ±2.4 and π changed the
+    /// reachable fraction of table-front poses by less than 10 %, so it stays 0.
     pub base_yaw: f64,
 }
 
@@ -690,7 +691,9 @@ pub fn robot_urdf(mount: &MountParams) -> String {
             });
         }
         links.append(&mut arm);
-        // The hand base sits on the flange: z along the tool axis, x (palm normal) along flange x.
+        // The hand base sits on the flange with no spacer, as in dex-urdf's `rm75_inspire`
+        // assembly (RealMan's dual-arm description adds 44.5 mm for its gripper, not this hand):
+        // z along the tool axis, x (palm normal) along flange x.
         joints.push(JointSpec {
             name: format!("{p}_hand_mount"),
             kind: "fixed",

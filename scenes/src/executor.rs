@@ -44,6 +44,12 @@ pub enum PlanError {
     },
     #[error("plan: has no targets")]
     Empty,
+    #[error("executor options: field '{field}' = {value}: expected {expected}")]
+    Options {
+        field: &'static str,
+        value: String,
+        expected: &'static str,
+    },
 }
 
 impl RobotPlan {
@@ -55,7 +61,7 @@ impl RobotPlan {
     /// Checks the plan against the world's robot and control rate.
     pub fn validate(&self, world: &World) -> Result<(), PlanError> {
         let expected = world.config().control_dt();
-        if (self.control_dt - expected).abs() > 1e-9 {
+        if !self.control_dt.is_finite() || (self.control_dt - expected).abs() > 1e-9 {
             return Err(PlanError::ControlDt {
                 got: self.control_dt,
                 expected,
@@ -95,9 +101,12 @@ pub struct HealthLimits {
     /// Fastest plausible object speed [m/s]: the RM65 TCP tops out at 1.8 m/s, and nothing on
     /// a table falls faster than ~4 m/s from table height.
     pub max_object_speed: f64,
-    /// Fastest plausible object spin [rad/s].
+    /// Fastest plausible object spin [rad/s]: a 5 cm object rolling at `max_object_speed`
+    /// spins at 200 rad/s; nothing manipulated on a table tumbles faster than ~60 rad/s.
     pub max_object_spin: f64,
-    /// A joint faster than this multiple of its URDF velocity limit is a blow-up.
+    /// A joint faster than this multiple of its URDF velocity limit is a blow-up: the motors
+    /// alone reach at most ~2.7× (a finger target jumping its whole range), so 4× means an
+    /// outside blow.
     pub joint_velocity_factor: f64,
 }
 
@@ -118,6 +127,8 @@ impl Default for HealthLimits {
 pub enum HealthKind {
     NonFinite,
     Penetration,
+    /// An object moving or spinning faster than anything on a table can (its kinetic energy
+    /// beyond ½·m·v_max²): the solver injected energy.
     EnergySpike,
     JointVelocitySpike,
 }
@@ -335,7 +346,7 @@ pub fn execute(
             let span = if k == 0 { dt } else { 2.0 * dt };
             next.iter().zip(prev).map(|(a, b)| (a - b) / span).collect()
         };
-        world.set_targets(q, &qd);
+        world.set_targets(q, &qd)?;
         for _ in 0..steps {
             world.step();
             step_count += 1;

@@ -50,9 +50,30 @@ pub enum KinematicsError {
         joint: String,
         kind: String,
     },
-    #[error("{source_name}: joint '{joint}' <axis xyz> has zero length, expected a direction")]
+    #[error("{source_name}: joint '{joint}' <axis xyz>: expected a finite, non-zero direction")]
     BadAxis { source_name: String, joint: String },
-    #[error("{source_name}: joint '{joint}' <limit> lower {lower} > upper {upper}")]
+    #[error("{source_name}: {element} <origin>: expected finite xyz and rpy")]
+    BadOrigin {
+        source_name: String,
+        element: String,
+    },
+    #[error("{source_name}: link '{link}' <collision> {what}: expected finite sizes > 0")]
+    BadGeometry {
+        source_name: String,
+        link: String,
+        what: String,
+    },
+    #[error(
+        "{source_name}: link '{link}' moves (child of joint '{joint}') but has no mass: expected <inertial> with mass > 0"
+    )]
+    Massless {
+        source_name: String,
+        link: String,
+        joint: String,
+    },
+    #[error(
+        "{source_name}: joint '{joint}' <limit> lower {lower}, upper {upper}: expected finite values with lower ≤ upper"
+    )]
     BadLimit {
         source_name: String,
         joint: String,
@@ -178,6 +199,10 @@ pub struct KinematicModel {
     joint_index: HashMap<String, usize>,
 }
 
+fn finite_pose(p: &urdf_rs::Pose) -> bool {
+    p.xyz.0.iter().chain(p.rpy.0.iter()).all(|v| v.is_finite())
+}
+
 fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let [x, y, z] = p.xyz.0;
     let [r, pi, ya] = p.rpy.0;
@@ -226,6 +251,26 @@ impl KinematicModel {
                         });
                     }
                 };
+                let sizes: Vec<f64> = match shape {
+                    Shape::Box { half_extents } => half_extents.iter().copied().collect(),
+                    Shape::Cylinder { radius, length } | Shape::Capsule { radius, length } => {
+                        vec![radius, length]
+                    }
+                    Shape::Sphere { radius } => vec![radius],
+                };
+                if sizes.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
+                    return Err(KinematicsError::BadGeometry {
+                        source_name: sn(),
+                        link: l.name.clone(),
+                        what: format!("{shape:?}"),
+                    });
+                }
+                if !finite_pose(&c.origin) {
+                    return Err(KinematicsError::BadOrigin {
+                        source_name: sn(),
+                        element: format!("link '{}' <collision>", l.name),
+                    });
+                }
                 collisions.push((iso(&c.origin), shape));
             }
             let i = &l.inertial.inertia;
@@ -233,11 +278,17 @@ impl KinematicModel {
                 i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
             );
             let mass = l.inertial.mass.value;
-            if !(mass.is_finite() && mass >= 0.0) || inertia.iter().any(|v| !v.is_finite()) {
+            if !(mass.is_finite() && mass >= 0.0)
+                || inertia.iter().any(|v| !v.is_finite())
+                || [i.ixx, i.iyy, i.izz].iter().any(|v| *v < 0.0)
+                || !finite_pose(&l.inertial.origin)
+            {
                 return Err(KinematicsError::BadInertial {
                     source_name: sn(),
                     link: l.name.clone(),
-                    message: format!("mass {mass} and inertia must be finite and mass ≥ 0"),
+                    message: format!(
+                        "mass {mass}, inertia and origin: expected finite values, mass ≥ 0 and ixx, iyy, izz ≥ 0"
+                    ),
                 });
             }
             link_index.insert(l.name.clone(), links.len());
@@ -291,15 +342,24 @@ impl KinematicModel {
                 }
             };
             let a = Vector3::from(j.axis.xyz.0);
-            let axis = Unit::try_new(a, 1e-12).ok_or_else(|| KinematicsError::BadAxis {
-                source_name: sn(),
-                joint: j.name.clone(),
-            })?;
+            let axis = Unit::try_new(a, 1e-12)
+                .filter(|u| u.iter().all(|v| v.is_finite()))
+                .ok_or_else(|| KinematicsError::BadAxis {
+                    source_name: sn(),
+                    joint: j.name.clone(),
+                })?;
+            if !finite_pose(&j.origin) {
+                return Err(KinematicsError::BadOrigin {
+                    source_name: sn(),
+                    element: format!("joint '{}'", j.name),
+                });
+            }
             let (lower, upper) = match kind {
                 JointKind::Revolute | JointKind::Prismatic => (j.limit.lower, j.limit.upper),
                 _ => (f64::NEG_INFINITY, f64::INFINITY),
             };
-            if lower > upper {
+            let limited = matches!(kind, JointKind::Revolute | JointKind::Prismatic);
+            if limited && !(lower.is_finite() && upper.is_finite() && lower <= upper) {
                 return Err(KinematicsError::BadLimit {
                     source_name: sn(),
                     joint: j.name.clone(),
@@ -399,6 +459,29 @@ impl KinematicModel {
                 multiplier: mul,
                 offset: off,
             };
+        }
+        for j in &joints {
+            if j.kind != JointKind::Fixed {
+                // The moving body is the child link plus everything welded to it.
+                let mut mass = 0.0;
+                let mut stack = vec![j.child];
+                while let Some(l) = stack.pop() {
+                    mass += links[l].inertial.mass;
+                    stack.extend(
+                        joints
+                            .iter()
+                            .filter(|c| c.parent == l && c.kind == JointKind::Fixed)
+                            .map(|c| c.child),
+                    );
+                }
+                if mass <= 0.0 {
+                    return Err(KinematicsError::Massless {
+                        source_name: sn(),
+                        link: links[j.child].name.clone(),
+                        joint: j.name.clone(),
+                    });
+                }
+            }
         }
         Ok(Self {
             name: robot.name.clone(),
@@ -758,6 +841,22 @@ mod tests {
                 "mimic joint='nope'",
             ),
             ("not xml", "not a valid URDF"),
+            (
+                "<robot name='r'><link name='a'/><link name='b'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link><joint name='j' type='revolute'><parent link='a'/><child link='b'/><limit lower='nan' upper='1' effort='1' velocity='1'/></joint></robot>",
+                "'j' <limit",
+            ),
+            (
+                "<robot name='r'><link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/><child link='b'/><limit lower='0' upper='1' effort='1' velocity='1'/></joint></robot>",
+                "no mass",
+            ),
+            (
+                "<robot name='r'><link name='a'><collision><geometry><box size='0 1 1'/></geometry></collision></link></robot>",
+                "expected finite sizes",
+            ),
+            (
+                "<robot name='r'><link name='a'/><link name='b'/><joint name='j' type='fixed'><origin xyz='inf 0 0'/><parent link='a'/><child link='b'/></joint></robot>",
+                "joint 'j' <origin>",
+            ),
         ];
         for (text, needle) in cases {
             let e = KinematicModel::from_urdf_str(text, "case.urdf")

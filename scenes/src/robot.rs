@@ -103,7 +103,8 @@ pub struct RobotModel {
     pub names: RobotNames,
     pub left: SideChain,
     pub right: SideChain,
-    /// The URDF text the model was built from (the world builds the same robot from it).
+    /// The URDF text the model was built from (kept for provenance and recording; the world
+    /// builds its bodies from `kinematics`, which was parsed from this text).
     pub urdf: Arc<str>,
 }
 
@@ -264,8 +265,9 @@ impl RobotModel {
 }
 
 /// Home arm joint angles [rad] for the left arm (the right arm mirrors joints 1, 4 and 6):
-/// the IK solution with the widest joint-limit margin that puts the palm centre at
-/// (0.38, ±0.18, 0.18) m facing down with the fingers pointing forward.
+/// among the IK solutions found from many seeds that put the palm centre at (0.38, ±0.18,
+/// 0.18) m facing down with the fingers forward, the one whose closest joint is farthest from
+/// its limit (joint 5, 0.19 rad from it: this arm's table-front poses are near its limits).
 const HOME_ARM: [f64; 6] = [-2.62, 1.637, 2.051, -2.549, 2.039, -2.061];
 
 #[cfg(test)]

@@ -15,6 +15,17 @@ use crate::world::{TableSpec, World, WorldError};
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use std::sync::Arc;
 
+/// Pass criteria of the protocol, shared by the tests and the self-check.
+/// The box must rise at least this much [m] (of the 15 cm lift; the fingers' compliance and
+/// the arm's tracking lag take the rest) ...
+pub const HOLD_MIN_RISE: f64 = 0.13;
+/// ... and move less than this in the palm frame from lift to set-down [m].
+pub const HOLD_MAX_SLIP: f64 = 0.01;
+/// With friction 0.1 the grasp counts as failing if the box rises less than this [m] ...
+pub const FAIL_MAX_RISE: f64 = 0.10;
+/// ... or slips more than this [m].
+pub const FAIL_MIN_SLIP: f64 = 0.02;
+
 /// Which grasp.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Grasp {
@@ -83,6 +94,17 @@ pub struct GraspOutcome {
     /// Simulated time [s].
     pub sim_time: f64,
     pub log: EpisodeLog,
+}
+
+impl GraspOutcome {
+    /// The success criterion: healthy, lifted, set down with < 1 cm slip.
+    pub fn held(&self) -> bool {
+        self.health.is_none() && self.max_rise > HOLD_MIN_RISE && self.net_slip < HOLD_MAX_SLIP
+    }
+    /// The low-friction criterion: a healthy episode in which the box dropped or slipped.
+    pub fn failed_honestly(&self) -> bool {
+        self.health.is_none() && (self.max_rise < FAIL_MAX_RISE || self.net_slip > FAIL_MIN_SLIP)
+    }
 }
 
 /// A scenario that could not be set up.
@@ -274,13 +296,23 @@ pub fn run_grasp(s: &GraspScenario) -> Result<GraspOutcome, ScenarioError> {
     })
 }
 
-/// A box dropped from `height` onto the table: returns (time [s], speed [m/s], energy [J])
-/// samples at the control rate over `duration`.
+/// One sample of a dropped box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DropSample {
+    pub time: f64,
+    pub speed: f64,
+    pub spin: f64,
+    /// Kinetic + gravitational potential energy [J] (the soft contact's elastic energy is not
+    /// counted, so it can read up to ~1 mJ low while the box presses into the table).
+    pub energy: f64,
+}
+
+/// A box dropped from `height` onto the table, sampled at the control rate over `duration`.
 pub fn drop_box(
     physics: PhysicsConfig,
     height: f64,
     duration: f64,
-) -> Result<Vec<(f64, f64, f64)>, ScenarioError> {
+) -> Result<Vec<DropSample>, ScenarioError> {
     let robot = Arc::new(RobotModel::project_default());
     let q0 = robot.home_configuration();
     let mut world = World::new(robot, physics, TableSpec::default(), &q0)?;
@@ -298,9 +330,14 @@ pub fn drop_box(
         for _ in 0..steps {
             world.step();
         }
-        let (v, _) = world.object_velocity(id);
-        let e = world.object_kinetic_energy(id) + m * 9.81 * world.object_com(id).z;
-        out.push((world.time(), v.norm(), e));
+        let (v, w) = world.object_velocity(id);
+        let energy = world.object_kinetic_energy(id) + m * 9.81 * world.object_com(id).z;
+        out.push(DropSample {
+            time: world.time(),
+            speed: v.norm(),
+            spin: w.norm(),
+            energy,
+        });
     }
     Ok(out)
 }

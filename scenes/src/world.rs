@@ -135,7 +135,7 @@ pub enum WorldError {
     Config(#[from] ConfigError),
     #[error(transparent)]
     Object(#[from] ObjectError),
-    #[error("robot: {0}")]
+    #[error("world: {0}")]
     Robot(String),
 }
 
@@ -256,6 +256,16 @@ impl World {
         q0: &[f64],
     ) -> Result<Self, WorldError> {
         config.validate()?;
+        let bad_table = !(table.x_range.iter().all(|v| v.is_finite())
+            && table.x_range[1] > table.x_range[0])
+            || !(table.half_width.is_finite() && table.half_width > 0.0)
+            || !(table.thickness.is_finite() && table.thickness > 0.0)
+            || !(table.height.is_finite() && table.height > table.thickness);
+        if bad_table {
+            return Err(WorldError::Robot(format!(
+                "table {table:?}: expected finite sizes, x_range[1] > x_range[0], half_width and thickness > 0, height > thickness"
+            )));
+        }
         if q0.len() != robot.ndof() || q0.iter().any(|v| !v.is_finite()) {
             return Err(WorldError::Robot(format!(
                 "initial configuration: expected {} finite values, got {:?}",
@@ -688,7 +698,8 @@ impl World {
             mb.generalized_velocity_mut().fill(0.0);
         }
         let zero = vec![0.0; q.len()];
-        self.set_targets(q, &zero);
+        // Lengths were checked by `World::new`.
+        let _ = self.set_targets(q, &zero);
     }
 
     /// Adds an object; returns its index.
@@ -733,7 +744,17 @@ impl World {
     /// Robot bodies never sleep (see the README's findings: letting them sleep put holding
     /// arms to sleep, and even a stricter idle-arm policy went with more slipped grasps). A
     /// changed target still wakes a sleeping body, should one ever sleep.
-    pub fn set_targets(&mut self, q: &[f64], qd: &[f64]) {
+    pub fn set_targets(&mut self, q: &[f64], qd: &[f64]) -> Result<(), crate::executor::PlanError> {
+        let n = self.robot.ndof();
+        for v in [q, qd] {
+            if v.len() != n {
+                return Err(crate::executor::PlanError::Width {
+                    tick: 0,
+                    expected: n,
+                    got: v.len(),
+                });
+            }
+        }
         let kin = &self.robot.kinematics;
         for (mi, m) in self.motors.iter().enumerate() {
             let target = m.multiplier * q[m.dof] + m.offset;
@@ -761,6 +782,7 @@ impl World {
                 );
             }
         }
+        Ok(())
     }
 
     /// Advances the physics by one step.
@@ -861,6 +883,12 @@ impl World {
         iso64(self.pw.bodies[lb.body].position()) * lb.body_t_link
     }
 
+    /// World pose of a robot link from its Rapier rigid body (the pose its colliders use).
+    pub fn link_body_pose(&self, link: usize) -> Isometry3<f64> {
+        let lb = self.links[link];
+        iso64(self.pw.bodies[lb.body].position()) * lb.body_t_link
+    }
+
     /// World poses of every robot link.
     pub fn link_poses(&self) -> Vec<Isometry3<f64>> {
         (0..self.links.len()).map(|l| self.link_pose(l)).collect()
@@ -939,6 +967,8 @@ impl World {
     }
 
     /// Casts a ray from `origin` along `dir` (normalised here); the nearest hit within `max_dist`.
+    /// The query uses the broad phase as of the last step: colliders added since then are
+    /// not seen until the world has stepped once.
     pub fn cast_ray(
         &self,
         origin: &Point3<f64>,
@@ -970,6 +1000,27 @@ mod tests {
             .zip(&hi)
             .map(|(l, h)| rng.random_range(l.max(-3.0)..=h.min(3.0)))
             .collect()
+    }
+
+    /// At rest at home (no violent contacts), the rigid bodies that carry the colliders agree
+    /// with the kinematic model too.
+    #[test]
+    fn collider_bodies_agree_with_fk_at_rest() {
+        let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+        for _ in 0..100 {
+            w.step();
+        }
+        let robot = w.robot().clone();
+        let fk = robot.kinematics.fk_joint_values(&w.joint_values());
+        for (l, want) in fk.iter().enumerate() {
+            let got = w.link_body_pose(l);
+            let dp = (got.translation.vector - want.translation.vector).norm();
+            assert!(
+                dp < 1e-3,
+                "link {} body pose off by {dp} m",
+                robot.kinematics.links()[l].name
+            );
+        }
     }
 
     /// The kinematic model and the Rapier multibodies agree link by link at random

@@ -2,10 +2,7 @@
 //! carry it 30 cm at a 0.31 m/s peak and set it down with < 1 cm slip in the palm frame; with
 //! friction 0.1 the same grasps slip more than 2 cm or drop the box.
 
-use scenes::scenario::{Grasp, GraspScenario, run_grasp};
-
-/// Slip allowed for the protocol [m].
-const MAX_SLIP: f64 = 0.01;
+use scenes::scenario::{Grasp, GraspScenario, HOLD_MAX_SLIP, HOLD_MIN_RISE, run_grasp};
 
 fn check_holds(grasp: Grasp) {
     let o = run_grasp(&GraspScenario::new(grasp)).expect("scenario sets up");
@@ -15,15 +12,16 @@ fn check_holds(grasp: Grasp) {
         o.health
     );
     assert!(
-        o.max_rise > 0.13,
+        o.max_rise > HOLD_MIN_RISE,
         "{grasp:?}: box rose only {:.3} m",
         o.max_rise
     );
     assert!(
-        o.net_slip < MAX_SLIP,
+        o.net_slip < HOLD_MAX_SLIP,
         "{grasp:?}: net slip {:.4} m",
         o.net_slip
     );
+    assert!(o.held());
     // Set down where the script carried it (the box may settle or tip a little after release).
     let dxy = (o.final_position - o.place_target).xy().norm();
     assert!(
@@ -40,9 +38,15 @@ fn check_holds(grasp: Grasp) {
 
 fn check_slips_at_low_friction(grasp: Grasp) {
     let o = run_grasp(&GraspScenario::new(grasp).with_friction(0.1)).expect("scenario sets up");
-    let dropped = o.max_rise < 0.10;
+    // The episode must run its course (a physics blow-up is not a slip) and the box must
+    // drop or slip.
     assert!(
-        dropped || o.net_slip > 0.02,
+        o.health.is_none(),
+        "{grasp:?} at μ 0.1: physics health {:?}",
+        o.health
+    );
+    assert!(
+        o.failed_honestly(),
         "{grasp:?} at μ 0.1 held: rise {:.3} m, slip {:.4} m",
         o.max_rise,
         o.net_slip

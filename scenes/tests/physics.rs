@@ -8,31 +8,35 @@ use scenes::objects::ObjectSpec;
 use scenes::scenario::{Grasp, GraspScenario, drop_box, run_grasp};
 use scenes::world::World;
 
-/// Joints lag their targets by at most two control ticks of motion at the trajectory's peak
-/// speed (a 16 Hz servo behind a 100 Hz target stream): bound = 2 · dt · peak speed [rad].
+/// Joints lag their targets by at most two control ticks of motion at their peak speed (a
+/// 16 Hz arm servo and the finger PD behind a 100 Hz target stream): bound = 2 · dt · peak.
 const LAG_TICKS: f64 = 2.0;
 
 #[test]
 fn every_joint_tracks_a_smooth_trajectory() {
     let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
     let robot = w.robot().clone();
+    let kin = &robot.kinematics;
     let q0 = robot.home_configuration();
     let dt = w.config().control_dt();
-    let (lo, hi) = robot.kinematics.dof_limits();
-    // 3 s of sinusoids: 0.25 rad on arm joints (towards the middle of their range), the whole
-    // hand range on the actuators at 0.5 Hz.
+    let (lo, hi) = kin.dof_limits();
+    // 3 s of sin²(πt) profiles (0 → 1 → 0 once a second): arm joints move 0.25 rad towards the
+    // middle of their range, hand actuators sweep 40 % of their range (peak 1.85 rad/s on the
+    // fingers, under the hand's 2 rad/s).
+    let amplitude: Vec<f64> = (0..q0.len())
+        .map(|d| match robot.dof_group(d) {
+            scenes::robot::DofGroup::Hand(_) => 0.4 * (hi[d] - lo[d]),
+            _ => 0.25 * (0.5 * (lo[d] + hi[d]) - q0[d]).signum(),
+        })
+        .collect();
     let n = (3.0 / dt) as usize;
     let targets: Vec<Vec<f64>> = (0..n)
         .map(|k| {
-            let t = k as f64 * dt;
-            let s = (std::f64::consts::PI * t).sin().powi(2); // 0 → 1 → 0 smoothly, 0.5 Hz
+            let s = (std::f64::consts::PI * k as f64 * dt).sin().powi(2);
             (0..q0.len())
-                .map(|d| {
-                    let mid = 0.5 * (lo[d] + hi[d]);
-                    match robot.dof_group(d) {
-                        scenes::robot::DofGroup::Hand(_) => lo[d] + (hi[d] - lo[d]) * 0.4 * s,
-                        _ => q0[d] + 0.25 * s * (mid - q0[d]).signum(),
-                    }
+                .map(|d| match robot.dof_group(d) {
+                    scenes::robot::DofGroup::Hand(_) => lo[d] + amplitude[d] * s,
+                    _ => q0[d] + amplitude[d] * s,
                 })
                 .collect()
         })
@@ -52,61 +56,68 @@ fn every_joint_tracks_a_smooth_trajectory() {
     )
     .unwrap();
     assert!(log.health.is_none(), "{:?}", log.health);
-    let (mut arm_err, mut hand_err) = (0.0f64, 0.0f64);
-    let mut worst = vec![0.0f64; q0.len()];
-    for f in &log.frames[1..] {
-        for d in 0..q0.len() {
-            let e = (f.measured[d] - f.commanded[d]).abs();
-            worst[d] = worst[d].max(e);
-            match robot.dof_group(d) {
-                scenes::robot::DofGroup::Hand(_) => hand_err = hand_err.max(e),
-                _ => arm_err = arm_err.max(e),
-            }
+    // Independent joints against their targets; d/dt of A·sin²(πt) peaks at π·|A|.
+    for (d, amp) in amplitude.iter().enumerate() {
+        let bound = LAG_TICKS * dt * std::f64::consts::PI * amp.abs();
+        let worst = log.frames[1..]
+            .iter()
+            .map(|f| (f.measured[d] - f.commanded[d]).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst < bound,
+            "{}: tracking error {worst:.4} rad > {bound:.4}",
+            kin.dof_joint(d).name
+        );
+    }
+    // The world follows the plan to the end; mimic joints are checked through the final state.
+    let values = w.joint_values();
+    let q_end = plan.targets.last().unwrap();
+    for (j, jt) in kin.joints().iter().enumerate() {
+        if let scenes::kinematics::JointDrive::Mimic { dof, .. } = jt.drive {
+            let want = kin.joint_value(j, q_end);
+            let bound = LAG_TICKS * dt * std::f64::consts::PI * amplitude[dof].abs() * 1.1;
+            assert!(
+                (values[j] - want).abs() < bound,
+                "{}: {} vs {}",
+                jt.name,
+                values[j],
+                want
+            );
         }
     }
-    eprintln!(
-        "per-dof worst {:?}",
-        worst
-            .iter()
-            .map(|v| (v * 1e3).round() / 1e3)
-            .collect::<Vec<_>>()
-    );
-    // Peak speeds of the sin² profiles: amplitude · π.
-    let arm_bound = LAG_TICKS * dt * 0.25 * std::f64::consts::PI;
-    let hand_bound = LAG_TICKS * dt * 0.4 * 1.47 * std::f64::consts::PI;
-    assert!(
-        arm_err < arm_bound,
-        "arm tracking error {arm_err} rad > {arm_bound}"
-    );
-    assert!(
-        hand_err < hand_bound,
-        "hand tracking error {hand_err} rad > {hand_bound}"
-    );
-    eprintln!("max tracking error: arm {arm_err:.5} rad, hand {hand_err:.5} rad");
 }
 
 #[test]
 fn dropped_box_settles_without_energy_gain() {
     let samples = drop_box(PhysicsConfig::default(), 0.05, 1.5).unwrap();
-    // Energy never rises (beyond solver noise of 1 mJ) from one control tick to the next.
-    for w in samples.windows(2) {
+    // Energy never rises above its running minimum by more than 1 mJ (the soft contact's
+    // uncounted elastic energy); the drop itself releases ~75 mJ.
+    let start = samples[0].energy;
+    let mut lowest = start;
+    for s in &samples {
         assert!(
-            w[1].2 <= w[0].2 + 1e-3,
-            "energy rose from {} to {} J at t = {:.2} s",
-            w[0].2,
-            w[1].2,
-            w[1].0
+            s.energy <= lowest + 1e-3,
+            "energy {} J above its minimum {} J at t = {:.2} s",
+            s.energy,
+            lowest,
+            s.time
         );
+        lowest = lowest.min(s.energy);
     }
+    assert!(
+        start - lowest > 0.05,
+        "the box should lose its drop energy ({start} → {lowest} J)"
+    );
     // At rest within 1 s of release, and no jitter afterwards.
-    let after: Vec<_> = samples.iter().filter(|s| s.0 >= 1.0).collect();
+    let after: Vec<_> = samples.iter().filter(|s| s.time >= 1.0).collect();
     assert!(!after.is_empty());
     for s in after {
         assert!(
-            s.1 < 1e-3,
-            "box still moving at {:.4} m/s at t = {:.2} s",
-            s.1,
-            s.0
+            s.speed < 1e-3 && s.spin < 1e-2,
+            "box still moving at {:.4} m/s, {:.4} rad/s at t = {:.2} s",
+            s.speed,
+            s.spin,
+            s.time
         );
     }
 }
@@ -261,19 +272,38 @@ fn rays_hit_the_table_and_objects_at_the_right_distance() {
 
 #[test]
 fn a_held_box_is_in_contact_with_the_fingers() {
-    let o = run_grasp(&GraspScenario::new(Grasp::Power)).unwrap();
-    let robot = scenes::robot::RobotModel::project_default();
-    // Mid-carry: the box touches right-hand links only, with positive normal impulses.
-    let f = &o.log.frames[o.log.frames.len() * 6 / 10];
-    let hand = robot.right.hand_base;
-    let touching: Vec<_> = f
-        .contacts
+    let setup = scenes::scenario::setup_grasp(&GraspScenario::new(Grasp::Power)).unwrap();
+    let carry = setup
+        .plan
+        .phases
         .iter()
-        .filter(|c| robot.kinematics.is_ancestor(hand, c.link))
-        .collect();
-    assert!(touching.len() >= 3, "{:?}", f.contacts);
+        .find(|p| p.name == "carry")
+        .unwrap()
+        .start_tick;
+    let hold = setup
+        .plan
+        .phases
+        .iter()
+        .find(|p| p.name == "hold")
+        .unwrap()
+        .start_tick;
+    let o = run_grasp(&GraspScenario::new(Grasp::Power)).unwrap();
+    assert!(o.health.is_none());
+    let robot = scenes::robot::RobotModel::project_default();
+    // Mid-carry (frame k is recorded after tick k − 1): the box touches right-hand links only,
+    // at least three of them, with positive normal impulses and little penetration.
+    let f = &o.log.frames[(carry + hold) / 2 + 1];
+    let hand = robot.right.hand_base;
     assert!(
-        touching
+        f.contacts
+            .iter()
+            .all(|c| robot.kinematics.is_ancestor(hand, c.link)),
+        "{:?}",
+        f.contacts
+    );
+    assert!(f.contacts.len() >= 3, "{:?}", f.contacts);
+    assert!(
+        f.contacts
             .iter()
             .all(|c| c.normal_impulse > 0.0 && c.penetration < 0.005)
     );

@@ -256,12 +256,15 @@ impl World {
         q0: &[f64],
     ) -> Result<Self, WorldError> {
         config.validate()?;
-        let bad_table = !(table.x_range.iter().all(|v| v.is_finite())
-            && table.x_range[1] > table.x_range[0])
-            || !(table.half_width.is_finite() && table.half_width > 0.0)
-            || !(table.thickness.is_finite() && table.thickness > 0.0)
-            || !(table.height.is_finite() && table.height > table.thickness);
-        if bad_table {
+        let table_ok = table.x_range.iter().all(|v| v.is_finite())
+            && table.x_range[1] > table.x_range[0]
+            && table.half_width.is_finite()
+            && table.half_width > 0.0
+            && table.thickness.is_finite()
+            && table.thickness > 0.0
+            && table.height.is_finite()
+            && table.height > table.thickness;
+        if !table_ok {
             return Err(WorldError::Robot(format!(
                 "table {table:?}: expected finite sizes, x_range[1] > x_range[0], half_width and thickness > 0, height > thickness"
             )));

@@ -42,7 +42,7 @@ pub struct PhysicsConfig {
     /// 200 Hz servo interface, and the paper's retargeted trajectories are 30 Hz.
     pub control_hz: f64,
     /// Rapier `num_solver_iterations`: in Rapier 0.36 these are substeps, and each one
-    /// recomputes every multibody's mass matrix (55 % of a step for the two 18-link arms,
+    /// recomputes every multibody's mass matrix (~50 % of a step for the two 18-link arms,
     /// callgrind), so they cost far more than PGS iterations.
     pub solver_iterations: usize,
     /// Rapier `num_internal_pgs_iterations` per substep: cheap velocity iterations.
@@ -62,15 +62,16 @@ pub struct PhysicsConfig {
     pub length_unit: f64,
     /// Friction coefficient of finger and palm surfaces (rubber-like pads: 0.8–1.0).
     pub finger_friction: f64,
-    /// Friction coefficient of arm links and the torso (painted aluminium).
+    /// Friction coefficient of arm links and the torso (painted aluminium; an assumption).
     pub arm_friction: f64,
-    /// Friction coefficient of the table top (laminate/wood; the spike used 0.6).
+    /// Friction coefficient of the table top (laminate or wood; an assumption, as in the spike).
     pub table_friction: f64,
     /// Arm joint motors. Acceleration-based k = 10⁴ s⁻², c = 200 s⁻¹: a critically damped
     /// 16 Hz servo per joint (the spike measured k 8000–30000, c 180–350 as working).
     pub arm: MotorGains,
-    /// Finger joint motors: force-based k 5 N·m/rad, c 0.05 N·m·s/rad (measured to grasp
-    /// 150 g–1 kg with the URDF torque limits).
+    /// Finger joint motors: force-based k 5 N·m/rad, c 0.05 N·m·s/rad, the values the earlier
+    /// Rapier spike grasped 150 g–1 kg with (its sweep found k 0.5–100 equivalent once the
+    /// torque limit saturates); not tuned on this project's scenarios.
     pub finger: MotorGains,
     /// How mimic joints follow their source joint. `ProportionalMotors` (default): every mimic
     /// joint gets its own motor aimed at `multiplier · target + offset`, so a blocked phalanx

@@ -70,3 +70,20 @@ fn step_robot_ten_objects_grasping(bencher: divan::Bencher) {
         }
     });
 }
+
+/// One depth image from the head camera (212 × 120 rays) of the robot and a box.
+#[divan::bench(sample_count = 20)]
+fn render_head_camera(bencher: divan::Bencher) {
+    let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+    w.add_object(ObjectSpec::cuboid(
+        "box",
+        [0.03, 0.03, 0.05],
+        0.15,
+        0.8,
+        Isometry3::translation(0.45, -0.1, 0.05),
+    ))
+    .unwrap();
+    w.step();
+    let cam = scenes::camera::Camera::head_mounted();
+    bencher.bench_local(|| scenes::camera::render(&w, &cam));
+}

@@ -4,6 +4,7 @@
 //! - [`kinematics`]: a kinematic model of any URDF (FK, Jacobians, limits, mimic joints).
 //! - [`robot`]: the kinematic model with named chains (arms, hands, fingertips).
 //! - [`config`]: physics and control settings with their sources.
+//! - [`camera`]: the simulated RealSense D435i depth camera (ray-cast depth, noise, clouds).
 //! - [`objects`]: physical object descriptions.
 //! - [`world`]: the Rapier world (robot multibodies, objects, contacts, rays).
 //! - [`executor`]: plays a [`executor::RobotPlan`] with the health monitor, recording an
@@ -12,6 +13,7 @@
 //! - [`script`]: plans from Cartesian waypoints (minimum-jerk palm moves, hand blends).
 //! - [`scenario`]: reference physics scenarios (box grasps, a dropped box) for the self-check,
 //!   the physics tests and the benchmarks.
+pub mod camera;
 pub mod config;
 pub mod description;
 pub mod executor;

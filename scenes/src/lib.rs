@@ -6,6 +6,7 @@
 //! - [`config`]: physics and control settings with their sources.
 //! - [`camera`]: the simulated RealSense D435i depth camera (ray-cast depth, noise, clouds).
 //! - [`objects`]: physical object descriptions.
+//! - [`library`]: the tasks' objects (cartons, tray, baskets, fruit, cup, bottle, distractors).
 //! - [`world`]: the Rapier world (robot multibodies, objects, contacts, rays).
 //! - [`executor`]: plays a [`executor::RobotPlan`] with the health monitor, recording an
 //!   [`executor::EpisodeLog`].
@@ -19,6 +20,7 @@ pub mod description;
 pub mod executor;
 pub mod ik;
 pub mod kinematics;
+pub mod library;
 pub mod objects;
 pub mod robot;
 pub mod scenario;

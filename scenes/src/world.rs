@@ -208,43 +208,67 @@ fn shape_frame(shape: &Shape) -> Isometry3<f64> {
     }
 }
 
-fn object_shape(s: &ObjectShape) -> Option<SharedShape> {
-    Some(match s {
-        ObjectShape::Cuboid { half_extents: h } => {
-            SharedShape::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
+/// Flattens an object shape into primitive parts (poses in the object frame): Rapier
+/// compounds cannot nest, and its cylinders lie along y where ours lie along z.
+fn shape_parts(
+    s: &ObjectShape,
+    pose: Isometry3<f64>,
+    out: &mut Vec<(Pose, SharedShape)>,
+) -> Option<()> {
+    let z_up = Isometry3::rotation(Vector3::x() * std::f64::consts::FRAC_PI_2);
+    match s {
+        ObjectShape::Cuboid { half_extents: h } => out.push((
+            pose32(&pose),
+            SharedShape::cuboid(h[0] as f32, h[1] as f32, h[2] as f32),
+        )),
+        ObjectShape::Sphere { radius } => {
+            out.push((pose32(&pose), SharedShape::ball(*radius as f32)))
         }
-        ObjectShape::Sphere { radius } => SharedShape::ball(*radius as f32),
         ObjectShape::Cylinder {
             radius,
             half_height,
-        } => {
-            // Rapier's cylinder is along y: wrap it so the object's z axis is the cylinder axis.
-            SharedShape::compound(vec![(
-                pose32(&Isometry3::rotation(
-                    Vector3::x() * std::f64::consts::FRAC_PI_2,
-                )),
-                SharedShape::cylinder(*half_height as f32, *radius as f32),
-            )])
-        }
+        } => out.push((
+            pose32(&(pose * z_up)),
+            SharedShape::cylinder(*half_height as f32, *radius as f32),
+        )),
         ObjectShape::Capsule {
             radius,
             half_height,
-        } => SharedShape::capsule_z(*half_height as f32, *radius as f32),
+        } => out.push((
+            pose32(&pose),
+            SharedShape::capsule_z(*half_height as f32, *radius as f32),
+        )),
         ObjectShape::ConvexHull { points } => {
             let pts: Vec<Vector> = points
                 .iter()
                 .map(|p| Vector::new(p[0] as f32, p[1] as f32, p[2] as f32))
                 .collect();
-            SharedShape::convex_hull(&pts)?
+            out.push((pose32(&pose), SharedShape::convex_hull(&pts)?))
         }
         ObjectShape::Compound { parts } => {
-            let mut v = vec![];
-            for (pose, part) in parts {
-                v.push((pose32(&pose.to_isometry()), object_shape(part)?));
+            for (p, part) in parts {
+                shape_parts(part, pose * p.to_isometry(), out)?;
             }
-            SharedShape::compound(v)
         }
-    })
+    }
+    Some(())
+}
+
+fn object_shape(s: &ObjectShape) -> Option<SharedShape> {
+    let mut parts = vec![];
+    shape_parts(s, Isometry3::identity(), &mut parts)?;
+    if parts.len() == 1
+        && matches!(
+            s,
+            ObjectShape::Cuboid { .. }
+                | ObjectShape::Sphere { .. }
+                | ObjectShape::Capsule { .. }
+                | ObjectShape::ConvexHull { .. }
+        )
+    {
+        return parts.pop().map(|(_, sh)| sh);
+    }
+    Some(SharedShape::compound(parts))
 }
 
 impl World {

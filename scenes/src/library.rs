@@ -1,0 +1,330 @@
+//! The object library of the six tasks: rigid objects with plausible, stated dimensions,
+//! masses and friction. Containers are compounds with real walls (things can miss or bounce
+//! out). Each constructor takes the pose of the object's frame: origin at the centre of its
+//! bottom face, z up, so `Isometry3::translation(x, y, 0.0)` stands it on the table.
+//!
+//! Sizes are everyday-object figures (no single datasheet exists for "a carton"): each
+//! constant says what it is. Friction: cardboard and plastic on the rubber finger pads 0.5–0.8
+//! (Rapier averages the two coefficients); fruit skin 0.6–0.8.
+//!
+//! Not here yet (issue 3): the cabinet with its drawer on a prismatic joint, the plush toy
+//! (spheres on compliant joints) and the water particles' bottle fill, which need joints
+//! between objects in the world.
+
+use crate::objects::{Mobility, ObjectShape, ObjectSpec, PoseSpec, ellipsoid_points};
+use nalgebra::{Isometry3, Vector3};
+
+fn part(t: [f64; 3], shape: ObjectShape) -> (PoseSpec, ObjectShape) {
+    (
+        PoseSpec {
+            translation: t,
+            rotation_xyzw: [0.0, 0.0, 0.0, 1.0],
+        },
+        shape,
+    )
+}
+
+fn cuboid(h: [f64; 3]) -> ObjectShape {
+    ObjectShape::Cuboid { half_extents: h }
+}
+
+fn rigid(
+    name: &str,
+    shape: ObjectShape,
+    mass: f64,
+    friction: f64,
+    pose: Isometry3<f64>,
+) -> ObjectSpec {
+    ObjectSpec {
+        name: name.to_string(),
+        shape,
+        mass,
+        friction,
+        restitution: 0.0,
+        linear_damping: 0.0,
+        angular_damping: 0.0,
+        mobility: Mobility::Dynamic,
+        pose,
+        linear_velocity: Vector3::zeros(),
+    }
+}
+
+/// A closed box standing on its bottom face: size (x, y, z) [m].
+fn standing_box(
+    name: &str,
+    size: [f64; 3],
+    mass: f64,
+    friction: f64,
+    pose: Isometry3<f64>,
+) -> ObjectSpec {
+    let h = [size[0] * 0.5, size[1] * 0.5, size[2] * 0.5];
+    rigid(
+        name,
+        ObjectShape::Compound {
+            parts: vec![part([0.0, 0.0, h[2]], cuboid(h))],
+        },
+        mass,
+        friction,
+        pose,
+    )
+}
+
+/// An open container: a floor and four walls. `inner` = inside (x, y), `height` of the walls,
+/// `wall` thickness [m].
+fn open_box(
+    name: &str,
+    inner: [f64; 2],
+    height: f64,
+    wall: f64,
+    mass: f64,
+    friction: f64,
+    pose: Isometry3<f64>,
+) -> ObjectSpec {
+    let (ix, iy) = (inner[0] * 0.5, inner[1] * 0.5);
+    let hw = wall * 0.5;
+    let hz = height * 0.5;
+    let parts = vec![
+        part([0.0, 0.0, hw], cuboid([ix + wall, iy + wall, hw])),
+        part([ix + hw, 0.0, hz], cuboid([hw, iy + wall, hz])),
+        part([-ix - hw, 0.0, hz], cuboid([hw, iy + wall, hz])),
+        part([0.0, iy + hw, hz], cuboid([ix, hw, hz])),
+        part([0.0, -iy - hw, hz], cuboid([ix, hw, hz])),
+    ];
+    rigid(name, ObjectShape::Compound { parts }, mass, friction, pose)
+}
+
+/// An open cylindrical cup: `segments` wall boxes around a circle of inner radius `r`.
+fn open_cylinder(
+    name: &str,
+    r: f64,
+    height: f64,
+    wall: f64,
+    segments: usize,
+    mass: f64,
+    friction: f64,
+    pose: Isometry3<f64>,
+) -> ObjectSpec {
+    let mut parts = vec![part(
+        [0.0, 0.0, wall * 0.5],
+        ObjectShape::Cylinder {
+            radius: r + wall,
+            half_height: wall * 0.5,
+        },
+    )];
+    let n = segments.max(6);
+    // Each wall plate spans its arc chord (plus a little overlap so no gaps open at corners).
+    let half_len = (r + wall) * (std::f64::consts::PI / n as f64).tan() * 1.05;
+    for k in 0..n {
+        let a = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+        let c = r + wall * 0.5;
+        let q = nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), a);
+        let qc = q.quaternion();
+        parts.push((
+            PoseSpec {
+                translation: [c * a.cos(), c * a.sin(), height * 0.5],
+                rotation_xyzw: [qc.i, qc.j, qc.k, qc.w],
+            },
+            cuboid([wall * 0.5, half_len, height * 0.5]),
+        ));
+    }
+    rigid(name, ObjectShape::Compound { parts }, mass, friction, pose)
+}
+
+fn fruit(
+    name: &str,
+    semi_axes: [f64; 3],
+    mass: f64,
+    friction: f64,
+    pose: Isometry3<f64>,
+) -> ObjectSpec {
+    // Hull points around the centre, raised so the frame sits at the bottom.
+    let pts: Vec<[f64; 3]> = ellipsoid_points(semi_axes, 8, 16)
+        .into_iter()
+        .map(|p| [p[0], p[1], p[2] + semi_axes[2]])
+        .collect();
+    rigid(
+        name,
+        ObjectShape::ConvexHull { points: pts },
+        mass,
+        friction,
+        pose,
+    )
+}
+
+/// Carton (sequential place): a small retail box 50 × 80 × 120 mm, 150 g (a tea or snack box;
+/// 50 mm fits the RH56's 0–95 mm graspable width).
+pub fn carton(name: &str, pose: Isometry3<f64>) -> ObjectSpec {
+    standing_box(name, [0.05, 0.08, 0.12], 0.15, 0.6, pose)
+}
+
+/// Tray (sequential place): 320 × 240 mm inside, 20 mm rim, 4 mm plastic, 300 g.
+pub fn tray(pose: Isometry3<f64>) -> ObjectSpec {
+    open_box("tray", [0.32, 0.24], 0.02, 0.004, 0.3, 0.5, pose)
+}
+
+/// Basket (soft place): 280 × 200 mm inside, 120 mm walls, 6 mm, 400 g.
+pub fn basket(pose: Isometry3<f64>) -> ObjectSpec {
+    open_box("basket", [0.28, 0.20], 0.12, 0.006, 0.4, 0.5, pose)
+}
+
+/// Fruit basket (fruit place): 220 × 220 mm inside, 80 mm walls, 6 mm, 350 g.
+pub fn fruit_basket(pose: Isometry3<f64>) -> ObjectSpec {
+    open_box("fruit_basket", [0.22, 0.22], 0.08, 0.006, 0.35, 0.5, pose)
+}
+
+/// Medicine box (drawer close): 100 × 60 × 40 mm carton, 60 g.
+pub fn medicine_box(pose: Isometry3<f64>) -> ObjectSpec {
+    standing_box("medicine_box", [0.10, 0.06, 0.04], 0.06, 0.6, pose)
+}
+
+/// Mango (fruit place): ellipsoid hull, semi-axes 45 × 35 × 32 mm, 200 g (a small mango;
+/// 200–300 g is typical).
+pub fn mango(pose: Isometry3<f64>) -> ObjectSpec {
+    fruit("mango", [0.045, 0.035, 0.032], 0.2, 0.7, pose)
+}
+
+/// Apple (bimanual place): 76 mm across, 70 mm tall, 180 g.
+pub fn apple(pose: Isometry3<f64>) -> ObjectSpec {
+    fruit("apple", [0.038, 0.038, 0.035], 0.18, 0.7, pose)
+}
+
+/// Lemon (bimanual place): 70 × 54 × 54 mm, 110 g.
+pub fn lemon(pose: Isometry3<f64>) -> ObjectSpec {
+    fruit("lemon", [0.035, 0.027, 0.027], 0.11, 0.7, pose)
+}
+
+/// Container (pour water): an open cup, 90 mm inside diameter, 80 mm tall, 4 mm walls, 100 g.
+pub fn container(pose: Isometry3<f64>) -> ObjectSpec {
+    open_cylinder("container", 0.045, 0.08, 0.004, 16, 0.1, 0.5, pose)
+}
+
+/// Bottle shell (pour water): an open-topped cylinder, 60 mm inside diameter, 200 mm tall,
+/// 3 mm walls, 120 g empty (a thin plastic bottle; the water comes as particles).
+pub fn bottle(pose: Isometry3<f64>) -> ObjectSpec {
+    open_cylinder("bottle", 0.030, 0.20, 0.003, 16, 0.12, 0.6, pose)
+}
+
+/// Distractors: a mug-sized cylinder, a small box and a ball, deterministic by index.
+pub fn distractor(index: usize, pose: Isometry3<f64>) -> ObjectSpec {
+    let name = format!("distractor_{index}");
+    match index % 3 {
+        0 => rigid(
+            &name,
+            ObjectShape::Compound {
+                parts: vec![part(
+                    [0.0, 0.0, 0.05],
+                    ObjectShape::Cylinder {
+                        radius: 0.035,
+                        half_height: 0.05,
+                    },
+                )],
+            },
+            0.25,
+            0.6,
+            pose,
+        ),
+        1 => standing_box(&name, [0.06, 0.06, 0.06], 0.12, 0.6, pose),
+        _ => rigid(
+            &name,
+            ObjectShape::Compound {
+                parts: vec![part([0.0, 0.0, 0.03], ObjectShape::Sphere { radius: 0.03 })],
+            },
+            0.06,
+            0.6,
+            pose,
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::PhysicsConfig;
+    use crate::world::World;
+
+    fn all(at: impl Fn(usize) -> Isometry3<f64>) -> Vec<ObjectSpec> {
+        vec![
+            carton("carton", at(0)),
+            tray(at(1)),
+            basket(at(2)),
+            fruit_basket(at(3)),
+            medicine_box(at(4)),
+            mango(at(5)),
+            apple(at(6)),
+            lemon(at(7)),
+            container(at(8)),
+            bottle(at(9)),
+            distractor(0, at(10)),
+            distractor(1, at(11)),
+            distractor(2, at(12)),
+        ]
+    }
+
+    /// Every object validates, stands on the table where it was put and comes to rest (each
+    /// alone on the table, clear of the robot's hands).
+    #[test]
+    fn every_object_rests_where_it_was_put() {
+        let at = Isometry3::translation(0.62, 0.0, 0.0);
+        for spec in all(|_| at) {
+            let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+            let id = w.add_object(spec).unwrap();
+            for _ in 0..500 {
+                w.step();
+            }
+            let name = &w.object_spec(id).name;
+            let p = w.object_pose(id);
+            let (v, om) = w.object_velocity(id);
+            assert!(
+                (p.translation.vector - at.translation.vector).norm() < 0.005,
+                "{name} moved to {:?}",
+                p.translation.vector
+            );
+            assert!(
+                p.rotation.angle() < 0.02,
+                "{name} tipped {}",
+                p.rotation.angle()
+            );
+            assert!(
+                v.norm() < 1e-3 && om.norm() < 1e-2,
+                "{name} still moving: {:.2e} m/s {:.2e} rad/s",
+                v.norm(),
+                om.norm()
+            );
+        }
+    }
+
+    /// Container walls are real: a ball dropped into each open container stays inside.
+    #[test]
+    fn containers_hold_what_falls_in() {
+        for spec in [
+            tray(Isometry3::translation(0.6, 0.2, 0.0)),
+            basket(Isometry3::translation(0.6, 0.2, 0.0)),
+            fruit_basket(Isometry3::translation(0.6, 0.2, 0.0)),
+            container(Isometry3::translation(0.6, 0.2, 0.0)),
+            bottle(Isometry3::translation(0.6, 0.2, 0.0)),
+        ] {
+            let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+            let name = spec.name.clone();
+            w.add_object(spec).unwrap();
+            let mut ball = rigid(
+                "ball",
+                ObjectShape::Sphere { radius: 0.01 },
+                0.01,
+                0.5,
+                Isometry3::translation(0.605, 0.2, 0.3),
+            );
+            ball.restitution = 0.3;
+            let b = w.add_object(ball).unwrap();
+            for _ in 0..1000 {
+                w.step();
+            }
+            let p = w.object_pose(b).translation.vector;
+            assert!(
+                (p.xy() - nalgebra::Vector2::new(0.6, 0.2)).norm() < 0.05
+                    && p.z > 0.0
+                    && p.z < 0.05,
+                "{name}: ball at {p:?}"
+            );
+        }
+    }
+}

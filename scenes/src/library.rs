@@ -93,13 +93,16 @@ fn open_box(
     rigid(name, ObjectShape::Compound { parts }, mass, friction, pose)
 }
 
-/// An open cylindrical cup: `segments` wall boxes around a circle of inner radius `r`.
+/// Wall plates around an open cylinder (16: the gaps between plates stay far below any
+/// object or 4 mm particle).
+const CYLINDER_SEGMENTS: usize = 16;
+
+/// An open cylindrical cup: wall boxes around a circle of inner radius `r`.
 fn open_cylinder(
     name: &str,
     r: f64,
     height: f64,
     wall: f64,
-    segments: usize,
     mass: f64,
     friction: f64,
     pose: Isometry3<f64>,
@@ -111,7 +114,7 @@ fn open_cylinder(
             half_height: wall * 0.5,
         },
     )];
-    let n = segments.max(6);
+    let n = CYLINDER_SEGMENTS;
     // Each wall plate spans its arc chord (plus a little overlap so no gaps open at corners).
     let half_len = (r + wall) * (std::f64::consts::PI / n as f64).tan() * 1.05;
     for k in 0..n {
@@ -195,13 +198,13 @@ pub fn lemon(pose: Isometry3<f64>) -> ObjectSpec {
 
 /// Container (pour water): an open cup, 90 mm inside diameter, 80 mm tall, 4 mm walls, 100 g.
 pub fn container(pose: Isometry3<f64>) -> ObjectSpec {
-    open_cylinder("container", 0.045, 0.08, 0.004, 16, 0.1, 0.5, pose)
+    open_cylinder("container", 0.045, 0.08, 0.004, 0.1, 0.5, pose)
 }
 
 /// Bottle shell (pour water): an open-topped cylinder, 60 mm inside diameter, 200 mm tall,
 /// 3 mm walls, 120 g empty (a thin plastic bottle; the water comes as particles).
 pub fn bottle(pose: Isometry3<f64>) -> ObjectSpec {
-    open_cylinder("bottle", 0.030, 0.20, 0.003, 16, 0.12, 0.6, pose)
+    open_cylinder("bottle", 0.030, 0.20, 0.003, 0.12, 0.6, pose)
 }
 
 /// Distractors: a mug-sized cylinder, a small box and a ball, deterministic by index.

@@ -6,10 +6,8 @@
 use divan::counter::ItemsCount;
 use nalgebra::{Isometry3, Vector3};
 use scenes::config::PhysicsConfig;
-use scenes::executor::{ExecOptions, RobotPlan, execute};
 use scenes::objects::ObjectSpec;
 use scenes::robot::RobotModel;
-use scenes::scenario::{Grasp, GraspScenario, setup_grasp};
 use scenes::world::World;
 
 const STEPS: usize = 100;
@@ -45,25 +43,7 @@ fn step_robot_alone(bencher: divan::Bencher) {
 /// just grasped (contacts between four fingers, the thumb, the palm and the box).
 #[divan::bench(sample_count = 20)]
 fn step_robot_ten_objects_grasping(bencher: divan::Bencher) {
-    let mut setup = setup_grasp(&GraspScenario::new(Grasp::Power)).unwrap();
-    for i in 0..9 {
-        let (x, y) = (0.30 + 0.09 * (i % 3) as f64, 0.05 + 0.09 * (i / 3) as f64);
-        let spec = ObjectSpec::cuboid(
-            &format!("clutter{i}"),
-            [0.025, 0.025, 0.025],
-            0.1,
-            0.8,
-            Isometry3::translation(x, y, 0.025),
-        );
-        setup.world.add_object(spec).unwrap();
-    }
-    let grasped = RobotPlan {
-        targets: setup.plan.targets[..setup.lift_tick].to_vec(),
-        ..setup.plan.clone()
-    };
-    let log = execute(&mut setup.world, &grasped, &ExecOptions::default()).unwrap();
-    assert!(log.health.is_none());
-    let mut w = setup.world;
+    let mut w = scenes::scenario::grasp_in_progress_with_clutter().unwrap();
     bencher.counter(ItemsCount::new(STEPS)).bench_local(|| {
         for _ in 0..STEPS {
             w.step();

@@ -11,7 +11,7 @@
 //! (spheres on compliant joints) and the water particles' bottle fill, which need joints
 //! between objects in the world.
 
-use crate::objects::{Mobility, ObjectShape, ObjectSpec, PoseSpec, ellipsoid_points};
+use crate::objects::{ObjectShape, ObjectSpec, PoseSpec, ellipsoid_points};
 use nalgebra::{Isometry3, Vector3};
 
 fn part(t: [f64; 3], shape: ObjectShape) -> (PoseSpec, ObjectShape) {
@@ -35,18 +35,7 @@ fn rigid(
     friction: f64,
     pose: Isometry3<f64>,
 ) -> ObjectSpec {
-    ObjectSpec {
-        name: name.to_string(),
-        shape,
-        mass,
-        friction,
-        restitution: 0.0,
-        linear_damping: 0.0,
-        angular_damping: 0.0,
-        mobility: Mobility::Dynamic,
-        pose,
-        linear_velocity: Vector3::zeros(),
-    }
+    ObjectSpec::rigid(name, shape, mass, friction, pose)
 }
 
 /// A closed box standing on its bottom face: size (x, y, z) [m].

@@ -90,17 +90,17 @@ pub struct ObjectSpec {
 }
 
 impl ObjectSpec {
-    /// A dynamic box at rest.
-    pub fn cuboid(
+    /// A dynamic object at rest, without restitution or damping.
+    pub fn rigid(
         name: &str,
-        half_extents: [f64; 3],
+        shape: ObjectShape,
         mass: f64,
         friction: f64,
         pose: Isometry3<f64>,
     ) -> Self {
         Self {
             name: name.to_string(),
-            shape: ObjectShape::Cuboid { half_extents },
+            shape,
             mass,
             friction,
             restitution: 0.0,
@@ -110,6 +110,23 @@ impl ObjectSpec {
             pose,
             linear_velocity: Vector3::zeros(),
         }
+    }
+
+    /// A dynamic box at rest, centred at `pose`.
+    pub fn cuboid(
+        name: &str,
+        half_extents: [f64; 3],
+        mass: f64,
+        friction: f64,
+        pose: Isometry3<f64>,
+    ) -> Self {
+        Self::rigid(
+            name,
+            ObjectShape::Cuboid { half_extents },
+            mass,
+            friction,
+            pose,
+        )
     }
 }
 

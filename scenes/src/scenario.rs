@@ -379,3 +379,27 @@ pub fn fk_agreement(seed: u64, n: usize) -> Result<(f64, f64), ScenarioError> {
     }
     Ok((dp, da))
 }
+
+/// The benchmark's busiest scene: the power grasp set up and played until the box is held
+/// (just before the lift), plus nine 5 cm clutter boxes on the table: the robot, ten dynamic
+/// objects and a grasp in progress.
+pub fn grasp_in_progress_with_clutter() -> Result<World, ScenarioError> {
+    let mut setup = setup_grasp(&GraspScenario::new(Grasp::Power))?;
+    for i in 0..9 {
+        let (x, y) = (0.30 + 0.09 * (i % 3) as f64, 0.05 + 0.09 * (i / 3) as f64);
+        let spec = ObjectSpec::cuboid(
+            &format!("clutter{i}"),
+            [0.025, 0.025, 0.025],
+            0.1,
+            0.8,
+            Isometry3::translation(x, y, 0.025),
+        );
+        setup.world.add_object(spec)?;
+    }
+    let grasped = crate::executor::RobotPlan {
+        targets: setup.plan.targets[..setup.lift_tick].to_vec(),
+        ..setup.plan.clone()
+    };
+    execute(&mut setup.world, &grasped, &ExecOptions::default())?;
+    Ok(setup.world)
+}

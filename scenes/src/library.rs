@@ -7,9 +7,8 @@
 //! constant says what it is. Friction: cardboard and plastic on the rubber finger pads 0.5–0.8
 //! (Rapier averages the two coefficients); fruit skin 0.6–0.8.
 //!
-//! Not here yet (issue 3): the cabinet with its drawer on a prismatic joint, the plush toy
-//! (spheres on compliant joints) and the water particles' bottle fill, which need joints
-//! between objects in the world.
+//! Not here yet (issue 3): the plush toy (spheres on compliant joints, `ObjectJointKind::
+//! Compliant`) and the water particles.
 
 use crate::objects::{ObjectShape, ObjectSpec, PoseSpec, ellipsoid_points};
 use nalgebra::{Isometry3, Vector3};
@@ -196,6 +195,73 @@ pub fn bottle(pose: Isometry3<f64>) -> ObjectSpec {
     open_cylinder("bottle", 0.030, 0.20, 0.003, 0.12, 0.6, pose)
 }
 
+/// Cabinet (drawer close) outer size (depth x, width y, height z) [m] and wall thickness: a
+/// small bedside/medicine cabinet, 300 × 340 × 140 mm, 12 mm boards, open at the front (−x).
+const CABINET: ([f64; 3], f64) = ([0.30, 0.34, 0.14], 0.012);
+/// Drawer outer size [m], wall 6 mm, 0.8 kg; travel 0.20 m; runner friction 2 N (a light
+/// drawer on plastic runners slides at 1–3 N).
+const DRAWER: ([f64; 3], f64, f64) = ([0.27, 0.30, 0.10], 0.006, 0.8);
+pub const DRAWER_TRAVEL: f64 = 0.20;
+pub const DRAWER_FRICTION: f64 = 2.0;
+
+/// A cabinet (fixed, frame at the centre of its bottom, front facing −x) with its drawer
+/// pulled out by `opening` [m] (0 = closed, up to [`DRAWER_TRAVEL`]). Returns the indices of
+/// the cabinet and drawer objects and of their prismatic joint.
+pub fn add_cabinet(
+    world: &mut crate::world::World,
+    pose: Isometry3<f64>,
+    opening: f64,
+) -> Result<(usize, usize, usize), crate::world::WorldError> {
+    use crate::objects::{Mobility, ObjectJointKind, ObjectJointSpec};
+    let ([d, w, h], t) = CABINET;
+    let (hd, hw, hh, ht) = (d * 0.5, w * 0.5, h * 0.5, t * 0.5);
+    let cab_parts = vec![
+        part([0.0, 0.0, ht], cuboid([hd, hw, ht])),
+        part([0.0, 0.0, h - ht], cuboid([hd, hw, ht])),
+        part([hd - ht, 0.0, hh], cuboid([ht, hw, hh])),
+        part([0.0, hw - ht, hh], cuboid([hd, ht, hh])),
+        part([0.0, -hw + ht, hh], cuboid([hd, ht, hh])),
+    ];
+    let mut cabinet = rigid(
+        "cabinet",
+        ObjectShape::Compound { parts: cab_parts },
+        5.0,
+        0.5,
+        pose,
+    );
+    cabinet.mobility = Mobility::Fixed;
+    let ([dd, dw, dh], dt, dm) = DRAWER;
+    let inner = [dd - 2.0 * dt, dw - 2.0 * dt];
+    // Drawer frame (bottom centre) when closed: front flush with the cabinet front, 1 mm above
+    // the cabinet floor.
+    let closed = Vector3::new(-hd + dd * 0.5, 0.0, t + 0.001);
+    let open = pose * Isometry3::translation(closed.x - opening, closed.y, closed.z);
+    let drawer = open_box("drawer", inner, dh, dt, dm, 0.5, open);
+    let c = world.add_object(cabinet)?;
+    let dr = world.add_object(drawer)?;
+    // Joint frame: x axis pointing out of the cabinet (−x), at the drawer's closed position.
+    let out = PoseSpec {
+        translation: [closed.x, closed.y, closed.z],
+        rotation_xyzw: [0.0, 0.0, 1.0, 0.0],
+    };
+    // In the drawer's frame the joint frame sits at its origin (where it is when closed).
+    let child = PoseSpec {
+        translation: [0.0, 0.0, 0.0],
+        rotation_xyzw: [0.0, 0.0, 1.0, 0.0],
+    };
+    let j = world.add_object_joint(ObjectJointSpec {
+        parent: c,
+        child: dr,
+        parent_anchor: out,
+        child_anchor: child,
+        kind: ObjectJointKind::Prismatic {
+            limits: [0.0, DRAWER_TRAVEL],
+            friction: DRAWER_FRICTION,
+        },
+    })?;
+    Ok((c, dr, j))
+}
+
 /// Distractors: a mug-sized cylinder, a small box and a ball, deterministic by index.
 pub fn distractor(index: usize, pose: Isometry3<f64>) -> ObjectSpec {
     let name = format!("distractor_{index}");
@@ -283,6 +349,51 @@ mod tests {
                 om.norm()
             );
         }
+    }
+
+    #[test]
+    fn drawer_slides_shut_and_stops_at_its_limit() {
+        let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+        let (_, drawer, j) =
+            add_cabinet(&mut w, Isometry3::translation(0.75, 0.3, 0.0), 0.15).unwrap();
+        assert!(
+            (w.object_joint_position(j) - 0.15).abs() < 1e-6,
+            "starts where it was put"
+        );
+        for _ in 0..250 {
+            w.step();
+        }
+        // Friction holds an open drawer still; nothing drags it.
+        assert!(
+            (w.object_joint_position(j) - 0.15).abs() < 2e-3,
+            "{}",
+            w.object_joint_position(j)
+        );
+        // A medicine box dropped into it stays in it.
+        let p = w.object_pose(drawer).translation.vector;
+        let b = w
+            .add_object(medicine_box(Isometry3::translation(p.x, p.y, p.z + 0.05)))
+            .unwrap();
+        for _ in 0..250 {
+            w.step();
+        }
+        let pb = w.object_pose(b).translation.vector;
+        assert!(
+            (pb.xy() - w.object_pose(drawer).translation.vector.xy()).norm() < 0.02
+                && pb.z < p.z + 0.02,
+            "box at {pb:?}"
+        );
+        // A 2 kg block sliding in at 1.5 m/s shoves it shut (momentum: ~1 m/s shared, which
+        // 2 N of runner friction stops only after ~0.25 m), and the limit stops it at 0.
+        let mut nudge = medicine_box(Isometry3::translation(p.x - 0.2, p.y, p.z + 0.03));
+        nudge.mass = 2.0;
+        nudge.linear_velocity = Vector3::new(1.5, 0.0, 0.0);
+        let _ = w.add_object(nudge).unwrap();
+        for _ in 0..1000 {
+            w.step();
+        }
+        let x = w.object_joint_position(j);
+        assert!(x < 0.01 && x > -1e-3, "drawer at {x} after the push");
     }
 
     /// Container walls are real: a ball dropped into each open container stays inside.

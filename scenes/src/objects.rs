@@ -215,3 +215,30 @@ pub fn ellipsoid_points(semi_axes: [f64; 3], rings: usize, per_ring: usize) -> V
     }
     pts
 }
+
+/// How two objects are joined.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum ObjectJointKind {
+    /// Slides along the anchor frames' x axis between `limits` [m] (the child's anchor relative
+    /// to the parent's), against a dry friction force `friction` [N] (a zero-velocity motor
+    /// that can push back with at most that force: drawer runners).
+    Prismatic { limits: [f64; 2], friction: f64 },
+    /// Welded with a compliant spring of `natural_frequency` [Hz] and `damping_ratio` (cells of
+    /// a soft object).
+    Compliant {
+        natural_frequency: f64,
+        damping_ratio: f64,
+    },
+}
+
+/// A joint between two objects of the world (by object index).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ObjectJointSpec {
+    pub parent: usize,
+    pub child: usize,
+    /// Joint frame in the parent object's frame and in the child object's frame.
+    pub parent_anchor: PoseSpec,
+    pub child_anchor: PoseSpec,
+    pub kind: ObjectJointKind,
+}

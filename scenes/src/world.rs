@@ -6,7 +6,9 @@
 
 use crate::config::{ConfigError, MimicModel, PhysicsConfig};
 use crate::kinematics::{JointDrive, JointKind, Shape};
-use crate::objects::{Mobility, ObjectError, ObjectShape, ObjectSpec};
+use crate::objects::{
+    Mobility, ObjectError, ObjectJointKind, ObjectJointSpec, ObjectShape, ObjectSpec,
+};
 use crate::robot::{DofGroup, RobotModel};
 use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
@@ -144,6 +146,10 @@ struct ObjectEntry {
     body: RigidBodyHandle,
 }
 
+struct ObjectJointEntry {
+    spec: ObjectJointSpec,
+}
+
 /// The simulated world.
 pub struct World {
     pw: PhysicsWorld,
@@ -156,6 +162,7 @@ pub struct World {
     /// Last (target, velocity) sent to each motor (a change wakes a sleeping arm).
     last_command: Vec<Option<(f32, f32)>>,
     objects: Vec<ObjectEntry>,
+    object_joints: Vec<ObjectJointEntry>,
     time: f64,
     steps: u64,
     /// Rapier neutralised a non-finite body in some step (sticky).
@@ -366,6 +373,7 @@ impl World {
             joint_motor: vec![None; robot.kinematics.joints().len()],
             last_command: vec![],
             objects: vec![],
+            object_joints: vec![],
             time: 0.0,
             steps: 0,
             quarantined: false,
@@ -763,6 +771,118 @@ impl World {
         self.pw.insert_collider(c, Some(body));
         self.objects.push(ObjectEntry { spec, body });
         Ok(idx)
+    }
+
+    /// Joins two objects (an impulse joint: objects are not part of the robot's multibodies);
+    /// returns the joint's index. The two objects do not collide with each other.
+    pub fn add_object_joint(&mut self, spec: ObjectJointSpec) -> Result<usize, WorldError> {
+        let n = self.objects.len();
+        let bad = |field: &'static str, value: String, expected: &'static str| {
+            WorldError::Object(ObjectError {
+                object: format!("joint {}–{}", spec.parent, spec.child),
+                field,
+                value,
+                expected,
+            })
+        };
+        if spec.parent >= n || spec.child >= n || spec.parent == spec.child {
+            return Err(bad(
+                "parent/child",
+                format!("{}/{}", spec.parent, spec.child),
+                "two different existing object indices",
+            ));
+        }
+        for (f, a) in [
+            ("parent_anchor", &spec.parent_anchor),
+            ("child_anchor", &spec.child_anchor),
+        ] {
+            let q = a.rotation_xyzw;
+            let norm = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if a.translation.iter().chain(q.iter()).any(|v| !v.is_finite())
+                || (norm - 1.0).abs() > 1e-6
+            {
+                return Err(bad(
+                    f,
+                    format!("{a:?}"),
+                    "finite numbers and a unit quaternion",
+                ));
+            }
+        }
+        let (f1, f2) = (
+            spec.parent_anchor.to_isometry(),
+            spec.child_anchor.to_isometry(),
+        );
+        let joint: GenericJoint = match spec.kind {
+            ObjectJointKind::Prismatic { limits, friction } => {
+                if !(limits.iter().all(|v| v.is_finite())
+                    && limits[0] <= limits[1]
+                    && friction.is_finite()
+                    && friction >= 0.0)
+                {
+                    return Err(bad(
+                        "kind",
+                        format!("{:?}", spec.kind),
+                        "finite limits with lower ≤ upper and friction ≥ 0 N",
+                    ));
+                }
+                let mut j = GenericJointBuilder::new(JointAxesMask::LOCKED_PRISMATIC_AXES)
+                    .local_frame1(pose32(&f1))
+                    .local_frame2(pose32(&f2))
+                    .limits(JointAxis::LinX, [limits[0] as f32, limits[1] as f32])
+                    .contacts_enabled(false)
+                    .build();
+                // Dry friction: drive the slide velocity to zero with at most `friction` newtons.
+                j.set_motor_model(JointAxis::LinX, MotorModel::ForceBased)
+                    .set_motor_velocity(JointAxis::LinX, 0.0, 1.0e3)
+                    .set_motor_max_force(JointAxis::LinX, friction as f32);
+                j
+            }
+            ObjectJointKind::Compliant {
+                natural_frequency,
+                damping_ratio,
+            } => {
+                if !(natural_frequency.is_finite()
+                    && natural_frequency > 0.0
+                    && damping_ratio.is_finite()
+                    && damping_ratio >= 0.0)
+                {
+                    return Err(bad(
+                        "kind",
+                        format!("{:?}", spec.kind),
+                        "a natural frequency > 0 Hz and a damping ratio ≥ 0",
+                    ));
+                }
+                GenericJointBuilder::new(JointAxesMask::LOCKED_FIXED_AXES)
+                    .local_frame1(pose32(&f1))
+                    .local_frame2(pose32(&f2))
+                    .softness(SpringCoefficients::new(
+                        natural_frequency as f32,
+                        damping_ratio as f32,
+                    ))
+                    .contacts_enabled(false)
+                    .build()
+            }
+        };
+        let (b1, b2) = (
+            self.objects[spec.parent].body,
+            self.objects[spec.child].body,
+        );
+        self.pw.insert_impulse_joint(b1, b2, joint);
+        self.object_joints.push(ObjectJointEntry { spec });
+        Ok(self.object_joints.len() - 1)
+    }
+
+    /// Position of an object joint: for a prismatic joint, the slide [m] of the child's anchor
+    /// along the parent anchor's x axis; for a compliant weld, how far it is stretched [m].
+    pub fn object_joint_position(&self, joint: usize) -> f64 {
+        let s = &self.object_joints[joint].spec;
+        let a1 = self.object_pose(s.parent) * s.parent_anchor.to_isometry();
+        let a2 = self.object_pose(s.child) * s.child_anchor.to_isometry();
+        let d = a2.translation.vector - a1.translation.vector;
+        match s.kind {
+            ObjectJointKind::Prismatic { .. } => d.dot(&(a1.rotation * Vector3::x())),
+            ObjectJointKind::Compliant { .. } => d.norm(),
+        }
     }
 
     /// Sets joint position targets (configuration vector) and velocity feed-forward.

@@ -7,8 +7,6 @@
 //! constant says what it is. Friction: cardboard and plastic on the rubber finger pads 0.5–0.8
 //! (Rapier averages the two coefficients); fruit skin 0.6–0.8.
 //!
-//! Not here yet (issue 3): the plush toy (spheres on compliant joints, `ObjectJointKind::
-//! Compliant`) and the water particles.
 
 use crate::objects::{ObjectShape, ObjectSpec, PoseSpec, ellipsoid_points};
 use nalgebra::{Isometry3, Vector3};
@@ -262,6 +260,136 @@ pub fn add_cabinet(
     Ok((c, dr, j))
 }
 
+/// Water (pour water): balls of 5 mm radius (soft.md measured 4–6 mm pours reliably and
+/// tunnels through no 3–8 mm wall), frictionless-ish (μ 0.05) and with linear damping 3 s⁻¹ —
+/// physical damping with a reason: water does not bounce; without it 28–44 % of the balls
+/// bounced out of the cup in the spike. Each ball carries `WATER_MASS / n` so the filled bottle
+/// weighs what a real one does (the balls are far larger than droplets).
+pub const WATER_BALL_RADIUS: f64 = 0.005;
+pub const WATER_DAMPING: f64 = 3.0;
+/// 150 ml of water [kg].
+pub const WATER_MASS: f64 = 0.15;
+
+/// Fills the bottle (object `bottle`, as made by [`bottle`], standing upright) with `n` water
+/// balls stacked in layers from its floor; returns their object indices.
+pub fn fill_with_water(
+    world: &mut crate::world::World,
+    bottle: usize,
+    n: usize,
+) -> Result<Vec<usize>, crate::world::WorldError> {
+    let base = world.object_pose(bottle);
+    let r = WATER_BALL_RADIUS;
+    // Layers of 21 cells (a 5 × 5 grid without its corners) inside the 30 mm inner radius.
+    let mut cells = vec![];
+    for i in -2i32..=2 {
+        for j in -2i32..=2 {
+            if i.abs() + j.abs() < 4 {
+                cells.push((i as f64 * 2.05 * r, j as f64 * 2.05 * r));
+            }
+        }
+    }
+    let mut ids = vec![];
+    for k in 0..n {
+        let (x, y) = cells[k % cells.len()];
+        let layer = (k / cells.len()) as f64;
+        let z = 0.003 + r * 1.05 + layer * 2.05 * r;
+        let mut ball = rigid(
+            &format!("water_{k}"),
+            ObjectShape::Sphere { radius: r },
+            WATER_MASS / n as f64,
+            0.05,
+            base * Isometry3::translation(x, y, z),
+        );
+        ball.linear_damping = WATER_DAMPING;
+        ids.push(world.add_object(ball)?);
+    }
+    Ok(ids)
+}
+
+/// Plush toy (soft place): 12 balls of 20 mm radius on a 2 × 3 × 2 lattice (80 × 100 × 80
+/// mm), 100 g in all, each pair of lattice neighbours welded by a compliant joint of 60 Hz,
+/// damping ratio 1: the construction the soft-body spike measured to squash 8–14 mm in a grasp
+/// and hold in 5 of 5 placements (Rapier's soft bodies do not touch multibody fingers).
+///
+/// Not yet verified here: a 1 kg plate laid on top compressed it by only ~0.01 mm (at 10 Hz
+/// welds it sags 6 mm under its own weight), so how soft it is in a grasp is still to be
+/// measured (issue 3) before it is called a plush.
+pub const PLUSH_BALL_RADIUS: f64 = 0.02;
+pub const PLUSH_WELD_HZ: f64 = 60.0;
+pub const PLUSH_MASS: f64 = 0.1;
+
+/// Adds the plush toy with the lattice's bottom centre at `pose`; returns its ball indices
+/// (ordered x-fastest, then y, then z).
+pub fn add_plush(
+    world: &mut crate::world::World,
+    pose: Isometry3<f64>,
+) -> Result<Vec<usize>, crate::world::WorldError> {
+    use crate::objects::{ObjectJointKind, ObjectJointSpec};
+    let r = PLUSH_BALL_RADIUS;
+    let (nx, ny, nz) = (2usize, 3usize, 2usize);
+    let (sx, sy, sz) = (0.04, 0.03, 0.04);
+    let idx = |i: usize, j: usize, k: usize| i + nx * (j + ny * k);
+    let mut ids = vec![];
+    let mut centres = vec![];
+    for k in 0..nz {
+        for j in 0..ny {
+            for i in 0..nx {
+                let c = Vector3::new(
+                    (i as f64 - 0.5) * sx,
+                    (j as f64 - 1.0) * sy,
+                    r + k as f64 * sz,
+                );
+                centres.push(c);
+                let spec = rigid(
+                    &format!("plush_{}", idx(i, j, k)),
+                    ObjectShape::Sphere { radius: r },
+                    PLUSH_MASS / 12.0,
+                    0.8,
+                    pose * Isometry3::translation(c.x, c.y, c.z),
+                );
+                ids.push(world.add_object(spec)?);
+            }
+        }
+    }
+    let weld = |a: usize, b: usize| {
+        let mid = (centres[a] + centres[b]) * 0.5;
+        ObjectJointSpec {
+            parent: ids[a],
+            child: ids[b],
+            parent_anchor: PoseSpec {
+                translation: (mid - centres[a]).into(),
+                rotation_xyzw: [0.0, 0.0, 0.0, 1.0],
+            },
+            child_anchor: PoseSpec {
+                translation: (mid - centres[b]).into(),
+                rotation_xyzw: [0.0, 0.0, 0.0, 1.0],
+            },
+            kind: ObjectJointKind::Compliant {
+                natural_frequency: PLUSH_WELD_HZ,
+                damping_ratio: 1.0,
+            },
+        }
+    };
+    // Deterministic insertion order: every cell with its +x, +y and +z neighbour.
+    for k in 0..nz {
+        for j in 0..ny {
+            for i in 0..nx {
+                let a = idx(i, j, k);
+                if i + 1 < nx {
+                    world.add_object_joint(weld(a, idx(i + 1, j, k)))?;
+                }
+                if j + 1 < ny {
+                    world.add_object_joint(weld(a, idx(i, j + 1, k)))?;
+                }
+                if k + 1 < nz {
+                    world.add_object_joint(weld(a, idx(i, j, k + 1)))?;
+                }
+            }
+        }
+    }
+    Ok(ids)
+}
+
 /// Distractors: a mug-sized cylinder, a small box and a ball, deterministic by index.
 pub fn distractor(index: usize, pose: Isometry3<f64>) -> ObjectSpec {
     let name = format!("distractor_{index}");
@@ -394,6 +522,67 @@ mod tests {
         }
         let x = w.object_joint_position(j);
         assert!(x < 0.01 && x > -1e-3, "drawer at {x} after the push");
+    }
+
+    #[test]
+    fn water_stays_in_an_upright_bottle_and_settles() {
+        let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+        let b = w
+            .add_object(bottle(Isometry3::translation(0.6, 0.3, 0.0)))
+            .unwrap();
+        let balls = fill_with_water(&mut w, b, 60).unwrap();
+        for _ in 0..750 {
+            w.step();
+        }
+        for &i in &balls {
+            let p = w.object_pose(i).translation.vector;
+            assert!(
+                (p.xy() - nalgebra::Vector2::new(0.6, 0.3)).norm() < 0.03 && p.z > 0.0 && p.z < 0.2,
+                "water ball {i} at {p:?}"
+            );
+            assert!(
+                w.object_velocity(i).0.norm() < 0.01,
+                "ball {i} still moving"
+            );
+        }
+        assert!(
+            w.object_pose(b).rotation.angle() < 0.02,
+            "the bottle stays upright"
+        );
+    }
+
+    #[test]
+    fn plush_holds_together_and_rests() {
+        let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+        // Dropped from 5 cm: the welds keep the lattice together and it comes to rest.
+        let ids = add_plush(&mut w, Isometry3::translation(0.6, 0.3, 0.05)).unwrap();
+        let before: Vec<_> = ids
+            .iter()
+            .map(|&i| w.object_pose(i).translation.vector)
+            .collect();
+        for _ in 0..1000 {
+            w.step();
+        }
+        let after: Vec<_> = ids
+            .iter()
+            .map(|&i| w.object_pose(i).translation.vector)
+            .collect();
+        for a in 0..ids.len() {
+            for b in a + 1..ids.len() {
+                let (d0, d1) = ((before[a] - before[b]).norm(), (after[a] - after[b]).norm());
+                assert!((d1 - d0).abs() < 0.1 * d0, "balls {a}-{b}: {d0} → {d1}");
+            }
+        }
+        let top = after.iter().map(|p| p.z).fold(f64::MIN, f64::max);
+        assert!(
+            (top - (0.02 + 0.04)).abs() < 0.005,
+            "top ball centre at {top}"
+        );
+        let speed = ids
+            .iter()
+            .map(|&i| w.object_velocity(i).0.norm())
+            .fold(0.0, f64::max);
+        assert!(speed < 0.02, "residual wobble {speed} m/s");
     }
 
     /// Container walls are real: a ball dropped into each open container stays inside.

@@ -80,6 +80,16 @@ impl<'a> PlanBuilder<'a> {
         (duration / self.control_dt).round().max(1.0) as usize
     }
 
+    fn reach_error(&self, side: Side, segment: &str, sol: &ik::IkSolution) -> ReachError {
+        ReachError {
+            side,
+            segment: segment.to_string(),
+            tick: self.targets.len(),
+            position_error: sol.position_error,
+            rotation_error: sol.rotation_error,
+        }
+    }
+
     /// Holds the current targets for `duration` seconds.
     pub fn hold(&mut self, duration: f64) -> &mut Self {
         for _ in 0..self.ticks(duration) {
@@ -89,8 +99,7 @@ impl<'a> PlanBuilder<'a> {
     }
 
     /// Moves `link_t_frame` of `link` (on arm `side`) to `goal` along a straight line with a
-    /// minimum-jerk profile (orientation slerped), solving IK each tick. Hand joints may blend
-    /// to `hand` over the same time.
+    /// minimum-jerk profile (orientation slerped), solving IK each tick; the hand holds.
     pub fn move_frame(
         &mut self,
         side: Side,
@@ -119,13 +128,7 @@ impl<'a> PlanBuilder<'a> {
             if sol.position_error > self.reach_tolerance
                 || sol.rotation_error > 20.0 * self.reach_tolerance
             {
-                return Err(ReachError {
-                    side,
-                    segment: segment.to_string(),
-                    tick: self.targets.len(),
-                    position_error: sol.position_error,
-                    rotation_error: sol.rotation_error,
-                });
+                return Err(self.reach_error(side, segment, &sol));
             }
             self.q = sol.q;
             self.targets.push(self.q.clone());
@@ -159,15 +162,7 @@ impl<'a> PlanBuilder<'a> {
         };
         let q_goal = match ik::solve_multistart(kin, &arm, &self.q, &target, &opts, RESTARTS) {
             Ok(sol) => sol.q,
-            Err(miss) => {
-                return Err(ReachError {
-                    side,
-                    segment: segment.to_string(),
-                    tick: self.targets.len(),
-                    position_error: miss.position_error,
-                    rotation_error: miss.rotation_error,
-                });
-            }
+            Err(miss) => return Err(self.reach_error(side, segment, &miss)),
         };
         let start = self.q.clone();
         let n = self.ticks(duration);

@@ -158,8 +158,8 @@ const THUMB_YAW_EFFORT: f64 = 0.55;
 /// Finger joint speed [rad/s]: not published (URDF placeholders are 0.5); the RH56 closes fully
 /// in well under a second, so 2 rad/s.
 const HAND_VELOCITY: f64 = 2.0;
-/// Hand link masses [kg]. The real RH56 is ≈ 0.5 kg (the dex-urdf URDF's 0.19 kg is a
-/// placeholder): palm 0.33, each finger 0.02 + 0.015, thumb 0.02 + 0.02 + 0.015 + 0.01 → 0.535 kg.
+/// Hand link masses [kg]. An assumption: the vendor's weight was not retrievable; 0.5 kg is
+/// the class usually quoted (the dex-urdf URDF's 0.19 kg is a placeholder): palm 0.33, each finger 0.02 + 0.015, thumb 0.02 + 0.02 + 0.015 + 0.01 → 0.535 kg.
 const PALM_MASS: f64 = 0.33;
 const FINGER_MASS: (f64, f64) = (0.02, 0.015);
 const THUMB_MASS: [f64; 4] = [0.02, 0.02, 0.015, 0.01];

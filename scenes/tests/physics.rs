@@ -308,3 +308,21 @@ fn a_held_box_is_in_contact_with_the_fingers() {
             .all(|c| c.normal_impulse > 0.0 && c.penetration < 0.005)
     );
 }
+
+#[test]
+fn results_do_not_depend_on_the_thread_that_runs_them() {
+    // Two scenarios run concurrently on two threads give the same bits as run one by one.
+    let run = |g: Grasp| {
+        let o = run_grasp(&GraspScenario::new(g)).unwrap();
+        let f = o.log.frames.last().unwrap().clone();
+        (f.objects, f.measured)
+    };
+    let sequential = (run(Grasp::Power), run(Grasp::Pinch));
+    let (a, b) = std::thread::scope(|s| {
+        let a = s.spawn(|| run(Grasp::Power));
+        let b = s.spawn(|| run(Grasp::Pinch));
+        (a.join().unwrap(), b.join().unwrap())
+    });
+    assert_eq!(sequential.0, a);
+    assert_eq!(sequential.1, b);
+}

@@ -1,4 +1,5 @@
 //! `tasks`: the six tabletop tasks, demonstrator profiles, the perception model and the demo
-//! file format. Empty so far: the tasks are the next issue; the crate exists so the crate
-//! graph `scenes ← tasks ← baselines ← harness` is in place.
+//! file format. So far: seeded layout sampling ([`layout`]); the tasks themselves are the next
+//! issue.
+pub mod layout;
 pub use scenes;

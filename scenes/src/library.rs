@@ -140,6 +140,65 @@ fn fruit(
     )
 }
 
+/// The inside of an open container, in its object frame (origin at the bottom centre, z up).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Cavity {
+    /// A box-shaped inside: half extents along x and y, floor top and rim height [m].
+    Box {
+        half: [f64; 2],
+        floor: f64,
+        rim: f64,
+    },
+    /// A round inside of `radius` [m].
+    Cylinder { radius: f64, floor: f64, rim: f64 },
+}
+
+impl Cavity {
+    /// Whether a point given in the container's frame is inside the cavity, counting up to
+    /// `above_rim` [m] over the rim (a toy or fruit may stick out of a basket).
+    pub fn contains(&self, p: &Vector3<f64>, above_rim: f64) -> bool {
+        let (floor, rim) = match self {
+            Cavity::Box { floor, rim, .. } | Cavity::Cylinder { floor, rim, .. } => (*floor, *rim),
+        };
+        let within = match self {
+            Cavity::Box { half, .. } => p.x.abs() <= half[0] && p.y.abs() <= half[1],
+            Cavity::Cylinder { radius, .. } => p.xy().norm() <= *radius,
+        };
+        within && p.z >= floor - 1e-3 && p.z <= rim + above_rim
+    }
+}
+
+/// Tray inside (see [`tray`]).
+pub const TRAY_CAVITY: Cavity = Cavity::Box {
+    half: [0.16, 0.12],
+    floor: 0.004,
+    rim: 0.02,
+};
+/// Basket inside (see [`basket`]).
+pub const BASKET_CAVITY: Cavity = Cavity::Box {
+    half: [0.14, 0.10],
+    floor: 0.006,
+    rim: 0.12,
+};
+/// Fruit basket inside (see [`fruit_basket`]).
+pub const FRUIT_BASKET_CAVITY: Cavity = Cavity::Box {
+    half: [0.11, 0.11],
+    floor: 0.006,
+    rim: 0.08,
+};
+/// Container inside (see [`container`]).
+pub const CONTAINER_CAVITY: Cavity = Cavity::Cylinder {
+    radius: 0.045,
+    floor: 0.004,
+    rim: 0.08,
+};
+/// Drawer inside (see [`add_cabinet`]).
+pub const DRAWER_CAVITY: Cavity = Cavity::Box {
+    half: [0.129, 0.144],
+    floor: 0.006,
+    rim: 0.10,
+};
+
 /// Carton (sequential place): a small retail box 50 × 80 × 120 mm, 150 g (a tea or snack box;
 /// 50 mm fits the RH56's 0–95 mm graspable width).
 pub fn carton(name: &str, pose: Isometry3<f64>) -> ObjectSpec {
@@ -583,6 +642,38 @@ mod tests {
             .map(|&i| w.object_velocity(i).0.norm())
             .fold(0.0, f64::max);
         assert!(speed < 0.02, "residual wobble {speed} m/s");
+    }
+
+    #[test]
+    fn cavities_match_the_containers_they_describe() {
+        // The inside dimensions equal the constructors' (so a predicate and a wall agree).
+        assert_eq!(
+            TRAY_CAVITY,
+            Cavity::Box {
+                half: [0.32 / 2.0, 0.24 / 2.0],
+                floor: 0.004,
+                rim: 0.02
+            }
+        );
+        let ([dd, dw, dh], dt, _) = DRAWER;
+        assert_eq!(
+            DRAWER_CAVITY,
+            Cavity::Box {
+                half: [(dd - 2.0 * dt) / 2.0, (dw - 2.0 * dt) / 2.0],
+                floor: dt,
+                rim: dh
+            }
+        );
+        assert!(BASKET_CAVITY.contains(&Vector3::new(0.1, -0.05, 0.03), 0.0));
+        assert!(
+            !BASKET_CAVITY.contains(&Vector3::new(0.15, 0.0, 0.03), 0.0),
+            "beyond the wall"
+        );
+        assert!(
+            !CONTAINER_CAVITY.contains(&Vector3::new(0.0, 0.0, 0.1), 0.01),
+            "above the rim"
+        );
+        assert!(CONTAINER_CAVITY.contains(&Vector3::new(0.0, 0.03, 0.05), 0.0));
     }
 
     /// Container walls are real: a ball dropped into each open container stays inside.

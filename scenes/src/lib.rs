@@ -6,7 +6,8 @@
 //! - [`config`]: physics and control settings with their sources.
 //! - [`camera`]: the simulated RealSense D435i depth camera (ray-cast depth, noise, clouds).
 //! - [`objects`]: physical object descriptions.
-//! - [`library`]: the tasks' objects (cartons, tray, baskets, fruit, cup, bottle, distractors).
+//! - [`library`]: the tasks' objects (cartons, tray, baskets, fruit, cup, bottle, cabinet with
+//!   drawer, water balls, plush lattice, distractors) and the containers' cavities.
 //! - [`world`]: the Rapier world (robot multibodies, objects, contacts, rays).
 //! - [`executor`]: plays a [`executor::RobotPlan`] with the health monitor, recording an
 //!   [`executor::EpisodeLog`].

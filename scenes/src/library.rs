@@ -1,12 +1,14 @@
 //! The object library of the six tasks: rigid objects with plausible, stated dimensions,
-//! masses and friction. Containers are compounds with real walls (things can miss or bounce
-//! out). Each constructor takes the pose of the object's frame: origin at the centre of its
-//! bottom face, z up, so `Isometry3::translation(x, y, 0.0)` stands it on the table.
+//! masses and friction; the cabinet with its sliding drawer, water as damped balls and the
+//! plush toy as welded balls (built straight into a world, since they are several bodies);
+//! and each container's cavity for the success predicates. Containers are compounds with real
+//! walls (things can miss or bounce out). Each constructor takes the pose of the object's
+//! frame: origin at the centre of its bottom face, z up, so `Isometry3::translation(x, y, 0.0)`
+//! stands it on the table.
 //!
 //! Sizes are everyday-object figures (no single datasheet exists for "a carton"): each
 //! constant says what it is. Friction: cardboard and plastic on the rubber finger pads 0.5–0.8
 //! (Rapier averages the two coefficients); fruit skin 0.6–0.8.
-//!
 
 use crate::objects::{ObjectShape, ObjectSpec, PoseSpec, ellipsoid_points};
 use nalgebra::{Isometry3, Vector3};

@@ -372,9 +372,9 @@ pub fn fill_with_water(
 /// damping ratio 1: the construction the soft-body spike measured to squash 8–14 mm in a grasp
 /// and hold in 5 of 5 placements (Rapier's soft bodies do not touch multibody fingers).
 ///
-/// Not yet verified here: a 1 kg plate laid on top compressed it by only ~0.01 mm (at 10 Hz
-/// welds it sags 6 mm under its own weight), so how soft it is in a grasp is still to be
-/// measured (issue 3) before it is called a plush.
+/// Measured here: a 1 kg plate dropped on top squashes it by ~3 mm (its welds stretch up to
+/// ~1 cm) before the plate slides off the bumpy top; its softness in a grasp is still to be
+/// measured with the hand (issue 3).
 pub const PLUSH_BALL_RADIUS: f64 = 0.02;
 pub const PLUSH_WELD_HZ: f64 = 60.0;
 pub const PLUSH_MASS: f64 = 0.1;

@@ -170,6 +170,30 @@ impl Cavity {
     }
 }
 
+/// An open box built around a box cavity (walls and floor as thick as the cavity's floor).
+fn box_around(
+    name: &str,
+    cavity: Cavity,
+    mass: f64,
+    friction: f64,
+    pose: Isometry3<f64>,
+) -> ObjectSpec {
+    match cavity {
+        Cavity::Box { half, floor, rim } => open_box(
+            name,
+            [2.0 * half[0], 2.0 * half[1]],
+            rim,
+            floor,
+            mass,
+            friction,
+            pose,
+        ),
+        Cavity::Cylinder { radius, floor, rim } => {
+            open_cylinder(name, radius, rim, floor, mass, friction, pose)
+        }
+    }
+}
+
 /// Tray inside (see [`tray`]).
 pub const TRAY_CAVITY: Cavity = Cavity::Box {
     half: [0.16, 0.12],
@@ -194,11 +218,17 @@ pub const CONTAINER_CAVITY: Cavity = Cavity::Cylinder {
     floor: 0.004,
     rim: 0.08,
 };
-/// Drawer inside (see [`add_cabinet`]).
+/// Drawer inside (see [`add_cabinet`]): 258 × 288 mm, 100 mm walls, 6 mm boards.
 pub const DRAWER_CAVITY: Cavity = Cavity::Box {
     half: [0.129, 0.144],
     floor: 0.006,
     rim: 0.10,
+};
+/// Bottle inside (see [`bottle`]).
+pub const BOTTLE_CAVITY: Cavity = Cavity::Cylinder {
+    radius: 0.030,
+    floor: 0.003,
+    rim: 0.20,
 };
 
 /// Carton (sequential place): a small retail box 50 × 80 × 120 mm, 150 g (a tea or snack box;
@@ -209,17 +239,17 @@ pub fn carton(name: &str, pose: Isometry3<f64>) -> ObjectSpec {
 
 /// Tray (sequential place): 320 × 240 mm inside, 20 mm rim, 4 mm plastic, 300 g.
 pub fn tray(pose: Isometry3<f64>) -> ObjectSpec {
-    open_box("tray", [0.32, 0.24], 0.02, 0.004, 0.3, 0.5, pose)
+    box_around("tray", TRAY_CAVITY, 0.3, 0.5, pose)
 }
 
 /// Basket (soft place): 280 × 200 mm inside, 120 mm walls, 6 mm, 400 g.
 pub fn basket(pose: Isometry3<f64>) -> ObjectSpec {
-    open_box("basket", [0.28, 0.20], 0.12, 0.006, 0.4, 0.5, pose)
+    box_around("basket", BASKET_CAVITY, 0.4, 0.5, pose)
 }
 
 /// Fruit basket (fruit place): 220 × 220 mm inside, 80 mm walls, 6 mm, 350 g.
 pub fn fruit_basket(pose: Isometry3<f64>) -> ObjectSpec {
-    open_box("fruit_basket", [0.22, 0.22], 0.08, 0.006, 0.35, 0.5, pose)
+    box_around("fruit_basket", FRUIT_BASKET_CAVITY, 0.35, 0.5, pose)
 }
 
 /// Medicine box (drawer close): 100 × 60 × 40 mm carton, 60 g.
@@ -245,13 +275,13 @@ pub fn lemon(pose: Isometry3<f64>) -> ObjectSpec {
 
 /// Container (pour water): an open cup, 90 mm inside diameter, 80 mm tall, 4 mm walls, 100 g.
 pub fn container(pose: Isometry3<f64>) -> ObjectSpec {
-    open_cylinder("container", 0.045, 0.08, 0.004, 0.1, 0.5, pose)
+    box_around("container", CONTAINER_CAVITY, 0.1, 0.5, pose)
 }
 
 /// Bottle shell (pour water): an open-topped cylinder, 60 mm inside diameter, 200 mm tall,
 /// 3 mm walls, 120 g empty (a thin plastic bottle; the water comes as particles).
 pub fn bottle(pose: Isometry3<f64>) -> ObjectSpec {
-    open_cylinder("bottle", 0.030, 0.20, 0.003, 0.12, 0.6, pose)
+    box_around("bottle", BOTTLE_CAVITY, 0.12, 0.6, pose)
 }
 
 /// Cabinet (drawer close) outer size (depth x, width y, height z) [m] and wall thickness: a
@@ -289,13 +319,12 @@ pub fn add_cabinet(
         pose,
     );
     cabinet.mobility = Mobility::Fixed;
-    let ([dd, dw, dh], dt, dm) = DRAWER;
-    let inner = [dd - 2.0 * dt, dw - 2.0 * dt];
+    let ([dd, _, _], _, dm) = DRAWER;
     // Drawer frame (bottom centre) when closed: front flush with the cabinet front, 1 mm above
     // the cabinet floor.
     let closed = Vector3::new(-hd + dd * 0.5, 0.0, t + 0.001);
     let open = pose * Isometry3::translation(closed.x - opening, closed.y, closed.z);
-    let drawer = open_box("drawer", inner, dh, dt, dm, 0.5, open);
+    let drawer = box_around("drawer", DRAWER_CAVITY, dm, 0.5, open);
     let c = world.add_object(cabinet)?;
     let dr = world.add_object(drawer)?;
     // Joint frame: x axis pointing out of the cabinet (−x), at the drawer's closed position.
@@ -648,15 +677,7 @@ mod tests {
 
     #[test]
     fn cavities_match_the_containers_they_describe() {
-        // The inside dimensions equal the constructors' (so a predicate and a wall agree).
-        assert_eq!(
-            TRAY_CAVITY,
-            Cavity::Box {
-                half: [0.32 / 2.0, 0.24 / 2.0],
-                floor: 0.004,
-                rim: 0.02
-            }
-        );
+        // The drawer's cavity (its walls are built from it) fits the drawer's outer size.
         let ([dd, dw, dh], dt, _) = DRAWER;
         assert_eq!(
             DRAWER_CAVITY,
@@ -681,12 +702,13 @@ mod tests {
     /// Container walls are real: a ball dropped into each open container stays inside.
     #[test]
     fn containers_hold_what_falls_in() {
-        for spec in [
-            tray(Isometry3::translation(0.6, 0.2, 0.0)),
-            basket(Isometry3::translation(0.6, 0.2, 0.0)),
-            fruit_basket(Isometry3::translation(0.6, 0.2, 0.0)),
-            container(Isometry3::translation(0.6, 0.2, 0.0)),
-            bottle(Isometry3::translation(0.6, 0.2, 0.0)),
+        let at = Isometry3::translation(0.6, 0.2, 0.0);
+        for (spec, cavity) in [
+            (tray(at), TRAY_CAVITY),
+            (basket(at), BASKET_CAVITY),
+            (fruit_basket(at), FRUIT_BASKET_CAVITY),
+            (container(at), CONTAINER_CAVITY),
+            (bottle(at), BOTTLE_CAVITY),
         ] {
             let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
             let name = spec.name.clone();
@@ -709,6 +731,12 @@ mod tests {
                     && p.z > 0.0
                     && p.z < 0.05,
                 "{name}: ball at {p:?}"
+            );
+            // The success predicate agrees with the walls: the ball is in the cavity.
+            let local = at.inverse_transform_point(&p.into()).coords;
+            assert!(
+                cavity.contains(&local, 0.0),
+                "{name}: ball at {local:?} not in {cavity:?}"
             );
         }
     }

@@ -1,3 +1,5 @@
-//! `harness`: what users run. For now the robot self-check; trial execution, metrics, the
-//! paired trial runner, reports and recording come with the tasks and methods.
+//! `harness`: what users run. So far the robot self-check ([`selfcheck`]) and the task viewer
+//! with the privileged oracle ([`scene`]); trial execution with methods, metrics, the paired
+//! trial runner, reports and recording come with the methods.
+pub mod scene;
 pub mod selfcheck;

@@ -22,11 +22,65 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Build a task's layout for one trial, run the privileged oracle and print the stages.
+    Scene {
+        /// Task id (sequential_place, soft_place, drawer_close, fruit_place, pour_water,
+        /// bimanual_place).
+        #[arg(long)]
+        task: String,
+        /// Trial index whose layout is built (layouts depend on task and trial only).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Print one JSON object instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn scene(task: &str, seed: u64, json: bool) -> ExitCode {
+    match harness::scene::run(task, seed) {
+        Ok(r) => {
+            if json {
+                match serde_json::to_string(&r) {
+                    Ok(s) => println!("{s}"),
+                    Err(e) => {
+                        eprintln!("objr: cannot encode the report: {e}");
+                        return ExitCode::from(1);
+                    }
+                }
+            } else {
+                println!(
+                    "{} trial {} (layout seed {})",
+                    r.task, r.seed, r.layout_seed
+                );
+                for s in &r.stages {
+                    println!("  [{}] {}", if s.success { "ok" } else { "--" }, s.name);
+                }
+                println!(
+                    "  {} {}; {:.1} s simulated in {:.1} s",
+                    if r.success { "SUCCESS" } else { "FAILED" },
+                    r.failure.unwrap_or(""),
+                    r.sim_s,
+                    r.wall_s
+                );
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e @ harness::scene::SceneError::UnknownTask(..)) => {
+            eprintln!("objr: {e}");
+            ExitCode::from(2)
+        }
+        Err(e) => {
+            eprintln!("objr: {e}");
+            ExitCode::from(1)
+        }
+    }
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::Scene { task, seed, json } => scene(&task, seed, json),
         Command::SelfCheck { json } => match harness::selfcheck::run() {
             Ok(report) => {
                 if json {

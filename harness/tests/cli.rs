@@ -23,3 +23,37 @@ fn unknown_command_exits_2_without_panic() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn scene_with_an_unknown_task_exits_2_and_names_the_ids() {
+    let o = objr(&["scene", "--task", "juggling", "--seed", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("'juggling'") && err.contains("fruit_place"),
+        "{err}"
+    );
+    let o = objr(&["scene", "--task", "fruit_place", "--seed", "minus-one"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+/// `objr scene --json` prints one JSON object with the contract's fields (fruit place, trial 0,
+/// which the oracle solves; see the tasks tests).
+#[test]
+fn scene_json_has_the_contract_fields() {
+    let o = objr(&["scene", "--task", "fruit_place", "--seed", "0", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(out.trim().lines().count(), 1);
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["task"], "fruit_place");
+    assert_eq!(v["seed"], 0);
+    assert_eq!(v["success"], true);
+    assert!(v["failure"].is_null());
+    let stages = v["stages"].as_array().unwrap();
+    assert_eq!(stages[0]["name"], "mango in basket");
+    assert_eq!(stages[0]["success"], true);
+    assert!(v["sim_s"].as_f64().unwrap() > 5.0);
+    assert!(v["wall_s"].as_f64().unwrap() > 0.0);
+}

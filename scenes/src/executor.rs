@@ -101,9 +101,11 @@ pub struct HealthLimits {
     /// Fastest plausible object speed [m/s]: the RM65 TCP tops out at 1.8 m/s, and nothing on
     /// a table falls faster than ~4 m/s from table height.
     pub max_object_speed: f64,
-    /// Fastest plausible object spin [rad/s]: a 5 cm object rolling at `max_object_speed`
-    /// spins at 200 rad/s; nothing manipulated on a table tumbles faster than ~60 rad/s.
-    pub max_object_spin: f64,
+    /// Fastest plausible object spin, as the speed of its surface (spin × the radius of its
+    /// bounding sphere) [m/s]: spinning this fast, a point of it moves faster than anything
+    /// on a table does. (A plain spin limit flagged 5 mm water balls knocked about in a
+    /// falling bottle: 73 rad/s is only 0.37 m/s at their surface.)
+    pub max_surface_speed: f64,
     /// A joint faster than this multiple of its URDF velocity limit is a blow-up: the motors
     /// alone reach at most ~2.7× (a finger target jumping its whole range), so 4× means an
     /// outside blow.
@@ -115,7 +117,7 @@ impl Default for HealthLimits {
         Self {
             max_penetration: 0.02,
             max_object_speed: 5.0,
-            max_object_spin: 60.0,
+            max_surface_speed: 5.0,
             joint_velocity_factor: 4.0,
         }
     }
@@ -171,10 +173,15 @@ pub fn check_health(world: &World, limits: &HealthLimits) -> Option<HealthIssue>
                 format!("object '{name}' speed {:.2} m/s", v.norm()),
             );
         }
-        if w.norm() > limits.max_object_spin {
+        let r = world.object_spec(i).shape.bounding_radius();
+        if w.norm() * r > limits.max_surface_speed {
             return issue(
                 HealthKind::EnergySpike,
-                format!("object '{name}' spin {:.1} rad/s", w.norm()),
+                format!(
+                    "object '{name}' spin {:.1} rad/s (surface {:.2} m/s)",
+                    w.norm(),
+                    w.norm() * r
+                ),
             );
         }
     }

@@ -197,6 +197,59 @@ pub fn solve_multistart(
     }
 }
 
+/// [`solve_multistart`], but prefers converged solutions at least `enough` [rad] from every
+/// joint limit on `dofs` (the closest to `current` among them); only if none has that much
+/// room, the closest overall. For free-space moves that start Cartesian motions, so those do
+/// not begin next to a limit.
+pub fn solve_multistart_with_margin(
+    model: &KinematicModel,
+    dofs: &[usize],
+    current: &[f64],
+    target: &IkTarget,
+    opts: &IkOptions,
+    restarts: usize,
+    enough: f64,
+) -> Result<IkSolution, IkSolution> {
+    let (lo, hi) = model.dof_limits();
+    let mut roomy: Option<(f64, IkSolution)> = None;
+    let mut any: Option<(f64, IkSolution)> = None;
+    let mut closest: Option<IkSolution> = None;
+    for k in 0..restarts.max(1) {
+        let mut seed = current.to_vec();
+        if k > 0 {
+            for (i, &d) in dofs.iter().enumerate() {
+                let u = ((k * 7 + i * 13 + k * k * 3) % 23) as f64 / 22.0;
+                let (l, h) = (lo[d].max(-3.1), hi[d].min(3.1));
+                seed[d] = l + (h - l) * u;
+            }
+        }
+        let sol = solve(model, dofs, &seed, &seed, target, opts);
+        if sol.converged {
+            let margin = dofs
+                .iter()
+                .map(|&d| (sol.q[d] - lo[d]).min(hi[d] - sol.q[d]))
+                .fold(f64::INFINITY, f64::min);
+            let dist: f64 = dofs.iter().map(|&d| (sol.q[d] - current[d]).powi(2)).sum();
+            if margin >= enough && roomy.as_ref().is_none_or(|(d, _)| dist < *d) {
+                roomy = Some((dist, sol.clone()));
+            }
+            if any.as_ref().is_none_or(|(d, _)| dist < *d) {
+                any = Some((dist, sol));
+            }
+        } else if closest
+            .as_ref()
+            .is_none_or(|c| sol.position_error < c.position_error)
+        {
+            closest = Some(sol);
+        }
+    }
+    match (roomy, any, closest) {
+        (Some((_, s)), _, _) | (None, Some((_, s)), _) => Ok(s),
+        (None, None, Some(c)) => Err(c),
+        (None, None, None) => unreachable!("at least one solve ran"),
+    }
+}
+
 /// World position of a point given in a link frame.
 pub fn point_in_world(
     model: &KinematicModel,
@@ -220,7 +273,7 @@ mod tests {
         let mut truth = r.home_configuration();
         let arm = &r.right.arm_dofs;
         for (k, &d) in arm.iter().enumerate() {
-            truth[d] += [0.3, -0.2, -0.4, 0.5, -0.3, 0.2][k];
+            truth[d] += [0.3, -0.2, -0.4, 0.5, 0.3, 0.2][k];
         }
         let goal = kin.fk(&truth)[r.right.palm_center];
         let seed = r.home_configuration();

@@ -196,7 +196,7 @@ fn box_around(
 
 /// Tray inside (see [`tray`]).
 pub const TRAY_CAVITY: Cavity = Cavity::Box {
-    half: [0.16, 0.12],
+    half: [0.12, 0.09],
     floor: 0.004,
     rim: 0.02,
 };
@@ -231,15 +231,19 @@ pub const BOTTLE_CAVITY: Cavity = Cavity::Cylinder {
     rim: 0.20,
 };
 
-/// Carton (sequential place): a small retail box 50 × 80 × 120 mm, 150 g (a tea or snack box;
-/// 50 mm fits the RH56's 0–95 mm graspable width).
+/// Carton (sequential place): a 200 ml drink carton standing upright, 40 × 52 × 105 mm, 210 g
+/// full (Tetra Brik 200 Slim class). The hand wraps its 40 mm side with the 52 mm side along
+/// the fingers: the curled RH56 fingers enclose about 50 mm in front of the palm (kinematic
+/// model), so a wider side pushes the box out of the palm instead (measured).
+pub const CARTON_SIZE: [f64; 3] = [0.04, 0.052, 0.105];
 pub fn carton(name: &str, pose: Isometry3<f64>) -> ObjectSpec {
-    standing_box(name, [0.05, 0.08, 0.12], 0.15, 0.6, pose)
+    standing_box(name, CARTON_SIZE, 0.21, 0.6, pose)
 }
 
-/// Tray (sequential place): 320 × 240 mm inside, 20 mm rim, 4 mm plastic, 300 g.
+/// Tray (sequential place): a small serving tray, 240 × 180 mm inside, 20 mm rim, 4 mm
+/// plastic, 250 g.
 pub fn tray(pose: Isometry3<f64>) -> ObjectSpec {
-    box_around("tray", TRAY_CAVITY, 0.3, 0.5, pose)
+    box_around("tray", TRAY_CAVITY, 0.25, 0.5, pose)
 }
 
 /// Basket (soft place): 280 × 200 mm inside, 120 mm walls, 6 mm, 400 g.
@@ -252,25 +256,30 @@ pub fn fruit_basket(pose: Isometry3<f64>) -> ObjectSpec {
     box_around("fruit_basket", FRUIT_BASKET_CAVITY, 0.35, 0.5, pose)
 }
 
-/// Medicine box (drawer close): 100 × 60 × 40 mm carton, 60 g.
+/// Medicine box (drawer close): a pill carton standing on its end, 30 × 50 × 85 mm, 50 g (the
+/// size of a 2 × 10-tablet blister pack box).
+pub const MEDICINE_BOX_SIZE: [f64; 3] = [0.03, 0.05, 0.085];
 pub fn medicine_box(pose: Isometry3<f64>) -> ObjectSpec {
-    standing_box("medicine_box", [0.10, 0.06, 0.04], 0.06, 0.6, pose)
+    standing_box("medicine_box", MEDICINE_BOX_SIZE, 0.05, 0.6, pose)
 }
 
 /// Mango (fruit place): ellipsoid hull, semi-axes 45 × 35 × 32 mm, 200 g (a small mango;
 /// 200–300 g is typical).
+pub const MANGO_SEMI_AXES: [f64; 3] = [0.045, 0.035, 0.032];
 pub fn mango(pose: Isometry3<f64>) -> ObjectSpec {
-    fruit("mango", [0.045, 0.035, 0.032], 0.2, 0.7, pose)
+    fruit("mango", MANGO_SEMI_AXES, 0.2, 0.7, pose)
 }
 
 /// Apple (bimanual place): 76 mm across, 70 mm tall, 180 g.
+pub const APPLE_SEMI_AXES: [f64; 3] = [0.038, 0.038, 0.035];
 pub fn apple(pose: Isometry3<f64>) -> ObjectSpec {
-    fruit("apple", [0.038, 0.038, 0.035], 0.18, 0.7, pose)
+    fruit("apple", APPLE_SEMI_AXES, 0.18, 0.7, pose)
 }
 
 /// Lemon (bimanual place): 70 × 54 × 54 mm, 110 g.
+pub const LEMON_SEMI_AXES: [f64; 3] = [0.035, 0.027, 0.027];
 pub fn lemon(pose: Isometry3<f64>) -> ObjectSpec {
-    fruit("lemon", [0.035, 0.027, 0.027], 0.11, 0.7, pose)
+    fruit("lemon", LEMON_SEMI_AXES, 0.11, 0.7, pose)
 }
 
 /// Container (pour water): an open cup, 90 mm inside diameter, 80 mm tall, 4 mm walls, 100 g.

@@ -51,6 +51,34 @@ impl From<Isometry3<f64>> for PoseSpec {
     }
 }
 
+impl ObjectShape {
+    /// Radius of a sphere about the shape frame's origin that holds the whole shape [m].
+    pub fn bounding_radius(&self) -> f64 {
+        match self {
+            ObjectShape::Cuboid { half_extents: h } => Vector3::from(*h).norm(),
+            ObjectShape::Sphere { radius } => *radius,
+            ObjectShape::Cylinder {
+                radius,
+                half_height,
+            } => radius.hypot(*half_height),
+            ObjectShape::Capsule {
+                radius,
+                half_height,
+            } => radius + half_height,
+            ObjectShape::ConvexHull { points } => points
+                .iter()
+                .map(|p| Vector3::from(*p).norm())
+                .fold(0.0, f64::max),
+            ObjectShape::Compound { parts } => parts
+                .iter()
+                .map(|(pose, shape)| {
+                    Vector3::from(pose.translation).norm() + shape.bounding_radius()
+                })
+                .fold(0.0, f64::max),
+        }
+    }
+}
+
 impl PoseSpec {
     pub fn to_isometry(&self) -> Isometry3<f64> {
         let [x, y, z, w] = self.rotation_xyzw;
@@ -241,4 +269,31 @@ pub struct ObjectJointSpec {
     pub parent_anchor: PoseSpec,
     pub child_anchor: PoseSpec,
     pub kind: ObjectJointKind,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bounding_radius_holds_each_shape() {
+        let b = ObjectShape::Cuboid {
+            half_extents: [0.03, 0.04, 0.12],
+        };
+        assert!((b.bounding_radius() - 0.13).abs() < 1e-12);
+        let c = ObjectShape::Compound {
+            parts: vec![(
+                PoseSpec {
+                    translation: [0.0, 0.0, 0.05],
+                    rotation_xyzw: [0.0, 0.0, 0.0, 1.0],
+                },
+                ObjectShape::Sphere { radius: 0.02 },
+            )],
+        };
+        assert!((c.bounding_radius() - 0.07).abs() < 1e-12);
+        let h = ObjectShape::ConvexHull {
+            points: vec![[0.0, 0.0, 0.0], [0.0, 0.3, 0.4]],
+        };
+        assert!((h.bounding_radius() - 0.5).abs() < 1e-12);
+    }
 }

@@ -267,8 +267,11 @@ impl RobotModel {
 /// Home arm joint angles [rad] for the left arm (the right arm mirrors joints 1, 4 and 6):
 /// among the IK solutions found from many seeds that put the palm centre at (0.38, ±0.18,
 /// 0.18) m facing down with the fingers forward, the one whose closest joint is farthest from
-/// its limit (joint 5, 0.19 rad from it: this arm's table-front poses are near its limits).
-const HOME_ARM: [f64; 6] = [-2.62, 1.637, 2.051, -2.549, 2.039, -2.061];
+/// its limit (joint 5, 0.19 rad from it: this arm's table-front poses are near its limits),
+/// taken in its wrist-flipped form (q4 + π, −q5, q6 + π: the same hand pose, checked by a
+/// test) so joint 4 starts 2.5 rad from its limits instead of 0.55 rad: from the unflipped
+/// form, carrying motions drove joint 4 into its limit.
+const HOME_ARM: [f64; 6] = [-2.62, 1.637, 2.051, 0.593, -2.039, 1.081];
 
 #[cfg(test)]
 mod tests {
@@ -290,6 +293,28 @@ mod tests {
             (0..24).collect::<Vec<_>>(),
             "every dof belongs to exactly one chain"
         );
+    }
+
+    /// The home pose: palms 0.18 m above the table front at y = ±0.18 m, facing down, and
+    /// joint 4 in its wrist-flipped form, far from its limits.
+    #[test]
+    fn home_puts_the_palms_down_at_the_table_front() {
+        let r = RobotModel::project_default();
+        let q = r.home_configuration();
+        let (lo, hi) = r.kinematics.dof_limits();
+        for s in Side::BOTH {
+            let c = r.side(s);
+            let p = r.link_pose(&q, c.palm_center);
+            let want = Vector3::new(0.38, 0.18 * s.sign(), 0.18);
+            assert!(
+                (p.translation.vector - want).norm() < 0.01,
+                "{s:?} palm at {p}"
+            );
+            let normal = p.rotation * Vector3::x();
+            assert!(normal.z < -0.9, "{s:?} palm normal {normal}");
+            let j4 = c.arm_dofs[3];
+            assert!(q[j4] - lo[j4] > 2.0 && hi[j4] - q[j4] > 2.0);
+        }
     }
 
     #[test]

@@ -42,6 +42,12 @@ pub struct PlanBuilder<'a> {
     pub rotation_weight: f64,
     /// Position tolerance under which an IK result is accepted [m].
     pub reach_tolerance: f64,
+    /// If set, joint-space moves pick the IK solution farthest from the joint limits (up to
+    /// this margin [rad]) instead of the one closest to the current configuration.
+    pub prefer_margin: Option<f64>,
+    /// Joint-space moves are stretched in time so no joint's peak speed exceeds this [rad/s]
+    /// (minimum-jerk peak = 1.875 · Δq / T).
+    pub max_joint_speed: f64,
 }
 
 impl<'a> PlanBuilder<'a> {
@@ -54,6 +60,8 @@ impl<'a> PlanBuilder<'a> {
             phases: vec![],
             rotation_weight: 0.2,
             reach_tolerance: 2e-3,
+            prefer_margin: None,
+            max_joint_speed: f64::INFINITY,
         }
     }
 
@@ -87,6 +95,17 @@ impl<'a> PlanBuilder<'a> {
             tick: self.targets.len(),
             position_error: sol.position_error,
             rotation_error: sol.rotation_error,
+        }
+    }
+
+    /// IK settings for the goal of a joint-space move: converged within the reach tolerance
+    /// (capped at 2 mm, 0.02 rad: a grasp goal must be accurate).
+    fn goal_options(&self) -> IkOptions {
+        IkOptions {
+            max_iterations: 300,
+            position_tolerance: self.reach_tolerance.min(2e-3),
+            rotation_tolerance: (10.0 * self.reach_tolerance).min(0.02),
+            ..IkOptions::default()
         }
     }
 
@@ -156,24 +175,18 @@ impl<'a> PlanBuilder<'a> {
             world_t_frame: goal,
             rotation_weight: self.rotation_weight,
         };
-        let opts = IkOptions {
-            max_iterations: 300,
-            ..IkOptions::default()
+        let opts = self.goal_options();
+        let solved = match self.prefer_margin {
+            Some(m) => {
+                ik::solve_multistart_with_margin(kin, &arm, &self.q, &target, &opts, RESTARTS, m)
+            }
+            None => ik::solve_multistart(kin, &arm, &self.q, &target, &opts, RESTARTS),
         };
-        let q_goal = match ik::solve_multistart(kin, &arm, &self.q, &target, &opts, RESTARTS) {
+        let q_goal = match solved {
             Ok(sol) => sol.q,
             Err(miss) => return Err(self.reach_error(side, segment, &miss)),
         };
-        let start = self.q.clone();
-        let n = self.ticks(duration);
-        for k in 1..=n {
-            let s = min_jerk(k as f64 / n as f64);
-            for &d in &arm {
-                self.q[d] = start[d] + (q_goal[d] - start[d]) * s;
-            }
-            self.targets.push(self.q.clone());
-        }
-        Ok(self)
+        Ok(self.move_joints(&arm, &q_goal, duration))
     }
 
     /// [`Self::move_frame_joint_space`] for the palm centre.
@@ -198,6 +211,111 @@ impl<'a> PlanBuilder<'a> {
     ) -> Result<&mut Self, ReachError> {
         let link = self.robot.side(side).palm_center;
         self.move_frame(side, link, Isometry3::identity(), goal, duration, segment)
+    }
+
+    /// Moves the configuration indices `dofs` to their values in `goal` (a full configuration)
+    /// with a minimum-jerk profile in joint space.
+    pub fn move_joints(&mut self, dofs: &[usize], goal: &[f64], duration: f64) -> &mut Self {
+        let start = self.q.clone();
+        let span = dofs
+            .iter()
+            .map(|&d| (goal[d] - start[d]).abs())
+            .fold(0.0, f64::max);
+        let n = self.ticks(duration.max(1.875 * span / self.max_joint_speed));
+        for k in 1..=n {
+            let s = min_jerk(k as f64 / n as f64);
+            for &d in dofs {
+                self.q[d] = start[d] + (goal[d] - start[d]) * s;
+            }
+            self.targets.push(self.q.clone());
+        }
+        self
+    }
+
+    /// Moves the palm centres of several arms at once, each along its straight minimum-jerk
+    /// path to its goal (bimanual motions), solving IK per arm each tick.
+    pub fn move_palms(
+        &mut self,
+        goals: &[(Side, Isometry3<f64>)],
+        duration: f64,
+        segment: &str,
+    ) -> Result<&mut Self, ReachError> {
+        let kin = &self.robot.kinematics;
+        let fk = kin.fk(&self.q);
+        let starts: Vec<Isometry3<f64>> = goals
+            .iter()
+            .map(|(s, _)| fk[self.robot.side(*s).palm_center])
+            .collect();
+        let n = self.ticks(duration);
+        let opts = IkOptions::default();
+        for k in 1..=n {
+            let s = min_jerk(k as f64 / n as f64);
+            for ((side, goal), start) in goals.iter().zip(&starts) {
+                let c = self.robot.side(*side);
+                let p = start.translation.vector.lerp(&goal.translation.vector, s);
+                let r = start.rotation.slerp(&goal.rotation, s);
+                let target = IkTarget {
+                    link: c.palm_center,
+                    link_t_frame: Isometry3::identity(),
+                    world_t_frame: Isometry3::from_parts(Translation3::from(p), r),
+                    rotation_weight: self.rotation_weight,
+                };
+                let sol = ik::solve(kin, &c.arm_dofs, &self.q, &self.q, &target, &opts);
+                if sol.position_error > self.reach_tolerance
+                    || sol.rotation_error > 20.0 * self.reach_tolerance
+                {
+                    return Err(self.reach_error(*side, segment, &sol));
+                }
+                self.q = sol.q;
+            }
+            self.targets.push(self.q.clone());
+        }
+        Ok(self)
+    }
+
+    /// Moves the palm centres of several arms at once by a joint-space minimum-jerk motion
+    /// (free space): each arm's goal by multistart IK, closest to its current configuration.
+    pub fn move_palms_joint_space(
+        &mut self,
+        goals: &[(Side, Isometry3<f64>)],
+        duration: f64,
+        segment: &str,
+    ) -> Result<&mut Self, ReachError> {
+        let kin = &self.robot.kinematics;
+        let opts = self.goal_options();
+        let mut goal_q = self.q.clone();
+        let mut dofs = vec![];
+        for (side, goal) in goals {
+            let c = self.robot.side(*side);
+            let target = IkTarget {
+                link: c.palm_center,
+                link_t_frame: Isometry3::identity(),
+                world_t_frame: *goal,
+                rotation_weight: self.rotation_weight,
+            };
+            let solved = match self.prefer_margin {
+                Some(m) => ik::solve_multistart_with_margin(
+                    kin,
+                    &c.arm_dofs,
+                    &self.q,
+                    &target,
+                    &opts,
+                    RESTARTS,
+                    m,
+                ),
+                None => ik::solve_multistart(kin, &c.arm_dofs, &self.q, &target, &opts, RESTARTS),
+            };
+            match solved {
+                Ok(sol) => {
+                    for &d in &c.arm_dofs {
+                        goal_q[d] = sol.q[d];
+                    }
+                    dofs.extend(c.arm_dofs.iter().copied());
+                }
+                Err(miss) => return Err(self.reach_error(*side, segment, &miss)),
+            }
+        }
+        Ok(self.move_joints(&dofs, &goal_q, duration))
     }
 
     /// Blends the hand actuators of `side` to `hand` (one value per actuator) with a

@@ -42,7 +42,7 @@ pub struct PlacementRequest {
 }
 
 /// A placed object: its pose on the table (frame at the bottom centre).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Placement {
     pub name: String,
     pub pose: Isometry3<f64>,
@@ -143,7 +143,18 @@ pub fn sample_layout(
     rng: &mut impl Rng,
     checks: &LayoutChecks,
 ) -> Result<Vec<Placement>, LayoutError> {
-    let mut placed: Vec<Placement> = vec![];
+    sample_more(&[], requests, rng, checks)
+}
+
+/// [`sample_layout`] around `existing` placements (kept clear of, never moved); returns the
+/// new placements only.
+pub fn sample_more(
+    existing: &[Placement],
+    requests: &[PlacementRequest],
+    rng: &mut impl Rng,
+    checks: &LayoutChecks,
+) -> Result<Vec<Placement>, LayoutError> {
+    let mut placed: Vec<Placement> = existing.to_vec();
     for r in requests {
         let ok = |a: [f64; 2]| a.iter().all(|v| v.is_finite()) && a[0] <= a[1];
         if !(ok(r.x) && ok(r.y) && ok(r.yaw) && r.radius.is_finite() && r.radius > 0.0) {
@@ -202,7 +213,7 @@ pub fn sample_layout(
             }
         }
     }
-    Ok(placed)
+    Ok(placed.split_off(existing.len()))
 }
 
 #[cfg(test)]

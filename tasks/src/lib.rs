@@ -1,7 +1,15 @@
-//! `tasks`: the six tabletop tasks, demonstrator profiles, the perception model and the demo
-//! file format. So far: seeded layout sampling ([`layout`]) and the staged-success predicates
-//! and failure labels ([`success`]); the tasks themselves are the next
-//! issue.
+//! `tasks`: the six tabletop tasks ([`task::Task`], one file each), their seeded layouts
+//! ([`layout`]), staged-success predicates and failure labels ([`success`]) and the privileged
+//! oracle that proves each solvable ([`oracle`]). Demonstrators, perception and the demo file
+//! format come with the demonstrations issue.
+pub mod bimanual_place;
+pub mod drawer_close;
+pub mod fruit_place;
 pub mod layout;
+pub mod oracle;
+pub mod pour_water;
+pub mod sequential_place;
+pub mod soft_place;
 pub mod success;
+pub mod task;
 pub use scenes;

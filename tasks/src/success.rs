@@ -126,6 +126,49 @@ pub fn fraction_in_cavity(
         / points.len() as f64
 }
 
+/// An object counts as lifted once it rose this much above its start [m].
+pub const LIFTED: f64 = 0.02;
+/// A lifted object that last left the hand farther than this from its target (horizontally)
+/// was dropped; nearer, it was put in the wrong place [m].
+pub const DROP_DISTANCE: f64 = 0.08;
+/// Largest speed between the last two recorded frames for an object at rest [m/s].
+pub const REST_SPEED: f64 = 0.02;
+
+/// The failure label of a placement stage that failed, for `object` meant to end at `target`.
+pub fn placement_failure(frames: &[Frame], object: usize, target: &Vector3<f64>) -> FailureLabel {
+    let Some(last) = frames.last() else {
+        return FailureLabel::Timeout;
+    };
+    if max_rise(frames, object) < LIFTED {
+        return FailureLabel::MissedGrasp;
+    }
+    if !released(last, object) {
+        return FailureLabel::Timeout;
+    }
+    let left_hand_at = frames
+        .iter()
+        .rev()
+        .find(|f| !released(f, object))
+        .map(|f| f.objects[object].translation.vector);
+    match left_hand_at {
+        Some(p) if (p - target).xy().norm() <= DROP_DISTANCE => FailureLabel::WrongRegion,
+        _ => FailureLabel::Dropped,
+    }
+}
+
+/// Whether `object` moved slower than [`REST_SPEED`] between the last two frames.
+pub fn at_rest(frames: &[Frame], object: usize) -> bool {
+    match frames {
+        [.., a, b] => {
+            let dt = (b.time - a.time).max(1e-9);
+            (b.objects[object].translation.vector - a.objects[object].translation.vector).norm()
+                / dt
+                < REST_SPEED
+        }
+        _ => true,
+    }
+}
+
 /// Largest height an object reached above its start over an episode [m] (lifted or not).
 pub fn max_rise(frames: &[Frame], object: usize) -> f64 {
     let Some(z0) = frames.first().map(|f| f.objects[object].translation.z) else {

@@ -1,0 +1,197 @@
+//! Runs the privileged oracle on one trial and prints, every 0.5 s, the plan phase, the pose
+//! of each task object (first object of each role) and which robot links touch it; with
+//! `SNAP=t1,t2` it also writes depth views to /tmp/probe (development aid).
+//! `oracle_trace TASK TRIAL`
+use scenes::config::PhysicsConfig;
+use scenes::executor::{ExecOptions, RobotPlan, execute};
+use std::sync::Arc;
+use tasks::task;
+
+fn main() {
+    let a: Vec<String> = std::env::args().skip(1).collect();
+    let t = task::by_id(&a[0]).expect("task id");
+    let trial: u64 = a.get(1).map(|s| s.parse().unwrap()).unwrap_or(0);
+    let robot = Arc::new(scenes::robot::RobotModel::project_default());
+    let layout = t.sample_layout(&robot, trial).unwrap();
+    for p in &layout.placements {
+        println!(
+            "{:14} at {:.3?} yaw {:.2}",
+            p.name,
+            p.pose.translation.vector,
+            p.pose.rotation.euler_angles().2
+        );
+    }
+    let mut scene = t
+        .build(robot.clone(), PhysicsConfig::default(), &layout)
+        .unwrap();
+    let steps = t.script(&layout);
+    let names: Vec<String> = robot
+        .kinematics
+        .links()
+        .iter()
+        .map(|l| l.name.clone())
+        .collect();
+    let roles: Vec<(String, usize)> = scene
+        .roles
+        .iter()
+        .filter(|(r, v)| !v.is_empty() && r.as_str() != "distractors" && r.as_str() != "water")
+        .map(|(r, v)| (r.clone(), v[0]))
+        .collect();
+    let task::TaskScene {
+        world,
+        roles: sroles,
+        layout: slayout,
+        ..
+    } = &mut scene;
+    let run = tasks::oracle::run_script(
+        &robot,
+        world,
+        &steps,
+        &|w, n| t.true_pose(sroles, slayout, w, n),
+        &|n| t.grip(n),
+        &ExecOptions {
+            record_every: 5,
+            settle_time: task::SETTLE_TIME,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    if let Some(h) = &run.log.health {
+        println!("HEALTH {h:?}");
+    }
+    let plan = run.plan.clone();
+    let frames = run.log.frames.clone();
+    // Snapshots: replay the played plan open-loop in a fresh world (close to, not exactly,
+    // the closed-loop run).
+    let snaps: Vec<f64> = std::env::var("SNAP")
+        .map(|v| v.split(',').map(|x| x.parse().unwrap()).collect())
+        .unwrap_or_default();
+    if !snaps.is_empty() {
+        let mut again = t
+            .build(robot.clone(), PhysicsConfig::default(), &layout)
+            .unwrap();
+        let mut cut = 0;
+        for &ts in &snaps {
+            let k = ((ts / plan.control_dt) as usize).min(plan.targets.len() - 1);
+            let part = RobotPlan {
+                control_dt: plan.control_dt,
+                targets: plan.targets[cut..=k].to_vec(),
+                phases: vec![],
+            };
+            execute(&mut again.world, &part, &ExecOptions::default()).unwrap();
+            cut = k + 1;
+            snap(&again.world, ts);
+        }
+    }
+    let mut next = 0.0;
+    for f in &frames {
+        let step: f64 = std::env::var("EVERY")
+            .map(|v| v.parse().unwrap())
+            .unwrap_or(0.5);
+        if f.time + 1e-9 < next {
+            continue;
+        }
+        next = f.time + step;
+        let tick = ((f.time / plan.control_dt) as usize).min(plan.targets.len() - 1);
+        let ph = plan
+            .phases
+            .iter()
+            .rev()
+            .find(|p| p.start_tick <= tick)
+            .map(|p| p.name.as_str())
+            .unwrap_or("-");
+        let mut line = format!("{:5.1} {:22}", f.time, ph);
+        for (r, i) in &roles {
+            let p = f.objects[*i].translation.vector;
+            let touch: Vec<&str> = f
+                .contacts
+                .iter()
+                .filter(|c| c.object == *i)
+                .map(|c| {
+                    names[c.link]
+                        .trim_start_matches("right_")
+                        .trim_start_matches("left_")
+                })
+                .collect();
+            line += &format!(
+                " | {r} {:.3} {:.3} {:.3} t{:.2} {}",
+                p.x,
+                p.y,
+                p.z,
+                tasks::success::tilt(&f.objects[*i]),
+                if std::env::var_os("LINKS").is_some() {
+                    touch.join(",")
+                } else {
+                    touch.len().to_string()
+                }
+            );
+        }
+        println!("{line}");
+    }
+    println!("{:?}", t.evaluate(&scene, &run.log));
+}
+
+fn snap(world: &scenes::world::World, ts: f64) {
+    use nalgebra::Vector3;
+    let robot = world.robot().clone();
+    let focus = world.link_pose(robot.right.palm_center).translation.vector;
+    for (vi, off) in [
+        Vector3::new(0.0, -0.5, 0.1),
+        Vector3::new(0.5, 0.0, 0.1),
+        Vector3::new(0.01, 0.0, 0.6),
+        Vector3::new(-0.45, -0.35, 0.3),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let cam = scenes::camera::Camera::looking_at(
+            scenes::camera::Intrinsics::d435i_848x480().downsampled(2),
+            (focus + off).into(),
+            focus.into(),
+        );
+        let img = scenes::camera::render(world, &cam);
+        let (w, h) = (img.intrinsics.width, img.intrinsics.height);
+        let mut px = Vec::with_capacity(w * h * 3);
+        for i in 0..w * h {
+            let z = img.depth[i];
+            let shade = if z > 0.0 {
+                (1.3 - z as f64 * 1.2).clamp(0.2, 1.0)
+            } else {
+                0.0
+            };
+            let base: [f64; 3] = match img.labels[i] {
+                Some(scenes::world::Tag::Object(o)) => [
+                    [255.0, 40.0, 40.0],
+                    [200.0, 120.0, 60.0],
+                    [230.0, 200.0, 120.0],
+                    [120.0, 200.0, 90.0],
+                ][o % 4],
+                Some(scenes::world::Tag::Robot(l)) => {
+                    let n = &robot.kinematics.links()[l].name;
+                    if n.contains("thumb") {
+                        [60.0, 230.0, 60.0]
+                    } else if n.contains("index") {
+                        [250.0, 230.0, 50.0]
+                    } else if n.contains("middle") {
+                        [50.0, 230.0, 230.0]
+                    } else if n.contains("ring") {
+                        [230.0, 60.0, 230.0]
+                    } else if n.contains("pinky") {
+                        [255.0, 150.0, 0.0]
+                    } else {
+                        [90.0, 90.0, 255.0]
+                    }
+                }
+                Some(_) => [170.0, 170.0, 170.0],
+                None => [0.0, 0.0, 0.0],
+            };
+            for b in base {
+                px.push((b * shade) as u8);
+            }
+        }
+        let mut out = format!("P6\n{w} {h}\n255\n").into_bytes();
+        out.extend(px);
+        std::fs::create_dir_all("/tmp/probe").unwrap();
+        std::fs::write(format!("/tmp/probe/task_{ts:.1}_{vi}.ppm"), out).unwrap();
+    }
+}

@@ -1,0 +1,239 @@
+//! **Bimanual place.**
+//!
+//! *Task.* The left hand grasps an apple and the right hand a lemon; both are lifted together
+//! and set down at the same time on two target spots.
+//!
+//! *Randomizations (per trial, seeded by task and trial).* Apple x ∈ [0.34, 0.48] m, y ∈
+//! [0.20, 0.38] m; lemon x ∈ [0.34, 0.48] m, y ∈ [−0.38, −0.20] m, yaw 90° ± 0.4 rad; the
+//! two targets (5 cm radius spots) x ∈ [0.46, 0.56] m, y ∈ ±[0.06, 0.16] m; two distractors.
+//! Each fruit position is kept only if its grasp, pre-grasp and target poses are reachable.
+//!
+//! *Success (after a 1 s settle).* Stage 1 "lifted together": in some recorded frame both
+//! fruit are at least 5 cm above their starts while each touches a robot link. Stage 2 "apple
+//! at target" and stage 3 "lemon at target": the fruit's centre is within 4 cm of its target
+//! spot (horizontally) and rests on the table (centre less than 1 cm above its start height).
+//! Stage 4 "both released": no robot link touches either, both at rest. Failure labels:
+//! missed grasp (stage 1, a fruit never lifted), dropped (stage 1 otherwise), placement labels
+//! for stages 2–3, timeout for stage 4.
+
+use crate::layout::{LayoutError, Placement, PlacementRequest};
+use crate::oracle::{self, Grip, Style};
+use crate::success::{self, FailureLabel, Outcome, Stage, at_rest, released};
+use crate::task::{self, Layout, Sampler, Step, Task, TaskScene};
+use nalgebra::{Isometry3, Vector3};
+use scenes::config::PhysicsConfig;
+use scenes::description::Side;
+use scenes::executor::EpisodeLog;
+use scenes::library::{self, APPLE_SEMI_AXES, LEMON_SEMI_AXES};
+use scenes::robot::RobotModel;
+use scenes::world::WorldError;
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+pub struct BimanualPlace;
+
+/// Both fruit must be this far above their starts at the same time [m].
+pub const LIFTED_TOGETHER: f64 = 0.05;
+/// Target spot radius [m].
+pub const TARGET_RADIUS: f64 = 0.04;
+const LIFT: f64 = 0.10;
+const FRUIT: [(&str, &str, Side); 2] = [
+    ("apple", "target_left", Side::Left),
+    ("lemon", "target_right", Side::Right),
+];
+
+/// The oracle's grips.
+pub fn grip(fruit: &str) -> Grip {
+    let top = Style::Top {
+        pitch: 25f64.to_radians(),
+    };
+    if fruit == "apple" {
+        Grip::opposed(top, 2.0 * APPLE_SEMI_AXES[0], APPLE_SEMI_AXES[2], None)
+    } else {
+        let mut g = Grip::opposed(
+            top,
+            2.0 * LEMON_SEMI_AXES[1],
+            LEMON_SEMI_AXES[2],
+            Some(Vector3::y()),
+        );
+        g.closed = [1.308, 0.35, 0.8, 0.8, 0.8, 0.8];
+        g
+    }
+}
+
+fn on_spot(spot: &Isometry3<f64>, fruit: &Isometry3<f64>) -> Isometry3<f64> {
+    Isometry3::from_parts(spot.translation, fruit.rotation)
+}
+
+impl Task for BimanualPlace {
+    fn id(&self) -> &'static str {
+        "bimanual_place"
+    }
+    fn stage_names(&self) -> &'static [&'static str] {
+        &[
+            "lifted together",
+            "apple at target",
+            "lemon at target",
+            "both released",
+        ]
+    }
+    fn sample_layout(&self, robot: &RobotModel, trial: u64) -> Result<Layout, LayoutError> {
+        let mut s = Sampler::new(self.id(), trial);
+        s.place(
+            &[
+                PlacementRequest {
+                    name: "target_left".into(),
+                    radius: 0.05,
+                    x: [0.46, 0.56],
+                    y: [0.06, 0.16],
+                    yaw: [0.0, 0.0],
+                },
+                PlacementRequest {
+                    name: "target_right".into(),
+                    radius: 0.05,
+                    x: [0.46, 0.56],
+                    y: [-0.16, -0.06],
+                    yaw: [0.0, 0.0],
+                },
+            ],
+            &task::anywhere,
+        )?;
+        for (k, (fruit, _, side)) in FRUIT.iter().enumerate() {
+            let reach = move |placed: &[Placement], p: &Placement| {
+                oracle::feasible_heading(
+                    robot,
+                    *side,
+                    &p.pose,
+                    &grip(fruit),
+                    &[on_spot(&placed[k].pose, &p.pose)],
+                )
+                .is_some()
+            };
+            let y = if *side == Side::Left {
+                [0.20, 0.38]
+            } else {
+                [-0.38, -0.20]
+            };
+            s.place(
+                &[PlacementRequest {
+                    name: (*fruit).into(),
+                    radius: 0.045,
+                    x: [0.34, 0.48],
+                    y,
+                    yaw: [90f64.to_radians() - 0.4, 90f64.to_radians() + 0.4],
+                }],
+                &reach,
+            )?;
+        }
+        s.place(&task::distractor_requests(2), &task::anywhere)?;
+        Ok(s.finish())
+    }
+    fn build(
+        &self,
+        robot: Arc<RobotModel>,
+        physics: PhysicsConfig,
+        layout: &Layout,
+    ) -> Result<TaskScene, WorldError> {
+        let mut world = task::new_world(robot, physics)?;
+        let mut roles = BTreeMap::new();
+        roles.insert(
+            "apple".into(),
+            vec![world.add_object(library::apple(layout.pose("apple")))?],
+        );
+        roles.insert(
+            "lemon".into(),
+            vec![world.add_object(library::lemon(layout.pose("lemon")))?],
+        );
+        roles.insert(
+            "distractors".into(),
+            task::add_distractors(&mut world, layout)?,
+        );
+        world.step();
+        Ok(TaskScene {
+            world,
+            layout: layout.clone(),
+            roles,
+            joints: BTreeMap::new(),
+        })
+    }
+    fn script(&self, layout: &Layout) -> Vec<Step> {
+        let mut grasps = vec![];
+        let mut carries = vec![];
+        let mut releases = vec![];
+        for (fruit, spot, side) in FRUIT {
+            grasps.push(Step::Grasp {
+                hand: side,
+                object: fruit.into(),
+            });
+            carries.push(Step::Carry {
+                hand: side,
+                object: fruit.into(),
+                to: on_spot(&layout.pose(spot), &layout.pose(fruit)),
+                lift: LIFT,
+            });
+            releases.push(Step::Release {
+                hand: side,
+                object: fruit.into(),
+            });
+        }
+        vec![
+            Step::Together(grasps),
+            Step::Together(carries),
+            Step::Together(releases),
+        ]
+    }
+    fn evaluate(&self, scene: &TaskScene, log: &EpisodeLog) -> Outcome {
+        let (Some(last), None) = (log.frames.last(), &log.health) else {
+            return Outcome::physics_invalid(self.stage_names());
+        };
+        let ids: Vec<usize> = FRUIT.iter().map(|(f, _, _)| scene.object(f)).collect();
+        let z0: Vec<f64> = ids
+            .iter()
+            .map(|&i| log.frames[0].objects[i].translation.z)
+            .collect();
+        let together = log.frames.iter().any(|f| {
+            ids.iter()
+                .zip(&z0)
+                .all(|(&i, z)| f.objects[i].translation.z - z >= LIFTED_TOGETHER && !released(f, i))
+        });
+        let mut stages = vec![Stage {
+            name: self.stage_names()[0].into(),
+            success: together,
+        }];
+        for (k, (_, spot, _)) in FRUIT.iter().enumerate() {
+            let p = last.objects[ids[k]].translation.vector;
+            let t = scene.layout.pose(spot).translation.vector;
+            stages.push(Stage {
+                name: self.stage_names()[1 + k].into(),
+                success: (p - t).xy().norm() <= TARGET_RADIUS && p.z - z0[k] < 0.01,
+            });
+        }
+        stages.push(Stage {
+            name: self.stage_names()[3].into(),
+            success: ids
+                .iter()
+                .all(|&i| released(last, i) && at_rest(&log.frames, i)),
+        });
+        Outcome::from_stages(stages, |k| match k {
+            0 => {
+                if ids
+                    .iter()
+                    .any(|&i| success::max_rise(&log.frames, i) < success::LIFTED)
+                {
+                    FailureLabel::MissedGrasp
+                } else {
+                    FailureLabel::Dropped
+                }
+            }
+            1 | 2 => success::placement_failure(
+                &log.frames,
+                ids[k - 1],
+                &scene.layout.pose(FRUIT[k - 1].1).translation.vector,
+            ),
+            _ => FailureLabel::Timeout,
+        })
+    }
+    fn grip(&self, object: &str) -> Grip {
+        grip(object)
+    }
+}

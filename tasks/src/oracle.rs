@@ -1,0 +1,1035 @@
+//! The privileged oracle's motion primitives: a scripted grasp–carry–release controller that
+//! reads the true object poses (it is a test fixture proving each task solvable and each
+//! predicate right, never a method and never a table row). It produces joint targets with the
+//! kinematic model's IK; the executor plays them with real contacts, so a grasp holds only if
+//! friction holds it.
+//!
+//! The one grasp is the side wrap measured in `scenes::scenario` (the power grasp): palm
+//! vertical against the object, fingers horizontal and curling round its far side, thumb bent
+//! under. Its geometry is expressed relative to the object's thickness `across` (palm normal
+//! direction) so the same primitive takes cartons, fruit, the bottle and the plush toy.
+
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use scenes::description::Side;
+use scenes::robot::RobotModel;
+use scenes::script::{PlanBuilder, ReachError};
+
+/// Gap between the palm centre frame's origin and the surface the object rests against, along
+/// the palm normal [m] (measured for the power grasp: the 29 mm box centre at 35 mm).
+pub const PALM_SURFACE: f64 = 0.0205;
+/// Where the grasped object's centre sits along the fingers (hand z) and across them (hand y)
+/// in the hand-base frame [m] (power-grasp geometry: between the proximal and middle phalanges).
+pub const GRIP_ALONG_FINGERS: f64 = 0.135;
+pub const GRIP_ACROSS_FINGERS: f64 = -0.005;
+/// Hand postures (thumb yaw, thumb pitch, index, middle, ring, pinky) [rad]: open with the
+/// thumb a little bent (so it passes under the object), and the power wrap's target (fingers
+/// at their limit: each stops on the object and squeezes with its motor's stiffness).
+pub const PRESHAPE: [f64; 6] = [0.0, 0.3, 0.0, 0.0, 0.0, 0.0];
+/// Fully open (release: the thumb lifts off too, so backing away does not drag the object).
+pub const OPEN: [f64; 6] = [0.0; 6];
+pub const WRAP: [f64; 6] = [0.0, 0.6, 1.47, 1.47, 1.47, 1.47];
+/// How far below the nominal place pose the hand goes [m]: the object sags and tilts a little
+/// in the grip, so the hand presses it onto its support until it stands square.
+const PLACE_PRESS: f64 = 0.01;
+/// Height above the grasp and place poses that layouts check for reach [m] (the carries lift
+/// 5–17 cm).
+const CHECK_LIFT: f64 = 0.12;
+/// Largest IK position error the oracle accepts on a path [m].
+const REACH_TOLERANCE: f64 = 8e-3;
+/// Free-space moves choose IK solutions at least this far from every joint limit when they
+/// can [rad] (the Cartesian segments that follow then have room).
+const JOINT_MARGIN: f64 = 0.3;
+/// Peak joint speed of the oracle's joint-space moves [rad/s] (a third of the RM65's joint
+/// speeds; calm motions keep the fingers from whipping).
+const JOINT_SPEED: f64 = 1.0;
+/// Free-space transfers rise to at least this hand-base height [m] (the wrist then clears the
+/// 105 mm cartons) and move at this peak speed [m/s].
+const TRAVEL_HEIGHT: f64 = 0.20;
+const TRAVEL_SPEED: f64 = 0.3;
+/// Free-space moves end this far above the pre-grasp [m] (clear of the tallest objects).
+const APPROACH_HEIGHT: f64 = 0.12;
+/// Pre-grasp stand-off along the palm normal [m], and how high above the grasp it starts.
+const STANDOFF: f64 = 0.08;
+const STANDOFF_RISE: f64 = 0.03;
+
+fn frame(x: Vector3<f64>, y: Vector3<f64>, z: Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(Matrix3::from_columns(
+        &[x, y, z],
+    )))
+}
+
+/// How the hand meets the object.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Style {
+    /// Palm vertical against the object's side, fingers horizontal, index up.
+    Side,
+    /// Palm facing down onto the object, fingers forward and tipped down by `pitch` [rad],
+    /// thumb opposing the fingers across the object.
+    Top { pitch: f64 },
+}
+
+/// How to grasp an object.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grip {
+    pub style: Style,
+    /// The grasp centre in the right hand's hand-base frame [m] (mirrored in y for the left).
+    pub centre_in_hand: Vector3<f64>,
+    /// Height of the grasp centre above the object's frame origin (its bottom) [m].
+    pub height: f64,
+    /// For boxes: the object-frame horizontal axis the palm normal (side) or the finger
+    /// direction (top) must lie along, either sign; `None` for round objects (any heading).
+    pub palm_axis: Option<Vector3<f64>>,
+    /// Hand posture while approaching, and once closed.
+    pub preshape: [f64; 6],
+    pub closed: [f64; 6],
+    /// With `palm_axis`: only its positive sign (the palm normal points along +axis).
+    pub signed: bool,
+    /// How far the heading may turn from `palm_axis` [rad], in 15° steps, nearest first
+    /// (0 for boxes; elongated round objects take ±45°).
+    pub axis_tolerance: f64,
+    /// Where the final straight approach starts, as the object's offset from its grasp place
+    /// in the right hand's hand-base frame (y mirrored for the left) [m]; `None`: the style's
+    /// default (side: back along the palm normal; top: from above). The release backs out the
+    /// same way.
+    pub approach_from: Option<Vector3<f64>>,
+    /// Closing time [s].
+    pub close_time: f64,
+    /// Posture the hand opens to on release.
+    pub release: [f64; 6],
+}
+
+impl Grip {
+    /// The side wrap of an object `across` thick (palm to finger pads) at `height`.
+    pub fn side(across: f64, height: f64, palm_axis: Option<Vector3<f64>>) -> Self {
+        Self {
+            style: Style::Side,
+            centre_in_hand: Vector3::new(
+                PALM_SURFACE + 0.5 * across,
+                GRIP_ACROSS_FINGERS,
+                GRIP_ALONG_FINGERS,
+            ),
+            height,
+            palm_axis,
+            preshape: PRESHAPE,
+            closed: WRAP,
+            signed: false,
+            axis_tolerance: 0.0,
+            approach_from: None,
+            close_time: 0.8,
+            release: OPEN,
+        }
+    }
+
+    /// The opposed-thumb grasp of a round object `diameter` wide, centre `height` above its
+    /// bottom: palm on the object, thumb (opposed, nearly straight) against the near side with
+    /// its middle segment, finger pads on the far side at the equator, fingers closing just
+    /// past contact. `style` Top tips the fingers down by the pitch (fruit, toy); Side wraps a
+    /// vertical cylinder (bottle). Found with `examples/grasp_probe.rs` (10/10 apple lifts
+    /// over ten shifted and turned starts): the object slides in along the thumb's line
+    /// ([`OPPOSED_APPROACH`]), since a thumb crossing its path shoves it away.
+    pub fn opposed(
+        style: Style,
+        diameter: f64,
+        height: f64,
+        palm_axis: Option<Vector3<f64>>,
+    ) -> Self {
+        let r = 0.5 * diameter;
+        // Centre on the thumb's line (hand frame x = 0.0033 + 0.829 s, z = 0.1011 + 0.559 s
+        // for a contact s along the thumb at yaw 1.308, pitch ≈ 0), with the palm touching.
+        let x = PALM_SURFACE + r + OPPOSED_CLEARANCE;
+        let s = (x - 0.0033) / 0.829;
+        Self {
+            style,
+            centre_in_hand: Vector3::new(x, OPPOSED_ACROSS, OPPOSED_ALONG + 0.559 * s),
+            height,
+            palm_axis,
+            preshape: [1.308, 0.05, 0.0, 0.0, 0.0, 0.0],
+            closed: [1.308, 0.3, 0.6, 0.6, 0.6, 0.6],
+            signed: false,
+            axis_tolerance: if palm_axis.is_some() {
+                45f64.to_radians()
+            } else {
+                0.0
+            },
+            approach_from: Some(OPPOSED_APPROACH),
+            close_time: 0.8,
+            release: [1.308, 0.05, 0.0, 0.0, 0.0, 0.0],
+        }
+    }
+}
+
+/// Opposed grasp: the object's centre 12 mm towards the index side of the palm centre line,
+/// 3.5 mm clear of the palm (measured best for the apple: centre (0.062, 0.012, 0.145)).
+const OPPOSED_ACROSS: f64 = 0.012;
+const OPPOSED_CLEARANCE: f64 = 0.0035;
+/// Opposed grasp: along the fingers, the centre sits 4 mm beyond the thumb-line fit (0.1011 +
+/// 0.559 s), which puts the apple's at the measured 0.145.
+const OPPOSED_ALONG: f64 = 0.105;
+/// Opposed grasp approach: the hand starts 5 cm back along the palm normal and 3.4 cm back
+/// along the fingers, so the object enters along the thumb.
+pub const OPPOSED_APPROACH: Vector3<f64> = Vector3::new(0.05, 0.0, 0.034);
+
+/// The oracle's grip for a round object `across` wide at the grasp, centre `height` above its
+/// bottom: the side wrap (the best grasp found so far for round objects; see the module doc).
+pub fn round_grip(across: f64, height: f64, palm_axis: Option<Vector3<f64>>) -> Grip {
+    Grip::side(across, height, palm_axis)
+}
+
+/// World orientation of the hand base for `style` with the fingers heading `psi` [rad] about
+/// the vertical. Side: the palm normal is the heading turned +90° (right hand) or −90° (left),
+/// index up on both. Top: palm down, fingers along the heading tipped down by the pitch.
+pub fn hand_orientation(side: Side, style: Style, psi: f64) -> UnitQuaternion<f64> {
+    let h = Vector3::new(psi.cos(), psi.sin(), 0.0);
+    match style {
+        Style::Side => {
+            let x = match side {
+                Side::Right => Vector3::new(-psi.sin(), psi.cos(), 0.0),
+                Side::Left => Vector3::new(psi.sin(), -psi.cos(), 0.0),
+            };
+            frame(x, h.cross(&x), h)
+        }
+        Style::Top { pitch } => {
+            let z = h * pitch.cos() - Vector3::z() * pitch.sin();
+            let x = -(Vector3::z() * pitch.cos() + h * pitch.sin());
+            frame(x, z.cross(&x), z)
+        }
+    }
+}
+
+/// The hand-base pose that grasps an object at `object` with `grip` at heading `psi`.
+pub fn grasp_pose(side: Side, object: &Isometry3<f64>, grip: &Grip, psi: f64) -> Isometry3<f64> {
+    let rot = hand_orientation(side, grip.style, psi);
+    let centre = object.translation.vector + Vector3::z() * grip.height;
+    let c = grip.centre_in_hand;
+    let c = match side {
+        Side::Right => c,
+        Side::Left => Vector3::new(c.x, -c.y, c.z),
+    };
+    Isometry3::from_parts(Translation3::from(centre - rot * c), rot)
+}
+
+/// Candidate headings for a grip on an object, best first: the palm normal along `palm_axis`
+/// (both signs) or every 30°, ordered by how close the fingers point to the arm's natural
+/// reach direction (forward, turned 30° towards the arm's own side).
+pub fn headings(side: Side, object: &Isometry3<f64>, grip: &Grip) -> Vec<f64> {
+    let natural = match side {
+        Side::Right => -30f64.to_radians(),
+        Side::Left => 30f64.to_radians(),
+    };
+    let mut cands: Vec<f64> = match grip.palm_axis {
+        Some(a) => {
+            let n = object.rotation * a;
+            let palm = n.y.atan2(n.x);
+            // Side, right hand: palm normal = heading + 90°, so heading = palm − 90° (left:
+            // + 90°); top: the fingers run along the axis.
+            let off = match (grip.style, side) {
+                (Style::Top { .. }, _) => 0.0,
+                (Style::Side, Side::Right) => -std::f64::consts::FRAC_PI_2,
+                (Style::Side, Side::Left) => std::f64::consts::FRAC_PI_2,
+            };
+            let base: Vec<f64> = if grip.signed {
+                vec![palm + off]
+            } else {
+                vec![palm + off, palm + off + std::f64::consts::PI]
+            };
+            let step = 15f64.to_radians();
+            let n = (grip.axis_tolerance / step + 1e-9).floor() as i32;
+            // Nearest the axis first; ties by the natural reach (the stable sort below keeps
+            // the axis order because it sorts by |k| first).
+            let mut v: Vec<(i32, f64)> = vec![];
+            for k in -n..=n {
+                for b in &base {
+                    v.push((k.abs(), b + k as f64 * step));
+                }
+            }
+            let wrap = |a: f64| {
+                (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI)
+                    - std::f64::consts::PI
+            };
+            v.sort_by(|a, b| {
+                a.0.cmp(&b.0).then(
+                    wrap(a.1 - natural)
+                        .abs()
+                        .total_cmp(&wrap(b.1 - natural).abs()),
+                )
+            });
+            return v.into_iter().map(|(_, c)| wrap(c)).collect();
+        }
+        None => (0..12)
+            .map(|k| natural + k as f64 * 30f64.to_radians())
+            .collect(),
+    };
+    let wrap = |a: f64| {
+        (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+    };
+    for c in &mut cands {
+        *c = wrap(*c);
+    }
+    cands.sort_by(|a, b| wrap(a - natural).abs().total_cmp(&wrap(b - natural).abs()));
+    cands
+}
+
+/// Whether the palm-centre pose of `hand_base` pose `pose` is reachable by `side`'s arm.
+pub fn hand_reachable(robot: &RobotModel, side: Side, pose: &Isometry3<f64>) -> bool {
+    let palm = *pose * base_t_palm(robot, side);
+    crate::layout::palm_reachable(robot, side, &palm)
+}
+
+/// The palm-centre frame in the hand-base frame.
+pub fn base_t_palm(robot: &RobotModel, side: Side) -> Isometry3<f64> {
+    let fk = robot.kinematics.fk(&robot.home_configuration());
+    let c = robot.side(side);
+    fk[c.hand_base].inverse() * fk[c.palm_center]
+}
+
+/// Pre-grasp hand pose for `style`: side grasps back off along the palm normal by `standoff`
+/// and rise by `rise`; top grasps come straight down from `standoff + rise` above.
+pub fn approach(style: Style, pose: &Isometry3<f64>, standoff: f64, rise: f64) -> Isometry3<f64> {
+    match style {
+        Style::Side => pregrasp(pose, standoff, rise),
+        Style::Top { .. } => Isometry3::from_parts(
+            Translation3::from(pose.translation.vector + Vector3::z() * (standoff + rise)),
+            pose.rotation,
+        ),
+    }
+}
+
+/// The pre-grasp hand pose of a grip: its `approach_from` offset (mirrored for the left hand),
+/// or the style's default.
+pub fn pregrasp_for(side: Side, grip: &Grip, g: &Isometry3<f64>) -> Isometry3<f64> {
+    match grip.approach_from {
+        None => approach(grip.style, g, STANDOFF, STANDOFF_RISE),
+        Some(a) => {
+            let a = mirror(side, a);
+            Isometry3::from_parts(
+                Translation3::from(g.translation.vector - g.rotation * a),
+                g.rotation,
+            )
+        }
+    }
+}
+
+/// Where free-space moves end before the straight descent to the pre-grasp: well above it for
+/// side grips (so the hand comes down beside the object), a little above it for grips with an
+/// approach offset (their pre-grasp is already above and behind the object).
+pub fn above_pregrasp(grip: &Grip, pre: &Isometry3<f64>) -> Isometry3<f64> {
+    let dz = if grip.approach_from.is_some() {
+        0.04
+    } else {
+        APPROACH_HEIGHT
+    };
+    Isometry3::from_parts(
+        Translation3::from(pre.translation.vector + Vector3::z() * dz),
+        pre.rotation,
+    )
+}
+
+fn mirror(side: Side, a: Vector3<f64>) -> Vector3<f64> {
+    match side {
+        Side::Right => a,
+        Side::Left => Vector3::new(a.x, -a.y, a.z),
+    }
+}
+
+/// Hand pose backed off along the palm normal by `standoff` and raised by `rise`.
+pub fn pregrasp(pose: &Isometry3<f64>, standoff: f64, rise: f64) -> Isometry3<f64> {
+    let n = pose.rotation * Vector3::x();
+    Isometry3::from_parts(
+        Translation3::from(pose.translation.vector - n * standoff + Vector3::z() * rise),
+        pose.rotation,
+    )
+}
+
+/// Whether the arm can go through `poses` (hand-base poses) the way the oracle plans: the
+/// first by a free-space IK solve with room to the limits, each next one by a local solve from
+/// the previous solution (as the straight segments do), so an arm that would have to switch IK
+/// branch in the middle of a carry is caught.
+pub fn chain_reachable(robot: &RobotModel, side: Side, poses: &[Isometry3<f64>]) -> bool {
+    use scenes::ik::{IkOptions, IkTarget, solve, solve_multistart_with_margin};
+    let c = robot.side(side);
+    let b2p = base_t_palm(robot, side);
+    let opts = IkOptions {
+        max_iterations: 300,
+        position_tolerance: 2e-3,
+        rotation_tolerance: 0.04,
+        ..IkOptions::default()
+    };
+    let target = |p: &Isometry3<f64>| IkTarget {
+        link: c.palm_center,
+        link_t_frame: Isometry3::identity(),
+        world_t_frame: *p * b2p,
+        rotation_weight: 0.2,
+    };
+    let mut q = robot.home_configuration();
+    for (k, p) in poses.iter().enumerate() {
+        let sol = if k == 0 {
+            match solve_multistart_with_margin(
+                &robot.kinematics,
+                &c.arm_dofs,
+                &q,
+                &target(p),
+                &opts,
+                20,
+                JOINT_MARGIN,
+            ) {
+                Ok(s) => s,
+                Err(_) => return false,
+            }
+        } else {
+            let s = solve(&robot.kinematics, &c.arm_dofs, &q, &q, &target(p), &opts);
+            if !s.converged {
+                return false;
+            }
+            s
+        };
+        q = sol.q;
+    }
+    true
+}
+
+/// The first heading from which the grasp and every `carried_to` pose of the object (the hand
+/// following it rigidly) can be reached the way the oracle moves: above the pre-grasp, down to
+/// it, in to the grasp, up, across and down to each target in turn.
+pub fn feasible_heading(
+    robot: &RobotModel,
+    side: Side,
+    object: &Isometry3<f64>,
+    grip: &Grip,
+    carried_to: &[Isometry3<f64>],
+) -> Option<f64> {
+    let up = |p: &Isometry3<f64>, dz: f64| {
+        Isometry3::from_parts(
+            Translation3::from(p.translation.vector + Vector3::z() * dz),
+            p.rotation,
+        )
+    };
+    headings(side, object, grip).into_iter().find(|&psi| {
+        let g = grasp_pose(side, object, grip, psi);
+        let pre = pregrasp_for(side, grip, &g);
+        let mut chain = vec![above_pregrasp(grip, &pre), pre, g, up(&g, CHECK_LIFT)];
+        for to in carried_to {
+            // The hand follows the object rigidly (a carry keeps its orientation; a pour
+            // target is tilted).
+            let moved = *to * object.inverse() * g;
+            if to.rotation.angle_to(&object.rotation) < 1e-6 {
+                chain.push(up(&moved, CHECK_LIFT));
+            }
+            chain.push(moved);
+        }
+        chain_reachable(robot, side, &chain)
+    })
+}
+
+/// An object held by a hand: where the hand base is relative to the object's frame at grasp.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Held {
+    pub side: Side,
+    /// Object pose when grasped.
+    pub object: Isometry3<f64>,
+    /// Hand-base pose when grasped.
+    pub hand: Isometry3<f64>,
+    /// The posture the hand opens to on release.
+    pub open: [f64; 6],
+    /// The grip's approach offset (hand frame, mirrored for the side): the release backs out
+    /// along it; `None`: up off the support, then back along the palm normal.
+    pub back_out: Option<Vector3<f64>>,
+}
+
+impl Held {
+    /// Hand-base pose that puts the held object's frame at `object_to` (the object's pose
+    /// relative to the hand is assumed unchanged: the oracle does not re-observe).
+    pub fn hand_for(&self, object_to: &Isometry3<f64>) -> Isometry3<f64> {
+        *object_to * self.object.inverse() * self.hand
+    }
+}
+
+/// Why the oracle could not plan.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum OracleError {
+    #[error("oracle: no reachable heading to grasp '{object}' with the {side:?} hand")]
+    NoHeading { object: String, side: Side },
+    #[error(transparent)]
+    Reach(#[from] ReachError),
+    #[error(transparent)]
+    Plan(#[from] scenes::executor::PlanError),
+}
+
+/// The plan under construction, with the oracle's primitives.
+pub struct Oracle<'a> {
+    pub robot: &'a RobotModel,
+    pub plan: PlanBuilder<'a>,
+}
+
+impl<'a> Oracle<'a> {
+    pub fn new(robot: &'a RobotModel, control_dt: f64, q0: &[f64]) -> Self {
+        let mut plan = PlanBuilder::new(robot, control_dt, q0);
+        plan.reach_tolerance = REACH_TOLERANCE;
+        plan.prefer_margin = Some(JOINT_MARGIN);
+        plan.max_joint_speed = JOINT_SPEED;
+        Self { robot, plan }
+    }
+
+    fn palm_goal(&self, side: Side, hand: &Isometry3<f64>) -> Isometry3<f64> {
+        *hand * base_t_palm(self.robot, side)
+    }
+
+    /// Moves the hand base of `side` to `hand` along a straight minimum-jerk path.
+    pub fn move_hand_base(
+        &mut self,
+        side: Side,
+        hand: &Isometry3<f64>,
+        duration: f64,
+        segment: &str,
+    ) -> Result<(), ReachError> {
+        let g = self.palm_goal(side, hand);
+        let mut straight = self.plan.clone();
+        match straight.move_palm(side, g, duration, segment) {
+            Ok(_) => self.plan = straight,
+            Err(e) => {
+                // Near a limit the per-tick IK can lag the line; a joint-space move to the goal
+                // (nearly straight over these short segments) is the fallback.
+                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
+                    eprintln!("oracle: straight '{segment}' failed ({e}); joint space");
+                }
+                self.plan
+                    .move_palm_joint_space(side, g, duration, segment)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Moves the hand base of `side` through free space to `goal`: straight up to the travel
+    /// height, across (turning to the goal's orientation) and down, so neither the hand nor
+    /// the wrist sweeps low over the table (joint-space paths between distant poses do).
+    pub fn transfer(&mut self, side: Side, goal: &Isometry3<f64>) -> Result<(), ReachError> {
+        let here = self.plan.link_pose(self.robot.side(side).hand_base);
+        let z = here
+            .translation
+            .z
+            .max(goal.translation.z)
+            .max(TRAVEL_HEIGHT);
+        let at = |p: &Isometry3<f64>, r: UnitQuaternion<f64>| {
+            Isometry3::from_parts(Translation3::new(p.translation.x, p.translation.y, z), r)
+        };
+        let up = at(&here, here.rotation);
+        let across = at(goal, goal.rotation);
+        let d_up = z - here.translation.z;
+        let d_across = (across.translation.vector - up.translation.vector).norm();
+        let turn = here.rotation.angle_to(&goal.rotation);
+        let d_down = z - goal.translation.z;
+        if d_up > 1e-3 {
+            self.move_hand_base(
+                side,
+                &up,
+                (1.875 * d_up / TRAVEL_SPEED).max(0.4),
+                "transfer",
+            )?;
+        }
+        self.move_hand_base_free(
+            side,
+            &across,
+            (1.875 * d_across / TRAVEL_SPEED)
+                .max(1.875 * turn / JOINT_SPEED)
+                .max(0.6),
+            "transfer",
+        )?;
+        if d_down > 1e-3 {
+            self.move_hand_base(
+                side,
+                goal,
+                (1.875 * d_down / TRAVEL_SPEED).max(0.4),
+                "transfer",
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Moves the hand base of `side` to `hand` by a joint-space motion, choosing the IK
+    /// solution with room to the joint limits.
+    pub fn move_hand_base_joint_space(
+        &mut self,
+        side: Side,
+        hand: &Isometry3<f64>,
+        duration: f64,
+        segment: &str,
+    ) -> Result<(), ReachError> {
+        let g = self.palm_goal(side, hand);
+        self.plan
+            .move_palm_joint_space(side, g, duration, segment)?;
+        Ok(())
+    }
+
+    /// Moves the hand base of `side` to `hand` in free space: straight if the arm can follow
+    /// the line, else by a joint-space motion.
+    pub fn move_hand_base_free(
+        &mut self,
+        side: Side,
+        hand: &Isometry3<f64>,
+        duration: f64,
+        segment: &str,
+    ) -> Result<(), ReachError> {
+        let g = self.palm_goal(side, hand);
+        // A straight line if the arm can follow it, else a joint-space move.
+        let mut straight = self.plan.clone();
+        match straight.move_palm(side, g, duration, segment) {
+            Ok(_) => self.plan = straight,
+            Err(e) => {
+                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
+                    eprintln!("oracle: straight '{segment}' failed ({e}); joint space");
+                }
+                self.plan
+                    .move_palm_joint_space(side, g, duration, segment)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Preshape, approach from the palm side, close: a side wrap of the object at `object`.
+    pub fn grasp(
+        &mut self,
+        side: Side,
+        name: &str,
+        object: &Isometry3<f64>,
+        grip: &Grip,
+        psi: f64,
+    ) -> Result<Held, OracleError> {
+        let g = grasp_pose(side, object, grip, psi);
+        self.plan.phase(&format!("reach {name}"));
+        self.plan.move_hand(side, &grip.preshape, 0.5);
+        // Free-space move to a point above the pre-grasp, then straight down to it: a joint-
+        // space path from far away can sweep low over the table.
+        let pre = pregrasp_for(side, grip, &g);
+        let above = above_pregrasp(grip, &pre);
+        self.transfer(side, &above)?;
+        self.move_hand_base(side, &pre, 0.8, "pre-grasp")?;
+        if grip.approach_from.is_none() {
+            self.move_hand_base(
+                side,
+                &approach(grip.style, &g, 0.75 * STANDOFF, 0.0),
+                0.5,
+                "pre-grasp",
+            )?;
+        }
+        self.move_hand_base(side, &g, 1.0, "grasp")?;
+        self.plan.phase(&format!("grasp {name}"));
+        self.plan
+            .move_hand(side, &grip.closed, grip.close_time)
+            .hold(0.4);
+        Ok(Held {
+            side,
+            object: *object,
+            hand: g,
+            open: grip.release,
+            back_out: grip.approach_from.map(|a| mirror(side, a)),
+        })
+    }
+
+    /// Lifts each held object by its `lift`, carries it above its `to` and lowers it there
+    /// (position; each hand keeps its orientation so the objects stay upright). Several
+    /// entries move together (bimanual), timed by the longest path.
+    pub fn carry(
+        &mut self,
+        moves: &[(Held, Isometry3<f64>, f64)],
+        name: &str,
+        speed: f64,
+    ) -> Result<(), ReachError> {
+        let mut lifts = vec![];
+        let mut overs = vec![];
+        let mut downs = vec![];
+        let (mut t_lift, mut t_carry) = (0.6f64, 0.6f64);
+        for (held, to, lift) in moves {
+            let side = held.side;
+            let here = self.plan.link_pose(self.robot.side(side).hand_base);
+            let target = Isometry3::from_parts(
+                Translation3::from(
+                    held.hand.translation.vector + to.translation.vector
+                        - held.object.translation.vector
+                        - Vector3::z() * PLACE_PRESS,
+                ),
+                held.hand.rotation,
+            );
+            let up = Vector3::z() * *lift;
+            let lift_to = Isometry3::from_parts(
+                Translation3::from(here.translation.vector + up),
+                held.hand.rotation,
+            );
+            let over = Isometry3::from_parts(
+                Translation3::from(target.translation.vector + up),
+                held.hand.rotation,
+            );
+            let dist = (over.translation.vector - lift_to.translation.vector).norm();
+            t_lift = t_lift.max(lift / speed);
+            t_carry = t_carry.max(1.875 * dist / speed);
+            lifts.push((side, self.palm_goal(side, &lift_to)));
+            overs.push((side, self.palm_goal(side, &over)));
+            downs.push((side, self.palm_goal(side, &target)));
+        }
+        self.plan.phase(&format!("lift {name}"));
+        self.palms_straight_or_joint(&lifts, t_lift, "lift")?;
+        self.plan.phase(&format!("carry {name}"));
+        // Straight if the arm can follow the line at this height, else a joint-space move
+        // (free space above everything).
+        self.palms_straight_or_joint(&overs, t_carry, "carry")?;
+        self.plan.phase(&format!("place {name}"));
+        self.palms_straight_or_joint(&downs, t_lift, "place")?;
+        self.plan.hold(0.3);
+        Ok(())
+    }
+
+    /// Several palms along straight lines if the arms can follow them, else joint space.
+    fn palms_straight_or_joint(
+        &mut self,
+        goals: &[(Side, Isometry3<f64>)],
+        duration: f64,
+        segment: &str,
+    ) -> Result<(), ReachError> {
+        let mut straight = self.plan.clone();
+        match straight.move_palms(goals, duration, segment) {
+            Ok(_) => self.plan = straight,
+            Err(e) => {
+                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
+                    let (lo, hi) = self.robot.kinematics.dof_limits();
+                    let q = straight.configuration();
+                    let near: Vec<String> = goals
+                        .iter()
+                        .flat_map(|(s, _)| self.robot.side(*s).arm_dofs.clone())
+                        .filter(|&d| q[d] - lo[d] < 0.05 || hi[d] - q[d] < 0.05)
+                        .map(|d| format!("dof {d} = {:.3} in [{:.3}, {:.3}]", q[d], lo[d], hi[d]))
+                        .collect();
+                    eprintln!(
+                        "oracle: straight '{segment}' failed ({e}); near limits: {near:?}; joint space"
+                    );
+                }
+                self.plan.move_palms_joint_space(goals, duration, segment)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Tilts the held object about the world axis `axis` through the grasp centre by `angle`
+    /// (in four slerped segments), holds, and turns it back.
+    pub fn pour(
+        &mut self,
+        held: &Held,
+        name: &str,
+        axis: &Vector3<f64>,
+        angle: f64,
+        hold: f64,
+    ) -> Result<(), ReachError> {
+        let side = held.side;
+        let start = self.plan.link_pose(self.robot.side(side).hand_base);
+        // Pivot: the object's axis 10 cm above its bottom, where the current hand holds it.
+        let obj_now = start * held.hand.inverse() * held.object;
+        let pivot = (obj_now * nalgebra::Point3::new(0.0, 0.0, POUR_PIVOT)).coords;
+        let Some(ax) = nalgebra::Unit::try_new(*axis, 1e-9) else {
+            return Ok(());
+        };
+        self.plan.phase(&format!("pour {name}"));
+        let segments = 4;
+        for k in 1..=segments {
+            let r = UnitQuaternion::from_axis_angle(&ax, angle * k as f64 / segments as f64);
+            let pose = Isometry3::from_parts(
+                Translation3::from(pivot + r * (start.translation.vector - pivot)),
+                r * start.rotation,
+            );
+            self.move_hand_base(side, &pose, 0.6, "pour")?;
+        }
+        self.plan.hold(hold);
+        self.plan.phase(&format!("unpour {name}"));
+        for k in (0..segments).rev() {
+            let r = UnitQuaternion::from_axis_angle(&ax, angle * k as f64 / segments as f64);
+            let pose = Isometry3::from_parts(
+                Translation3::from(pivot + r * (start.translation.vector - pivot)),
+                r * start.rotation,
+            );
+            self.move_hand_base(side, &pose, 0.6, "unpour")?;
+        }
+        Ok(())
+    }
+
+    /// Pushes with the flat open palm from `contact` along `direction` by `distance`, then
+    /// backs off.
+    pub fn push(
+        &mut self,
+        side: Side,
+        name: &str,
+        contact: &Vector3<f64>,
+        direction: &Vector3<f64>,
+        distance: f64,
+    ) -> Result<(), ReachError> {
+        let d = Vector3::new(direction.x, direction.y, 0.0).normalize();
+        let palm_dir = d.y.atan2(d.x);
+        let psi = match side {
+            Side::Right => palm_dir - std::f64::consts::FRAC_PI_2,
+            Side::Left => palm_dir + std::f64::consts::FRAC_PI_2,
+        };
+        let rot = hand_orientation(side, Style::Side, psi);
+        let b2p = base_t_palm(self.robot, side);
+        let base_at = |palm: Vector3<f64>| {
+            Isometry3::from_parts(Translation3::from(palm), rot) * b2p.inverse()
+        };
+        let touch = *contact - d * PALM_SURFACE;
+        self.plan.phase(&format!("reach {name}"));
+        self.plan.move_hand(side, &OPEN, 0.5);
+        self.move_hand_base_free(side, &base_at(touch - d * 0.08), 1.5, "pre-push")?;
+        self.move_hand_base(side, &base_at(touch - d * 0.01), 0.6, "pre-push")?;
+        self.plan.phase(&format!("push {name}"));
+        self.move_hand_base(
+            side,
+            &base_at(touch + d * distance),
+            (distance / 0.08).max(1.0),
+            "push",
+        )?;
+        self.plan.phase(&format!("withdraw {name}"));
+        self.move_hand_base(
+            side,
+            &base_at(touch + d * distance - d * 0.08),
+            0.6,
+            "withdraw",
+        )?;
+        Ok(())
+    }
+
+    /// Opens the hand and backs the palm away from the object, then up.
+    pub fn release(&mut self, held: &Held, name: &str) -> Result<(), ReachError> {
+        let side = held.side;
+        let c = self.robot.side(side);
+        let here = self.plan.link_pose(c.hand_base);
+        self.plan.phase(&format!("release {name}"));
+        self.plan.move_hand(side, &held.open, 0.6).hold(0.3);
+        if let Some(a) = held.back_out {
+            let back = Isometry3::from_parts(
+                Translation3::from(
+                    here.translation.vector - here.rotation * a + Vector3::z() * PLACE_PRESS,
+                ),
+                here.rotation,
+            );
+            self.move_hand_base(side, &back, 0.8, "retreat")?;
+            let up = Isometry3::from_parts(
+                Translation3::from(back.translation.vector + Vector3::z() * 0.08),
+                here.rotation,
+            );
+            self.move_hand_base(side, &up, 0.6, "retreat")?;
+            return Ok(());
+        }
+        // Up off the support first (the hand pressed onto it), then back, then up.
+        let lifted = pregrasp(&here, 0.0, PLACE_PRESS + 0.01);
+        self.move_hand_base(side, &lifted, 0.4, "retreat")?;
+        let back = pregrasp(&here, 0.08, PLACE_PRESS + 0.01);
+        self.move_hand_base(side, &back, 0.6, "retreat")?;
+        let up = pregrasp(&here, 0.10, 0.08);
+        self.move_hand_base(side, &up, 0.6, "retreat")?;
+        Ok(())
+    }
+
+    /// Returns `side`'s arm to the home configuration (joint space).
+    pub fn go_home(&mut self, side: Side, duration: f64) {
+        let home = self.robot.home_configuration();
+        let c = self.robot.side(side);
+        self.plan.phase("home");
+        self.plan.move_joints(&c.arm_dofs.clone(), &home, duration);
+    }
+}
+
+/// What the oracle did: the plan it played (all segments) and the recorded episode.
+pub struct ScriptRun {
+    pub plan: scenes::executor::RobotPlan,
+    pub log: scenes::executor::EpisodeLog,
+}
+
+/// Plays a task script closed-loop with the privileged true object poses: each step (or group
+/// of simultaneous steps) is planned from the robot's commanded configuration and the objects'
+/// true poses at that moment, then played with real contacts; a grasped object's offset in the
+/// hand is read back after the grasp, so carries put it where it should go. `pose(world,
+/// object)` gives an object's true pose and `grip(object)` how to hold it. Grasps take the
+/// first heading from which the grasp and the object's later carry targets are reachable.
+/// Stops at the first health issue; ends with `settle_time` of holding still.
+pub fn run_script(
+    robot: &RobotModel,
+    world: &mut scenes::world::World,
+    steps: &[crate::task::Step],
+    pose: &dyn Fn(&scenes::world::World, &str) -> Isometry3<f64>,
+    grip: &dyn Fn(&str) -> Grip,
+    opts: &scenes::executor::ExecOptions,
+) -> Result<ScriptRun, OracleError> {
+    use crate::task::Step;
+    use scenes::executor::{EpisodeLog, ExecOptions, RobotPlan, execute};
+    let dt = world.config().control_dt();
+    let mut q = robot.home_configuration();
+    let mut held: Vec<(String, Held)> = vec![];
+    let mut all = RobotPlan {
+        control_dt: dt,
+        targets: vec![],
+        phases: vec![],
+    };
+    let mut log = EpisodeLog {
+        frames: vec![],
+        health: None,
+        sim_time: world.time(),
+    };
+    let flat: Vec<&Step> = steps
+        .iter()
+        .flat_map(|s| match s {
+            Step::Together(v) => v.iter().collect::<Vec<_>>(),
+            s => vec![s],
+        })
+        .collect();
+    let held_by = |held: &[(String, Held)], name: &str| -> Option<Held> {
+        held.iter().find(|(n, _)| n == name).map(|(_, h)| *h)
+    };
+    let segment_opts = ExecOptions {
+        settle_time: 0.0,
+        ..*opts
+    };
+    let play = |plan: RobotPlan,
+                world: &mut scenes::world::World,
+                all: &mut RobotPlan,
+                log: &mut EpisodeLog|
+     -> Result<bool, OracleError> {
+        if plan.targets.is_empty() {
+            return Ok(true);
+        }
+        let offset = all.targets.len();
+        all.phases
+            .extend(plan.phases.iter().map(|p| scenes::executor::Phase {
+                name: p.name.clone(),
+                start_tick: p.start_tick + offset,
+            }));
+        all.targets.extend(plan.targets.iter().cloned());
+        let seg = execute(world, &plan, &segment_opts)?;
+        let skip = usize::from(!log.frames.is_empty());
+        log.frames.extend(seg.frames.into_iter().skip(skip));
+        log.sim_time = seg.sim_time;
+        log.health = seg.health;
+        Ok(log.health.is_none())
+    };
+    for step in steps {
+        let group: Vec<&Step> = match step {
+            Step::Together(v) => v.iter().collect(),
+            s => vec![s],
+        };
+        let mut o = Oracle::new(robot, dt, &q);
+        // Carries in one group move together; everything else runs in order.
+        let carries: Vec<(Held, Isometry3<f64>, f64)> = group
+            .iter()
+            .filter_map(|s| match s {
+                Step::Carry {
+                    object, to, lift, ..
+                } => held_by(&held, object).map(|h| (h, *to, *lift)),
+                _ => None,
+            })
+            .collect();
+        if !carries.is_empty() {
+            o.carry(&carries, "objects", CARRY_SPEED)?;
+        }
+        for s in &group {
+            match s {
+                Step::Grasp { hand, object } => {
+                    let p = pose(world, object);
+                    let g = grip(object);
+                    let targets = later_poses(&flat, object);
+                    let psi =
+                        feasible_heading(robot, *hand, &p, &g, &targets).ok_or_else(|| {
+                            OracleError::NoHeading {
+                                object: object.clone(),
+                                side: *hand,
+                            }
+                        })?;
+                    let h = o.grasp(*hand, object, &p, &g, psi)?;
+                    held.retain(|(n, _)| n != object);
+                    held.push((object.clone(), h));
+                }
+                Step::Carry { .. } | Step::Together(_) => {}
+                Step::Pour {
+                    object,
+                    axis,
+                    angle,
+                    hold,
+                    ..
+                } => {
+                    if let Some(h) = held_by(&held, object) {
+                        o.pour(&h, object, axis, *angle, *hold)?;
+                    }
+                }
+                Step::Release { object, hand } => {
+                    if let Some(h) = held_by(&held, object) {
+                        o.release(&h, object)?;
+                        held.retain(|(n, _)| n != object);
+                    } else {
+                        o.plan.move_hand(*hand, &OPEN, 0.5);
+                    }
+                }
+                Step::Push {
+                    hand,
+                    object,
+                    contact,
+                    direction,
+                    distance,
+                } => {
+                    o.push(*hand, object, &contact.coords, direction, *distance)?;
+                }
+            }
+        }
+        let plan = o.plan.build();
+        if let Some(last) = plan.targets.last() {
+            q = last.clone();
+        }
+        if !play(plan, world, &mut all, &mut log)? {
+            return Ok(ScriptRun { plan: all, log });
+        }
+        // Read back where each held object really is relative to its commanded hand.
+        let fk = robot.kinematics.fk(&q);
+        for (name, h) in held.iter_mut() {
+            h.object = pose(world, name);
+            h.hand = fk[robot.side(h.side).hand_base];
+        }
+    }
+    let mut hold = PlanBuilder::new(robot, dt, &q);
+    hold.phase("settle").hold(opts.settle_time.max(dt));
+    play(hold.build(), world, &mut all, &mut log)?;
+    Ok(ScriptRun { plan: all, log })
+}
+
+/// Where a script takes an object after grasping it: each carry's target and, for a pour, the
+/// tilted pose at its end.
+pub fn later_poses(steps: &[&crate::task::Step], object: &str) -> Vec<Isometry3<f64>> {
+    use crate::task::Step;
+    let mut out: Vec<Isometry3<f64>> = vec![];
+    for s in steps {
+        match s {
+            Step::Carry { object: o, to, .. } if o == object => out.push(*to),
+            Step::Pour {
+                object: o,
+                axis,
+                angle,
+                ..
+            } if o == object => {
+                if let Some(last) = out.last().copied() {
+                    out.push(tilted(&last, axis, *angle));
+                }
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// An object pose turned by `angle` about the world axis `axis` through its pour pivot (its
+/// axis [`POUR_PIVOT`] above its bottom), as [`Oracle::pour`] turns it.
+pub fn tilted(pose: &Isometry3<f64>, axis: &Vector3<f64>, angle: f64) -> Isometry3<f64> {
+    let Some(ax) = nalgebra::Unit::try_new(*axis, 1e-9) else {
+        return *pose;
+    };
+    let pivot = (pose * nalgebra::Point3::new(0.0, 0.0, POUR_PIVOT)).coords;
+    let r = UnitQuaternion::from_axis_angle(&ax, angle);
+    Isometry3::from_parts(
+        Translation3::from(pivot + r * (pose.translation.vector - pivot)),
+        r * pose.rotation,
+    )
+}
+
+/// Height of the pour pivot on the object's axis above its bottom [m].
+pub const POUR_PIVOT: f64 = 0.10;
+
+/// Peak carrying speed of the oracle [m/s] (a calm human pace; the grasp tests carry at 0.31).
+pub const CARRY_SPEED: f64 = 0.25;

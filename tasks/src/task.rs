@@ -1,0 +1,419 @@
+//! The [`Task`] trait every tabletop task implements, the per-trial [`Layout`] and built
+//! [`TaskScene`], the human-level [`Step`] script (the hook the demonstrations use), the task
+//! registry and [`run_oracle`], which plays the privileged oracle on one trial.
+
+use crate::layout::{self, LayoutChecks, LayoutError, Placement, PlacementRequest};
+use crate::oracle::OracleError;
+use crate::success::Outcome;
+use nalgebra::{Isometry3, Point3, Vector3};
+use scenes::camera::Camera;
+use scenes::config::PhysicsConfig;
+use scenes::description::Side;
+use scenes::executor::{EpisodeLog, ExecOptions, RobotPlan, execute};
+use scenes::robot::RobotModel;
+use scenes::world::{TableSpec, World, WorldError};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+/// Where everything starts in one trial: a placement per named object or region, and named
+/// scalar parameters (e.g. how far the drawer is open). Depends on (task, trial) only.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Layout {
+    pub task: String,
+    pub trial: u64,
+    pub seed: u64,
+    pub placements: Vec<Placement>,
+    pub params: BTreeMap<String, f64>,
+}
+
+impl Layout {
+    /// The pose of a named placement.
+    pub fn pose(&self, name: &str) -> Isometry3<f64> {
+        self.placements
+            .iter()
+            .find(|p| p.name == name)
+            .map(|p| p.pose)
+            .unwrap_or_else(|| panic!("layout of {} has no placement '{name}'", self.task))
+    }
+    /// A named parameter.
+    pub fn param(&self, name: &str) -> f64 {
+        *self
+            .params
+            .get(name)
+            .unwrap_or_else(|| panic!("layout of {} has no parameter '{name}'", self.task))
+    }
+}
+
+/// A built trial world with its objects found by role.
+pub struct TaskScene {
+    pub world: World,
+    pub layout: Layout,
+    /// Object indices by role ("carton_1", "tray", "water" → all particles, ...).
+    pub roles: BTreeMap<String, Vec<usize>>,
+    /// Object-joint indices by role ("drawer").
+    pub joints: BTreeMap<String, usize>,
+}
+
+impl TaskScene {
+    /// The first object of a role.
+    pub fn object(&self, role: &str) -> usize {
+        self.group(role)[0]
+    }
+    /// Every object of a role.
+    pub fn group(&self, role: &str) -> &[usize] {
+        self.roles
+            .get(role)
+            .unwrap_or_else(|| panic!("scene of {} has no role '{role}'", self.layout.task))
+    }
+}
+
+/// One step of a task, in terms of its objects: what a human demonstrator does and what the
+/// oracle reproduces. Poses are world poses of the object's frame at the end of the step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Step {
+    /// Reach for the object with this hand and grasp it.
+    Grasp { hand: Side, object: String },
+    /// Lift the held object by `lift` [m], carry it and lower it to `to`.
+    Carry {
+        hand: Side,
+        object: String,
+        to: Isometry3<f64>,
+        lift: f64,
+    },
+    /// Tilt the held object about the horizontal axis `axis` (world) by `angle` [rad], hold it
+    /// there for `hold` [s] and bring it back upright.
+    Pour {
+        hand: Side,
+        object: String,
+        axis: Vector3<f64>,
+        angle: f64,
+        hold: f64,
+    },
+    /// Open the hand and withdraw it.
+    Release { hand: Side, object: String },
+    /// Push the object with the flat palm from `contact` (world point on its surface) along
+    /// `direction` (unit, horizontal) by `distance` [m].
+    Push {
+        hand: Side,
+        object: String,
+        contact: Point3<f64>,
+        direction: Vector3<f64>,
+        distance: f64,
+    },
+    /// Steps done by the two hands at the same time.
+    Together(Vec<Step>),
+}
+
+/// A failure to build a trial.
+#[derive(Debug, thiserror::Error)]
+pub enum TaskError {
+    #[error("task {task}, trial {trial}: {source}")]
+    Layout {
+        task: String,
+        trial: u64,
+        source: LayoutError,
+    },
+    #[error("task {task}: {source}")]
+    World { task: String, source: WorldError },
+    #[error("task {task}, trial {trial}: {source}")]
+    Oracle {
+        task: String,
+        trial: u64,
+        source: OracleError,
+    },
+    #[error("task {task}: {source}")]
+    Plan {
+        task: String,
+        source: scenes::executor::PlanError,
+    },
+}
+
+/// A tabletop task.
+pub trait Task: Send + Sync {
+    /// Its id (`sequential_place`, ...).
+    fn id(&self) -> &'static str;
+    /// Its stage names, in order.
+    fn stage_names(&self) -> &'static [&'static str];
+    /// The trial's layout (seeded from task and trial only).
+    fn sample_layout(&self, robot: &RobotModel, trial: u64) -> Result<Layout, LayoutError>;
+    /// Builds the trial world at a layout.
+    fn build(
+        &self,
+        robot: Arc<RobotModel>,
+        physics: PhysicsConfig,
+        layout: &Layout,
+    ) -> Result<TaskScene, WorldError>;
+    /// The task's steps at this layout (the demonstration script).
+    fn script(&self, layout: &Layout) -> Vec<Step>;
+    /// Judges an episode on its recorded frames (the last frame is the state after settling).
+    fn evaluate(&self, scene: &TaskScene, log: &EpisodeLog) -> Outcome;
+    /// How the privileged oracle holds an object.
+    fn grip(&self, object: &str) -> crate::oracle::Grip;
+    /// The true pose of an object role that the privileged oracle reads (default: its first
+    /// body's pose).
+    fn true_pose(
+        &self,
+        roles: &BTreeMap<String, Vec<usize>>,
+        _layout: &Layout,
+        world: &World,
+        object: &str,
+    ) -> Isometry3<f64> {
+        world.object_pose(roles[object][0])
+    }
+}
+
+/// Every task, in the paper's Table I order of the DESIGN (ids are stable).
+pub fn all() -> Vec<Box<dyn Task>> {
+    vec![
+        Box::new(crate::sequential_place::SequentialPlace),
+        Box::new(crate::soft_place::SoftPlace),
+        Box::new(crate::drawer_close::DrawerClose),
+        Box::new(crate::fruit_place::FruitPlace),
+        Box::new(crate::pour_water::PourWater),
+        Box::new(crate::bimanual_place::BimanualPlace),
+    ]
+}
+
+/// The ids of every task.
+pub fn ids() -> Vec<&'static str> {
+    all().iter().map(|t| t.id()).collect()
+}
+
+/// The task with this id.
+pub fn by_id(id: &str) -> Option<Box<dyn Task>> {
+    all().into_iter().find(|t| t.id() == id)
+}
+
+/// Episodes are recorded every this many control ticks (20 Hz at the 100 Hz control rate).
+pub const RECORD_EVERY: usize = 5;
+/// Settle time after a plan ends before success is judged [s].
+pub const SETTLE_TIME: f64 = 1.0;
+/// Layout checks shared by the tasks: 2 cm clearance between footprints, object centres in
+/// the head camera's view with a 4-pixel margin, bounded tries.
+pub const CLEARANCE: f64 = 0.02;
+pub const MAX_TRIES: usize = 400;
+
+/// Builds a layout step by step from the trial's generator: groups of placements (each with
+/// its reachability test, which sees what is already placed), fixed placements and parameters.
+pub struct Sampler {
+    task: String,
+    trial: u64,
+    rng: rand_chacha::ChaCha8Rng,
+    camera: Camera,
+    placed: Vec<Placement>,
+    params: BTreeMap<String, f64>,
+}
+
+impl Sampler {
+    pub fn new(task: &str, trial: u64) -> Self {
+        Self {
+            task: task.into(),
+            trial,
+            rng: layout::layout_rng(task, trial),
+            camera: Camera::head_mounted(),
+            placed: vec![],
+            params: BTreeMap::new(),
+        }
+    }
+
+    /// Places `requests` (camera view, clearance, bounded tries) with reachability test
+    /// `reach(already placed, candidate)`.
+    pub fn place(
+        &mut self,
+        requests: &[PlacementRequest],
+        reach: &dyn Fn(&[Placement], &Placement) -> bool,
+    ) -> Result<&mut Self, LayoutError> {
+        let before = self.placed.clone();
+        let f = |p: &Placement| reach(&before, p);
+        let checks = LayoutChecks {
+            clearance: CLEARANCE,
+            camera: Some(&self.camera),
+            view_height: 0.03,
+            view_margin: 4.0,
+            reachable: &f,
+            max_tries: MAX_TRIES,
+        };
+        let more = layout::sample_more(&self.placed, requests, &mut self.rng, &checks)?;
+        self.placed.extend(more);
+        Ok(self)
+    }
+
+    /// Adds a placement computed from earlier ones (kept clear of by later ones).
+    pub fn fixed(&mut self, p: Placement) -> &mut Self {
+        self.placed.push(p);
+        self
+    }
+
+    /// A uniform parameter in `[lo, hi]`, recorded under `name`.
+    pub fn param(&mut self, name: &str, lo: f64, hi: f64) -> f64 {
+        use rand::Rng;
+        let v = lo + (hi - lo) * self.rng.random::<f64>();
+        self.params.insert(name.into(), v);
+        v
+    }
+
+    /// What is placed so far.
+    pub fn placed(&self) -> &[Placement] {
+        &self.placed
+    }
+
+    pub fn finish(self) -> Layout {
+        Layout {
+            seed: layout::trial_seed(&self.task, self.trial),
+            task: self.task,
+            trial: self.trial,
+            placements: self.placed,
+            params: self.params,
+        }
+    }
+}
+
+/// Always reachable (containers, regions the robot only carries things to).
+pub fn anywhere(_: &[Placement], _: &Placement) -> bool {
+    true
+}
+
+/// Distractor requests: `n` small objects anywhere on the table front.
+pub fn distractor_requests(n: usize) -> Vec<PlacementRequest> {
+    (0..n)
+        .map(|i| PlacementRequest {
+            name: format!("distractor_{i}"),
+            radius: 0.045,
+            x: [0.28, 0.62],
+            y: [-0.45, 0.45],
+            yaw: [-std::f64::consts::PI, std::f64::consts::PI],
+        })
+        .collect()
+}
+
+/// Adds the layout's distractors to a world; returns their indices.
+pub fn add_distractors(world: &mut World, layout: &Layout) -> Result<Vec<usize>, WorldError> {
+    let mut ids = vec![];
+    for p in &layout.placements {
+        if let Some(i) = p.name.strip_prefix("distractor_") {
+            let i: usize = i.parse().unwrap_or(0);
+            ids.push(world.add_object(scenes::library::distractor(i, p.pose))?);
+        }
+    }
+    Ok(ids)
+}
+
+/// A new world with the default table and the robot at home.
+pub fn new_world(robot: Arc<RobotModel>, physics: PhysicsConfig) -> Result<World, WorldError> {
+    let q0 = robot.home_configuration();
+    World::new(robot, physics, TableSpec::default(), &q0)
+}
+
+/// What one oracle trial did.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OracleRun {
+    pub task: String,
+    pub trial: u64,
+    pub seed: u64,
+    pub outcome: Outcome,
+    pub sim_s: f64,
+    pub wall_s: f64,
+    /// Every object's final pose (bit-identical across runs of the same trial).
+    #[serde(skip)]
+    pub final_poses: Vec<Isometry3<f64>>,
+}
+
+/// Builds trial `trial` of `task`, plans the oracle on the true scene, plays it and judges it.
+pub fn run_oracle(
+    task: &dyn Task,
+    trial: u64,
+    physics: &PhysicsConfig,
+) -> Result<OracleRun, TaskError> {
+    run_oracle_with(task, trial, physics, |steps| steps)
+}
+
+/// [`run_oracle`] with the task's script edited first (negative tests: release mid-air, leave
+/// the drawer open).
+pub fn run_oracle_with(
+    task: &dyn Task,
+    trial: u64,
+    physics: &PhysicsConfig,
+    edit: impl FnOnce(Vec<Step>) -> Vec<Step>,
+) -> Result<OracleRun, TaskError> {
+    let t0 = std::time::Instant::now();
+    let robot = Arc::new(RobotModel::project_default());
+    let layout = task
+        .sample_layout(&robot, trial)
+        .map_err(|source| TaskError::Layout {
+            task: task.id().into(),
+            trial,
+            source,
+        })?;
+    let mut scene = task
+        .build(robot.clone(), physics.clone(), &layout)
+        .map_err(|source| TaskError::World {
+            task: task.id().into(),
+            source,
+        })?;
+    let steps = edit(task.script(&layout));
+    let TaskScene {
+        world,
+        roles,
+        layout: scene_layout,
+        ..
+    } = &mut scene;
+    let run = crate::oracle::run_script(
+        &robot,
+        world,
+        &steps,
+        &|w, name| task.true_pose(roles, scene_layout, w, name),
+        &|name| task.grip(name),
+        &ExecOptions {
+            record_every: RECORD_EVERY,
+            settle_time: SETTLE_TIME,
+            ..ExecOptions::default()
+        },
+    )
+    .map_err(|source| TaskError::Oracle {
+        task: task.id().into(),
+        trial,
+        source,
+    })?;
+    let log = run.log;
+    let outcome = task.evaluate(&scene, &log);
+    Ok(OracleRun {
+        task: task.id().into(),
+        trial,
+        seed: layout.seed,
+        outcome,
+        sim_s: log.sim_time,
+        wall_s: t0.elapsed().as_secs_f64(),
+        final_poses: (0..scene.world.num_objects())
+            .map(|i| scene.world.object_pose(i))
+            .collect(),
+    })
+}
+
+/// Plays a plan in a task scene with the settle time and the health monitor.
+pub fn play(
+    task: &dyn Task,
+    scene: &mut TaskScene,
+    plan: &RobotPlan,
+) -> Result<EpisodeLog, TaskError> {
+    execute(
+        &mut scene.world,
+        plan,
+        &ExecOptions {
+            record_every: RECORD_EVERY,
+            settle_time: SETTLE_TIME,
+            ..ExecOptions::default()
+        },
+    )
+    .map_err(|source| TaskError::Plan {
+        task: task.id().into(),
+        source,
+    })
+}
+
+/// The plan of an idle robot: hold the home configuration for `duration` [s].
+pub fn idle_plan(robot: &RobotModel, control_dt: f64, duration: f64) -> RobotPlan {
+    let mut b = scenes::script::PlanBuilder::new(robot, control_dt, &robot.home_configuration());
+    b.hold(duration);
+    b.build()
+}

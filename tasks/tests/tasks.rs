@@ -1,0 +1,222 @@
+//! The six tasks end to end: layouts are seeded and stable, the staged predicates judge the
+//! simulated state (an idle robot scores nothing, an object released mid-air fails, an open
+//! drawer fails its stage, a knocked-over bottle fails), and the oracle's runs are
+//! bit-identical. The oracle's success over 20 layouts per task is a CLI measurement
+//! (README), not a test.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+use scenes::config::PhysicsConfig;
+use scenes::robot::RobotModel;
+use std::sync::Arc;
+use tasks::success::FailureLabel;
+use tasks::task::{self, Step, Task};
+
+fn robot() -> Arc<RobotModel> {
+    Arc::new(RobotModel::project_default())
+}
+
+#[test]
+fn every_task_has_a_stable_seeded_layout() {
+    let r = robot();
+    assert_eq!(
+        task::ids(),
+        [
+            "sequential_place",
+            "soft_place",
+            "drawer_close",
+            "fruit_place",
+            "pour_water",
+            "bimanual_place"
+        ]
+    );
+    for t in task::all() {
+        let a = t.sample_layout(&r, 3).unwrap();
+        let b = t.sample_layout(&r, 3).unwrap();
+        let c = t.sample_layout(&r, 4).unwrap();
+        assert_eq!(a, b, "{}: same trial, same layout", t.id());
+        assert_ne!(
+            a.placements,
+            c.placements,
+            "{}: another trial differs",
+            t.id()
+        );
+        assert_eq!(a.seed, tasks::layout::trial_seed(t.id(), 3));
+        // Nothing overlaps (the open drawer's footprint is the cabinet's own, in front of it).
+        for (i, p) in a.placements.iter().enumerate() {
+            for q in &a.placements[i + 1..] {
+                if p.name == "cabinet" && q.name == "open_drawer" {
+                    continue;
+                }
+                let d = (p.pose.translation.vector - q.pose.translation.vector)
+                    .xy()
+                    .norm();
+                assert!(
+                    d >= p.radius + q.radius,
+                    "{}: {} overlaps {}",
+                    t.id(),
+                    p.name,
+                    q.name
+                );
+            }
+        }
+        assert!(task::by_id(t.id()).is_some());
+    }
+    assert!(task::by_id("juggling").is_none());
+}
+
+/// An idle robot leaves every task undone: no stage that needs the robot succeeds.
+#[test]
+fn an_idle_robot_scores_nothing() {
+    let r = robot();
+    let physics = PhysicsConfig::default();
+    for t in task::all() {
+        let layout = t.sample_layout(&r, 0).unwrap();
+        let mut scene = t.build(r.clone(), physics.clone(), &layout).unwrap();
+        let plan = task::idle_plan(&r, physics.control_dt(), 1.0);
+        let log = task::play(t.as_ref(), &mut scene, &plan).unwrap();
+        let o = t.evaluate(&scene, &log);
+        assert!(log.health.is_none(), "{}: {:?}", t.id(), log.health);
+        assert!(!o.success, "{}: idle robot succeeded", t.id());
+        assert!(
+            !o.stages[0].success,
+            "{}: idle robot passed '{}'",
+            t.id(),
+            o.stages[0].name
+        );
+        let label = o.failure.unwrap();
+        assert!(
+            matches!(label, FailureLabel::MissedGrasp | FailureLabel::Spilled),
+            "{}: idle robot labelled {label:?}",
+            t.id()
+        );
+    }
+}
+
+/// The mango let go 15 cm above the table next to its start, instead of in the basket,
+/// falls: the task fails as dropped (the oracle's own run of this layout succeeds; see
+/// `the_oracle_is_deterministic_and_solves_fruit_place`).
+#[test]
+fn releasing_the_mango_mid_air_fails() {
+    let t = task::by_id("fruit_place").unwrap();
+    let run = task::run_oracle_with(t.as_ref(), 0, &PhysicsConfig::default(), |steps| {
+        steps
+            .into_iter()
+            .map(|s| match s {
+                Step::Carry {
+                    hand, object, to, ..
+                } => Step::Carry {
+                    hand,
+                    object,
+                    // Back over the table near the start, 15 cm up.
+                    to: Isometry3::from_parts(
+                        (to.translation.vector + Vector3::new(-0.05, -0.18, 0.15)).into(),
+                        to.rotation,
+                    ),
+                    lift: 0.0,
+                },
+                s => s,
+            })
+            .collect()
+    })
+    .unwrap();
+    assert!(!run.outcome.success);
+    assert_eq!(run.outcome.failure, Some(FailureLabel::Dropped), "{run:?}");
+}
+
+fn drawer_scene(opening: f64) -> (Box<dyn Task>, task::TaskScene) {
+    let r = robot();
+    let t = task::by_id("drawer_close").unwrap();
+    let mut layout = t.sample_layout(&r, 1).unwrap();
+    layout.params.insert("drawer_opening".into(), opening);
+    let scene = t.build(r, PhysicsConfig::default(), &layout).unwrap();
+    (t, scene)
+}
+
+/// A medicine box lying in the drawer (put there by the test, not by a robot): with the drawer
+/// left open stage 2 fails as not closed; with the drawer shut both stages pass.
+#[test]
+fn an_open_drawer_fails_stage_two() {
+    for (opening, closed) in [(0.15, false), (0.0, true)] {
+        let (t, mut scene) = drawer_scene(opening);
+        let d = scene.object("drawer");
+        let drawer = scene.world.object_pose(d);
+        let spot = drawer * Point3::new(-0.05, 0.0, 0.01);
+        scene
+            .world
+            .add_object(scenes::library::medicine_box(Isometry3::from_parts(
+                spot.coords.into(),
+                drawer.rotation,
+            )))
+            .unwrap();
+        // The predicates look for the role's object: point the role at the box just added.
+        let b = scene.world.num_objects() - 1;
+        scene.roles.insert("medicine_box".into(), vec![b]);
+        scene.world.step();
+        let r = scene.world.robot().clone();
+        let plan = task::idle_plan(&r, scene.world.config().control_dt(), 1.0);
+        let log = task::play(t.as_ref(), &mut scene, &plan).unwrap();
+        let o = t.evaluate(&scene, &log);
+        assert!(o.stages[0].success, "box in drawer: {o:?}");
+        assert_eq!(o.stages[1].success, closed, "opening {opening}: {o:?}");
+        assert_eq!(o.success, closed);
+        if !closed {
+            assert_eq!(o.failure, Some(FailureLabel::NotClosed));
+        }
+    }
+}
+
+/// A bottle lying on its side with its water spilled on the table fails both stages. (The
+/// state is written into the recorded frames: knocking a full bottle over in the simulation
+/// sinks its 3 mm rim 2 cm into the table on impact, which the health monitor flags; see the
+/// README's findings.)
+#[test]
+fn a_tipped_bottle_fails() {
+    let r = robot();
+    let t = task::by_id("pour_water").unwrap();
+    let layout = t.sample_layout(&r, 0).unwrap();
+    let mut scene = t
+        .build(r.clone(), PhysicsConfig::default(), &layout)
+        .unwrap();
+    let plan = task::idle_plan(&r, scene.world.config().control_dt(), 0.5);
+    let mut log = task::play(t.as_ref(), &mut scene, &plan).unwrap();
+    assert!(log.health.is_none(), "{:?}", log.health);
+    let upright = t.evaluate(&scene, &log);
+    assert!(
+        upright.stages[1].success && !upright.stages[0].success,
+        "untouched: upright, nothing poured: {upright:?}"
+    );
+    let b = scene.object("bottle");
+    let start = log.frames[0].objects[b];
+    let lying = Isometry3::from_parts(
+        (start.translation.vector + Vector3::new(0.0, 0.0, 0.033)).into(),
+        nalgebra::UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_2)
+            * start.rotation,
+    );
+    let water: Vec<usize> = scene.group("water").to_vec();
+    for f in log.frames.iter_mut().rev().take(2) {
+        f.objects[b] = lying;
+        for (k, &i) in water.iter().enumerate() {
+            f.objects[i] = Isometry3::translation(
+                start.translation.x + 0.10 + 0.01 * (k % 10) as f64,
+                start.translation.y + 0.01 * (k / 10) as f64,
+                0.005,
+            );
+        }
+    }
+    let o = t.evaluate(&scene, &log);
+    assert!(!o.stages[0].success && !o.stages[1].success, "{o:?}");
+    // Its frame rose 3 cm as it fell on its side, so the label is the spill, not a miss.
+    assert_eq!(o.failure, Some(FailureLabel::Spilled), "{o:?}");
+}
+
+/// The oracle run of a trial is bit-identical when repeated, and it solves this layout (a
+/// regression guard; the 20-layout rate is measured by `objr scene`, see the README).
+#[test]
+fn the_oracle_is_deterministic_and_solves_fruit_place() {
+    let t = task::by_id("fruit_place").unwrap();
+    let a = task::run_oracle(t.as_ref(), 0, &PhysicsConfig::default()).unwrap();
+    let b = task::run_oracle(t.as_ref(), 0, &PhysicsConfig::default()).unwrap();
+    assert_eq!(a.final_poses, b.final_poses, "bit-identical final poses");
+    assert_eq!(a.outcome, b.outcome);
+    assert!(a.outcome.success, "{a:?}");
+}

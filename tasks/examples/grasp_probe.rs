@@ -100,7 +100,7 @@ fn main() {
     let mut o = Oracle::new(&robot, world.config().control_dt(), &q0);
     let res = (|| -> Result<(), tasks::oracle::OracleError> {
         let h = o.grasp(side, name, &obj, &grip, psi)?;
-        o.carry(&[(h, to, 0.15)], name, 0.25)?;
+        o.carry(&[(h, to, 0.15, 0.0)], name, 0.25)?;
         o.release(&h, name)?;
         Ok(())
     })();

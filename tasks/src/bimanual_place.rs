@@ -117,7 +117,7 @@ impl Task for BimanualPlace {
             s.place(
                 &[PlacementRequest {
                     name: (*fruit).into(),
-                    radius: 0.045,
+                    radius: task::GRASP_CLEARANCE,
                     x: [0.34, 0.48],
                     y,
                     yaw: [90f64.to_radians() - 0.4, 90f64.to_radians() + 0.4],
@@ -170,6 +170,7 @@ impl Task for BimanualPlace {
                 object: fruit.into(),
                 to: on_spot(&layout.pose(spot), &layout.pose(fruit)),
                 lift: LIFT,
+                slack: 0.02,
             });
             releases.push(Step::Release {
                 hand: side,

@@ -6,8 +6,8 @@
 //! *Randomizations (per trial, seeded by task and trial).* Cabinet centre x ∈ [0.66, 0.72] m,
 //! y ∈ [−0.20, −0.12] m, yaw ±0.15 rad (front towards the robot); drawer opening ∈
 //! [0.13, 0.17] m; medicine box x ∈ [0.28, 0.38] m, y ∈ [−0.46, −0.32] m, yaw 90° ± 20°; two
-//! distractors. The box position is kept only if its grasp and its place in the drawer are
-//! reachable.
+//! distractors. The cabinet is kept only if the push that closes its drawer is reachable, the
+//! box only if its grasp and its place in the drawer are.
 //!
 //! *Success (after a 1 s settle).* Stage 1 "box in drawer": the box's bottom (1 cm up its
 //! axis) lies inside the drawer's cavity, released, at rest. Stage 2 "drawer closed": the
@@ -83,7 +83,15 @@ impl Task for DrawerClose {
                 y: [-0.20, -0.12],
                 yaw: [-0.15, 0.15],
             }],
-            &task::anywhere,
+            &|_, p| {
+                // The fist push that closes the drawer must be reachable.
+                let (contact, dir) = push(&p.pose, opening);
+                oracle::chain_reachable(
+                    robot,
+                    Side::Right,
+                    &oracle::push_poses(Side::Right, &contact.coords, &dir, opening + 0.005),
+                )
+            },
         )?;
         // The open drawer's footprint, kept clear of everything placed later.
         let cab = s.placed()[0].pose;
@@ -107,7 +115,7 @@ impl Task for DrawerClose {
         s.place(
             &[PlacementRequest {
                 name: "medicine_box".into(),
-                radius: 0.03,
+                radius: task::GRASP_CLEARANCE,
                 x: [0.28, 0.38],
                 y: [-0.46, -0.32],
                 yaw: [90f64.to_radians() - 0.35, 90f64.to_radians() + 0.35],
@@ -164,6 +172,7 @@ impl Task for DrawerClose {
                 object: "medicine_box".into(),
                 to: target(&cab, opening, &layout.pose("medicine_box")),
                 lift: LIFT,
+                slack: 0.03,
             },
             Step::Release {
                 hand: Side::Right,

@@ -81,7 +81,7 @@ impl Task for FruitPlace {
         s.place(
             &[PlacementRequest {
                 name: "mango".into(),
-                radius: 0.05,
+                radius: task::GRASP_CLEARANCE,
                 x: [0.33, 0.50],
                 y: [-0.40, -0.20],
                 yaw: [90f64.to_radians() - 0.4, 90f64.to_radians() + 0.4],
@@ -131,6 +131,7 @@ impl Task for FruitPlace {
                 object: "mango".into(),
                 to,
                 lift: LIFT,
+                slack: 0.04,
             },
             Step::Release {
                 hand: Side::Right,

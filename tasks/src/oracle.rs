@@ -25,6 +25,15 @@ pub const GRIP_ACROSS_FINGERS: f64 = -0.005;
 /// thumb a little bent (so it passes under the object), and the power wrap's target (fingers
 /// at their limit: each stops on the object and squeezes with its motor's stiffness).
 pub const PRESHAPE: [f64; 6] = [0.0, 0.3, 0.0, 0.0, 0.0, 0.0];
+/// How far a side grip's hand rises straight up after letting go [m] (clears the 10 cm drawer
+/// walls).
+const RETREAT_RISE: f64 = 0.12;
+/// A fist for pushing: fingers at their limit, thumb folded beside the index.
+pub const FIST: [f64; 6] = [0.0, 0.3, 1.47, 1.47, 1.47, 1.47];
+/// The fist's front along the hand's z from the hand base (MCP joints at 0.137 m plus the
+/// finger's half thickness) [m], and how far below the base the pushed point is met [m].
+const FIST_FRONT: f64 = 0.147;
+const FIST_CONTACT_DROP: f64 = 0.015;
 /// Fully open (release: the thumb lifts off too, so backing away does not drag the object).
 pub const OPEN: [f64; 6] = [0.0; 6];
 pub const WRAP: [f64; 6] = [0.0, 0.6, 1.47, 1.47, 1.47, 1.47];
@@ -340,6 +349,28 @@ pub fn pregrasp(pose: &Isometry3<f64>, standoff: f64, rise: f64) -> Isometry3<f6
     )
 }
 
+/// Hand-base poses of a fist push (see [`Oracle::push`]): before, at and after the push.
+pub fn push_poses(
+    side: Side,
+    contact: &Vector3<f64>,
+    direction: &Vector3<f64>,
+    distance: f64,
+) -> [Isometry3<f64>; 3] {
+    let d = Vector3::new(direction.x, direction.y, 0.0).normalize();
+    let rot = hand_orientation(side, Style::Top { pitch: 0.0 }, d.y.atan2(d.x));
+    let base_at = |touch: Vector3<f64>| {
+        Isometry3::from_parts(
+            Translation3::from(touch - d * FIST_FRONT + Vector3::z() * FIST_CONTACT_DROP),
+            rot,
+        )
+    };
+    [
+        base_at(*contact - d * 0.08),
+        base_at(*contact - d * 0.01),
+        base_at(*contact + d * distance),
+    ]
+}
+
 /// Whether the arm can go through `poses` (hand-base poses) the way the oracle plans: the
 /// first by a free-space IK solve with room to the limits, each next one by a local solve from
 /// the previous solution (as the straight segments do), so an arm that would have to switch IK
@@ -446,8 +477,15 @@ impl Held {
 /// Why the oracle could not plan.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum OracleError {
-    #[error("oracle: no reachable heading to grasp '{object}' with the {side:?} hand")]
-    NoHeading { object: String, side: Side },
+    #[error(
+        "oracle: no reachable heading to grasp '{object}' with the {side:?} hand (object at {at:.3?}, tilt {tilt:.2} rad)"
+    )]
+    NoHeading {
+        object: String,
+        side: Side,
+        at: [f64; 3],
+        tilt: f64,
+    },
     #[error(transparent)]
     Reach(#[from] ReachError),
     #[error(transparent)]
@@ -525,21 +563,32 @@ impl<'a> Oracle<'a> {
                 "transfer",
             )?;
         }
-        self.move_hand_base_free(
-            side,
-            &across,
-            (1.875 * d_across / TRAVEL_SPEED)
-                .max(1.875 * turn / JOINT_SPEED)
-                .max(0.6),
-            "transfer",
-        )?;
-        if d_down > 1e-3 {
-            self.move_hand_base(
-                side,
-                goal,
-                (1.875 * d_down / TRAVEL_SPEED).max(0.4),
-                "transfer",
-            )?;
+        let t_across = (1.875 * d_across / TRAVEL_SPEED)
+            .max(1.875 * turn / JOINT_SPEED)
+            .max(0.6);
+        let mut high = Oracle {
+            robot: self.robot,
+            plan: self.plan.clone(),
+        };
+        let via_height = high
+            .move_hand_base_free(side, &across, t_across, "transfer")
+            .and_then(|_| {
+                if d_down > 1e-3 {
+                    high.move_hand_base(
+                        side,
+                        goal,
+                        (1.875 * d_down / TRAVEL_SPEED).max(0.4),
+                        "transfer",
+                    )
+                } else {
+                    Ok(())
+                }
+            });
+        match via_height {
+            Ok(()) => self.plan = high.plan,
+            // The goal's orientation may be out of reach at the travel height: go there
+            // directly from above the start instead.
+            Err(_) => self.move_hand_base_free(side, goal, t_across, "transfer")?,
         }
         Ok(())
     }
@@ -629,22 +678,65 @@ impl<'a> Oracle<'a> {
     /// entries move together (bimanual), timed by the longest path.
     pub fn carry(
         &mut self,
-        moves: &[(Held, Isometry3<f64>, f64)],
+        moves: &[(Held, Isometry3<f64>, f64, f64)],
         name: &str,
         speed: f64,
+    ) -> Result<(), ReachError> {
+        // Where the arm cannot put the object exactly at its target (the object sits in the
+        // hand a little off its planned place), it may put it up to the step's slack nearer
+        // the arm's shoulder or to either side.
+        let mut first_err = None;
+        for shift in shifts(moves.iter().map(|m| m.3).fold(f64::INFINITY, f64::min)) {
+            let mut attempt = Oracle {
+                robot: self.robot,
+                plan: self.plan.clone(),
+            };
+            match attempt.carry_shifted(moves, name, speed, shift) {
+                Ok(()) => {
+                    self.plan = attempt.plan;
+                    return Ok(());
+                }
+                Err(e) => {
+                    first_err.get_or_insert(e);
+                }
+            }
+        }
+        Err(first_err.expect("at least the unshifted attempt ran"))
+    }
+
+    fn carry_shifted(
+        &mut self,
+        moves: &[(Held, Isometry3<f64>, f64, f64)],
+        name: &str,
+        speed: f64,
+        shift: [f64; 2],
     ) -> Result<(), ReachError> {
         let mut lifts = vec![];
         let mut overs = vec![];
         let mut downs = vec![];
         let (mut t_lift, mut t_carry) = (0.6f64, 0.6f64);
-        for (held, to, lift) in moves {
+        for (held, to, lift, _) in moves {
             let side = held.side;
             let here = self.plan.link_pose(self.robot.side(side).hand_base);
+            // Shift axes: towards the arm's shoulder and across.
+            let shoulder = self
+                .plan
+                .link_pose(self.robot.side(side).shoulder)
+                .translation
+                .vector;
+            let back = (shoulder - to.translation.vector).xy();
+            let back = if back.norm() > 1e-9 {
+                back.normalize()
+            } else {
+                nalgebra::Vector2::new(-1.0, 0.0)
+            };
+            let across = nalgebra::Vector2::new(-back.y, back.x);
+            let d = back * shift[0] + across * shift[1];
             let target = Isometry3::from_parts(
                 Translation3::from(
                     held.hand.translation.vector + to.translation.vector
                         - held.object.translation.vector
-                        - Vector3::z() * PLACE_PRESS,
+                        + Vector3::new(d.x, d.y, -PLACE_PRESS),
                 ),
                 held.hand.rotation,
             );
@@ -747,8 +839,10 @@ impl<'a> Oracle<'a> {
         Ok(())
     }
 
-    /// Pushes with the flat open palm from `contact` along `direction` by `distance`, then
-    /// backs off.
+    /// Pushes with the front of the fist (fingers curled, palm down, knuckles leading) from
+    /// `contact` (a point on the pushed face) along `direction` by `distance`, then backs off.
+    /// The palm-down, fingers-forward pose is the arm's most comfortable one at the table
+    /// front; a flat vertical palm facing forward was unreachable there.
     pub fn push(
         &mut self,
         side: Side,
@@ -757,36 +851,22 @@ impl<'a> Oracle<'a> {
         direction: &Vector3<f64>,
         distance: f64,
     ) -> Result<(), ReachError> {
+        // The curled fingers' backs face forward FIST_FRONT along the hand's z and span the
+        // first ~35 mm below the hand base; the contact is met 15 mm below the base.
         let d = Vector3::new(direction.x, direction.y, 0.0).normalize();
-        let palm_dir = d.y.atan2(d.x);
-        let psi = match side {
-            Side::Right => palm_dir - std::f64::consts::FRAC_PI_2,
-            Side::Left => palm_dir + std::f64::consts::FRAC_PI_2,
-        };
-        let rot = hand_orientation(side, Style::Side, psi);
-        let b2p = base_t_palm(self.robot, side);
-        let base_at = |palm: Vector3<f64>| {
-            Isometry3::from_parts(Translation3::from(palm), rot) * b2p.inverse()
-        };
-        let touch = *contact - d * PALM_SURFACE;
+        let [pre, touch, end] = push_poses(side, contact, direction, distance);
         self.plan.phase(&format!("reach {name}"));
-        self.plan.move_hand(side, &OPEN, 0.5);
-        self.move_hand_base_free(side, &base_at(touch - d * 0.08), 1.5, "pre-push")?;
-        self.move_hand_base(side, &base_at(touch - d * 0.01), 0.6, "pre-push")?;
+        self.plan.move_hand(side, &FIST, 0.6);
+        self.transfer(side, &pre)?;
+        self.move_hand_base(side, &touch, 0.6, "pre-push")?;
         self.plan.phase(&format!("push {name}"));
-        self.move_hand_base(
-            side,
-            &base_at(touch + d * distance),
-            (distance / 0.08).max(1.0),
-            "push",
-        )?;
+        self.move_hand_base(side, &end, (distance / 0.08).max(1.0), "push")?;
         self.plan.phase(&format!("withdraw {name}"));
-        self.move_hand_base(
-            side,
-            &base_at(touch + d * distance - d * 0.08),
-            0.6,
-            "withdraw",
-        )?;
+        let back = Isometry3::from_parts(
+            Translation3::from(end.translation.vector - d * 0.08),
+            end.rotation,
+        );
+        self.move_hand_base(side, &back, 0.6, "withdraw")?;
         Ok(())
     }
 
@@ -812,13 +892,12 @@ impl<'a> Oracle<'a> {
             self.move_hand_base(side, &up, 0.6, "retreat")?;
             return Ok(());
         }
-        // Up off the support first (the hand pressed onto it), then back, then up.
-        let lifted = pregrasp(&here, 0.0, PLACE_PRESS + 0.01);
-        self.move_hand_base(side, &lifted, 0.4, "retreat")?;
-        let back = pregrasp(&here, 0.08, PLACE_PRESS + 0.01);
+        // Straight up first, out of any container the object was put in (backing off sideways
+        // inside the drawer jammed the fingers against its wall), then back.
+        let lifted = pregrasp(&here, 0.0, RETREAT_RISE);
+        self.move_hand_base(side, &lifted, 0.8, "retreat")?;
+        let back = pregrasp(&here, 0.08, RETREAT_RISE);
         self.move_hand_base(side, &back, 0.6, "retreat")?;
-        let up = pregrasp(&here, 0.10, 0.08);
-        self.move_hand_base(side, &up, 0.6, "retreat")?;
         Ok(())
     }
 
@@ -910,12 +989,16 @@ pub fn run_script(
         };
         let mut o = Oracle::new(robot, dt, &q);
         // Carries in one group move together; everything else runs in order.
-        let carries: Vec<(Held, Isometry3<f64>, f64)> = group
+        let carries: Vec<(Held, Isometry3<f64>, f64, f64)> = group
             .iter()
             .filter_map(|s| match s {
                 Step::Carry {
-                    object, to, lift, ..
-                } => held_by(&held, object).map(|h| (h, *to, *lift)),
+                    object,
+                    to,
+                    lift,
+                    slack,
+                    ..
+                } => held_by(&held, object).map(|h| (h, *to, *lift, *slack)),
                 _ => None,
             })
             .collect();
@@ -928,12 +1011,16 @@ pub fn run_script(
                     let p = pose(world, object);
                     let g = grip(object);
                     let targets = later_poses(&flat, object);
-                    let psi =
-                        feasible_heading(robot, *hand, &p, &g, &targets).ok_or_else(|| {
-                            OracleError::NoHeading {
-                                object: object.clone(),
-                                side: *hand,
-                            }
+                    // The true pose can differ a little from the layout's (the object settled,
+                    // or was nudged); if the full chain no longer passes, the grasp alone will do
+                    // and the carry finds its own way (straight or joint space).
+                    let psi = feasible_heading(robot, *hand, &p, &g, &targets)
+                        .or_else(|| feasible_heading(robot, *hand, &p, &g, &[]))
+                        .ok_or_else(|| OracleError::NoHeading {
+                            object: object.clone(),
+                            side: *hand,
+                            at: p.translation.vector.into(),
+                            tilt: crate::success::tilt(&p),
                         })?;
                     let h = o.grasp(*hand, object, &p, &g, psi)?;
                     held.retain(|(n, _)| n != object);
@@ -988,6 +1075,18 @@ pub fn run_script(
     hold.phase("settle").hold(opts.settle_time.max(dt));
     play(hold.build(), world, &mut all, &mut log)?;
     Ok(ScriptRun { plan: all, log })
+}
+
+/// Place shifts tried within `slack` [m]: none first, then 1 cm steps towards the shoulder
+/// (first component) and across (second).
+fn shifts(slack: f64) -> Vec<[f64; 2]> {
+    let mut v = vec![[0.0, 0.0]];
+    let mut r = 0.01;
+    while r <= slack + 1e-9 {
+        v.extend([[r, 0.0], [0.0, r], [0.0, -r], [r, r], [r, -r]]);
+        r += 0.01;
+    }
+    v
 }
 
 /// Where a script takes an object after grasping it: each carry's target and, for a pour, the

@@ -111,7 +111,7 @@ impl Task for PourWater {
         s.place(
             &[PlacementRequest {
                 name: "bottle".into(),
-                radius: 0.045,
+                radius: task::GRASP_CLEARANCE,
                 x: [0.34, 0.44],
                 y: [-0.46, -0.34],
                 yaw: [0.0, 0.0],
@@ -164,6 +164,7 @@ impl Task for PourWater {
                 object: "bottle".into(),
                 to: pour_pose(&b, &c),
                 lift: 0.05,
+                slack: 0.0,
             },
             Step::Pour {
                 hand: Side::Right,
@@ -177,6 +178,8 @@ impl Task for PourWater {
                 object: "bottle".into(),
                 to: b,
                 lift: 0.03,
+                // The bottle may come back within 3 cm of where it stood (the stage allows 5).
+                slack: 0.03,
             },
             Step::Release {
                 hand: Side::Right,

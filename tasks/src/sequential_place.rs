@@ -4,8 +4,9 @@
 //! into the tray's left half, then carton 2 into its right half.
 //!
 //! *Randomizations (per trial, seeded by task and trial).* Tray centre x ∈ [0.50, 0.56] m,
-//! y ∈ [−0.22, −0.17] m, yaw ±0.2 rad; each carton x ∈ [0.34, 0.50] m, y ∈ [−0.48, −0.28] m,
-//! yaw 90° ± 20° (its 40 mm side faces the arm); two distractors anywhere on the table front.
+//! y ∈ [−0.22, −0.17] m, yaw ±0.2 rad; carton 1 x ∈ [0.33, 0.41] m, y ∈ [−0.47, −0.42] m;
+//! carton 2 beside it on its left, 10–13 cm away, x within ±3 cm; both yaw 90° ± 20° (the
+//! 40 mm side faces the arm); two distractors anywhere on the table front.
 //! (Regions: where the right hand's side wrap reaches, mapped with `examples/reach_map.rs`.)
 //! Every carton position is kept only if its grasp, pre-grasp and place poses are reachable.
 //!
@@ -34,12 +35,21 @@ const CARTONS: [&str; 2] = ["carton_1", "carton_2"];
 /// Slots in the tray frame: far half first (the hand carrying carton 2 then stays clear of
 /// carton 1).
 const SLOTS: [[f64; 2]; 2] = [[0.0, 0.05], [0.0, -0.05]];
+/// Carton footprint radius (its half diagonal 33 mm, rounded up) [m] and how far carton 2
+/// stands to the left of carton 1 (centre to centre) [m].
+const CARTON_RADIUS: f64 = 0.035;
+const CARTON_GAP: [f64; 2] = [0.10, 0.13];
 /// Lift: the carried carton's bottom clears the other carton (105 mm) [m].
 const LIFT: f64 = 0.15;
 
-/// The oracle's grip: side wrap of the 40 mm side, 5 cm up.
+/// The oracle's grip: side wrap of the 40 mm side, 5 cm up, the carton 1 cm nearer the wrist
+/// than the box of the reference power grasp (closing pushes the taller carton towards the
+/// wrist until it tilts against the hand base; starting it there, trials 0–19 went from 9 to
+/// 13 of 20).
 pub fn carton_grip() -> Grip {
-    Grip::side(CARTON_SIZE[0], 0.05, Some(Vector3::x()))
+    let mut g = Grip::side(CARTON_SIZE[0], 0.05, Some(Vector3::x()));
+    g.centre_in_hand.z = 0.125;
+    g
 }
 
 fn slot(tray: &Isometry3<f64>, i: usize, carton_yaw: &Isometry3<f64>) -> Isometry3<f64> {
@@ -74,6 +84,8 @@ impl Task for SequentialPlace {
             }],
             &task::anywhere,
         )?;
+        // Carton 1 on the right, carton 2 beside it to the left: the hand wraps each from its
+        // right (−y) side, so taking the right one first keeps the hand clear of the other.
         for (i, c) in CARTONS.iter().enumerate() {
             let reach = move |placed: &[Placement], p: &Placement| {
                 let tray = placed[0].pose;
@@ -86,12 +98,22 @@ impl Task for SequentialPlace {
                 )
                 .is_some()
             };
+            let (x, y) = match s.placed().iter().find(|p| p.name == CARTONS[0]) {
+                None => ([0.33, 0.41], [-0.47, -0.42]),
+                Some(first) => {
+                    let f = first.pose.translation.vector;
+                    (
+                        [f.x - 0.03, f.x + 0.03],
+                        [f.y + CARTON_GAP[0], f.y + CARTON_GAP[1]],
+                    )
+                }
+            };
             s.place(
                 &[PlacementRequest {
                     name: (*c).into(),
-                    radius: 0.035,
-                    x: [0.34, 0.50],
-                    y: [-0.48, -0.28],
+                    radius: CARTON_RADIUS,
+                    x,
+                    y,
                     yaw: [90f64.to_radians() - 0.35, 90f64.to_radians() + 0.35],
                 }],
                 &reach,
@@ -143,6 +165,7 @@ impl Task for SequentialPlace {
                 object: (*c).into(),
                 to: slot(&tray, i, &layout.pose(c)),
                 lift: LIFT,
+                slack: 0.03,
             });
             steps.push(Step::Release {
                 hand: Side::Right,

@@ -88,7 +88,7 @@ impl Task for SoftPlace {
         s.place(
             &[PlacementRequest {
                 name: "toy".into(),
-                radius: 0.07,
+                radius: task::GRASP_CLEARANCE,
                 x: [0.33, 0.48],
                 y: [-0.40, -0.22],
                 yaw: [90f64.to_radians() - 0.3, 90f64.to_radians() + 0.3],
@@ -138,6 +138,7 @@ impl Task for SoftPlace {
                 object: "toy".into(),
                 to,
                 lift: LIFT,
+                slack: 0.04,
             },
             Step::Release {
                 hand: Side::Right,

@@ -74,12 +74,14 @@ impl TaskScene {
 pub enum Step {
     /// Reach for the object with this hand and grasp it.
     Grasp { hand: Side, object: String },
-    /// Lift the held object by `lift` [m], carry it and lower it to `to`.
+    /// Lift the held object by `lift` [m], carry it and lower it to `to`, or anywhere within
+    /// `slack` [m] of it horizontally (the room the target region leaves).
     Carry {
         hand: Side,
         object: String,
         to: Isometry3<f64>,
         lift: f64,
+        slack: f64,
     },
     /// Tilt the held object about the horizontal axis `axis` (world) by `angle` [rad], hold it
     /// there for `hold` [s] and bring it back upright.
@@ -192,6 +194,9 @@ pub const SETTLE_TIME: f64 = 1.0;
 /// Layout checks shared by the tasks: 2 cm clearance between footprints, object centres in
 /// the head camera's view with a 4-pixel margin, bounded tries.
 pub const CLEARANCE: f64 = 0.02;
+/// Footprint radius of an object the robot grasps [m]: the hand's own footprint around it
+/// while approaching and closing (fingers 8 cm beyond the grasp centre, the palm beside it), so the sampler keeps other objects out of the hand's way.
+pub const GRASP_CLEARANCE: f64 = 0.07;
 pub const MAX_TRIES: usize = 400;
 
 /// Builds a layout step by step from the trial's generator: groups of placements (each with

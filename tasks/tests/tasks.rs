@@ -113,6 +113,7 @@ fn releasing_the_mango_mid_air_fails() {
                         to.rotation,
                     ),
                     lift: 0.0,
+                    slack: 0.0,
                 },
                 s => s,
             })
@@ -219,4 +220,18 @@ fn the_oracle_is_deterministic_and_solves_fruit_place() {
     assert_eq!(a.final_poses, b.final_poses, "bit-identical final poses");
     assert_eq!(a.outcome, b.outcome);
     assert!(a.outcome.success, "{a:?}");
+}
+
+/// Regression guards for the tasks the oracle solves on (nearly) every layout: one trial each
+/// of drawer close and sequential place, with every stage.
+#[test]
+fn the_oracle_solves_drawer_close_and_sequential_place() {
+    for id in ["drawer_close", "sequential_place"] {
+        let t = task::by_id(id).unwrap();
+        let run = task::run_oracle(t.as_ref(), 0, &PhysicsConfig::default()).unwrap();
+        assert!(
+            run.outcome.success && run.outcome.stages.iter().all(|s| s.success),
+            "{id}: {run:?}"
+        );
+    }
 }

@@ -78,55 +78,56 @@ impl Task for BimanualPlace {
         ]
     }
     fn sample_layout(&self, robot: &RobotModel, trial: u64) -> Result<Layout, LayoutError> {
-        let mut s = Sampler::new(self.id(), trial);
-        s.place(
-            &[
-                PlacementRequest {
-                    name: "target_left".into(),
-                    radius: 0.05,
-                    x: [0.46, 0.56],
-                    y: [0.06, 0.16],
-                    yaw: [0.0, 0.0],
-                },
-                PlacementRequest {
-                    name: "target_right".into(),
-                    radius: 0.05,
-                    x: [0.46, 0.56],
-                    y: [-0.16, -0.06],
-                    yaw: [0.0, 0.0],
-                },
-            ],
-            &task::anywhere,
-        )?;
-        for (k, (fruit, _, side)) in FRUIT.iter().enumerate() {
-            let reach = move |placed: &[Placement], p: &Placement| {
-                oracle::feasible_heading(
-                    robot,
-                    *side,
-                    &p.pose,
-                    &grip(fruit),
-                    &[on_spot(&placed[k].pose, &p.pose)],
-                )
-                .is_some()
-            };
-            let y = if *side == Side::Left {
-                [0.20, 0.38]
-            } else {
-                [-0.38, -0.20]
-            };
+        task::sample_with_retries(self.id(), trial, |s: &mut Sampler| {
             s.place(
-                &[PlacementRequest {
-                    name: (*fruit).into(),
-                    radius: task::GRASP_CLEARANCE,
-                    x: [0.34, 0.48],
-                    y,
-                    yaw: [90f64.to_radians() - 0.4, 90f64.to_radians() + 0.4],
-                }],
-                &reach,
+                &[
+                    PlacementRequest {
+                        name: "target_left".into(),
+                        radius: 0.05,
+                        x: [0.46, 0.56],
+                        y: [0.06, 0.16],
+                        yaw: [0.0, 0.0],
+                    },
+                    PlacementRequest {
+                        name: "target_right".into(),
+                        radius: 0.05,
+                        x: [0.46, 0.56],
+                        y: [-0.16, -0.06],
+                        yaw: [0.0, 0.0],
+                    },
+                ],
+                &task::anywhere,
             )?;
-        }
-        s.place(&task::distractor_requests(2), &task::anywhere)?;
-        Ok(s.finish())
+            for (k, (fruit, _, side)) in FRUIT.iter().enumerate() {
+                let reach = move |placed: &[Placement], p: &Placement| {
+                    oracle::feasible_heading(
+                        robot,
+                        *side,
+                        &p.pose,
+                        &grip(fruit),
+                        &[on_spot(&placed[k].pose, &p.pose)],
+                    )
+                    .is_some()
+                };
+                let y = if *side == Side::Left {
+                    [0.20, 0.38]
+                } else {
+                    [-0.38, -0.20]
+                };
+                s.place(
+                    &[PlacementRequest {
+                        name: (*fruit).into(),
+                        radius: task::GRASP_CLEARANCE,
+                        x: [0.34, 0.48],
+                        y,
+                        yaw: [90f64.to_radians() - 0.4, 90f64.to_radians() + 0.4],
+                    }],
+                    &reach,
+                )?;
+            }
+            s.place(&task::distractor_requests(2), &task::anywhere)?;
+            Ok(())
+        })
     }
     fn build(
         &self,

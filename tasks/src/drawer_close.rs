@@ -73,57 +73,58 @@ impl Task for DrawerClose {
         &["box in drawer", "drawer closed"]
     }
     fn sample_layout(&self, robot: &RobotModel, trial: u64) -> Result<Layout, LayoutError> {
-        let mut s = Sampler::new(self.id(), trial);
-        let opening = s.param("drawer_opening", 0.13, 0.17);
-        s.place(
-            &[PlacementRequest {
-                name: "cabinet".into(),
-                radius: 0.23,
-                x: [0.66, 0.72],
-                y: [-0.20, -0.12],
-                yaw: [-0.15, 0.15],
-            }],
-            &|_, p| {
-                // The fist push that closes the drawer must be reachable.
-                let (contact, dir) = push(&p.pose, opening);
-                oracle::chain_reachable(
+        task::sample_with_retries(self.id(), trial, |s: &mut Sampler| {
+            let opening = s.param("drawer_opening", 0.13, 0.17);
+            s.place(
+                &[PlacementRequest {
+                    name: "cabinet".into(),
+                    radius: 0.23,
+                    x: [0.66, 0.72],
+                    y: [-0.20, -0.12],
+                    yaw: [-0.15, 0.15],
+                }],
+                &|_, p| {
+                    // The fist push that closes the drawer must be reachable.
+                    let (contact, dir) = push(&p.pose, opening);
+                    oracle::chain_reachable(
+                        robot,
+                        Side::Right,
+                        &oracle::push_poses(Side::Right, &contact.coords, &dir, opening + 0.005),
+                    )
+                },
+            )?;
+            // The open drawer's footprint, kept clear of everything placed later.
+            let cab = s.placed()[0].pose;
+            let (front, _) = push(&cab, opening);
+            let mid = (front.coords + cab.translation.vector) * 0.5;
+            s.fixed(Placement {
+                name: "open_drawer".into(),
+                pose: Isometry3::translation(mid.x, mid.y, 0.0),
+                radius: 0.19,
+            });
+            let reach = move |placed: &[Placement], p: &Placement| {
+                oracle::feasible_heading(
                     robot,
                     Side::Right,
-                    &oracle::push_poses(Side::Right, &contact.coords, &dir, opening + 0.005),
+                    &p.pose,
+                    &box_grip(),
+                    &[target(&placed[0].pose, opening, &p.pose)],
                 )
-            },
-        )?;
-        // The open drawer's footprint, kept clear of everything placed later.
-        let cab = s.placed()[0].pose;
-        let (front, _) = push(&cab, opening);
-        let mid = (front.coords + cab.translation.vector) * 0.5;
-        s.fixed(Placement {
-            name: "open_drawer".into(),
-            pose: Isometry3::translation(mid.x, mid.y, 0.0),
-            radius: 0.19,
-        });
-        let reach = move |placed: &[Placement], p: &Placement| {
-            oracle::feasible_heading(
-                robot,
-                Side::Right,
-                &p.pose,
-                &box_grip(),
-                &[target(&placed[0].pose, opening, &p.pose)],
-            )
-            .is_some()
-        };
-        s.place(
-            &[PlacementRequest {
-                name: "medicine_box".into(),
-                radius: task::GRASP_CLEARANCE,
-                x: [0.28, 0.38],
-                y: [-0.46, -0.32],
-                yaw: [90f64.to_radians() - 0.35, 90f64.to_radians() + 0.35],
-            }],
-            &reach,
-        )?;
-        s.place(&task::distractor_requests(2), &task::anywhere)?;
-        Ok(s.finish())
+                .is_some()
+            };
+            s.place(
+                &[PlacementRequest {
+                    name: "medicine_box".into(),
+                    radius: task::GRASP_CLEARANCE,
+                    x: [0.28, 0.38],
+                    y: [-0.46, -0.32],
+                    yaw: [90f64.to_radians() - 0.35, 90f64.to_radians() + 0.35],
+                }],
+                &reach,
+            )?;
+            s.place(&task::distractor_requests(2), &task::anywhere)?;
+            Ok(())
+        })
     }
     fn build(
         &self,

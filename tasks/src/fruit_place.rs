@@ -57,39 +57,40 @@ impl Task for FruitPlace {
         &["mango in basket"]
     }
     fn sample_layout(&self, robot: &RobotModel, trial: u64) -> Result<Layout, LayoutError> {
-        let mut s = Sampler::new(self.id(), trial);
-        s.place(
-            &[PlacementRequest {
-                name: "fruit_basket".into(),
-                radius: 0.17,
-                x: [0.44, 0.54],
-                y: [-0.05, 0.08],
-                yaw: [-0.3, 0.3],
-            }],
-            &task::anywhere,
-        )?;
-        let reach = |placed: &[Placement], p: &Placement| {
-            oracle::feasible_heading(
-                robot,
-                Side::Right,
-                &p.pose,
-                &mango_grip(),
-                &[target(&placed[0].pose, &p.pose)],
-            )
-            .is_some()
-        };
-        s.place(
-            &[PlacementRequest {
-                name: "mango".into(),
-                radius: task::GRASP_CLEARANCE,
-                x: [0.33, 0.50],
-                y: [-0.40, -0.20],
-                yaw: [90f64.to_radians() - 0.4, 90f64.to_radians() + 0.4],
-            }],
-            &reach,
-        )?;
-        s.place(&task::distractor_requests(2), &task::anywhere)?;
-        Ok(s.finish())
+        task::sample_with_retries(self.id(), trial, |s: &mut Sampler| {
+            s.place(
+                &[PlacementRequest {
+                    name: "fruit_basket".into(),
+                    radius: 0.17,
+                    x: [0.44, 0.54],
+                    y: [-0.05, 0.08],
+                    yaw: [-0.3, 0.3],
+                }],
+                &task::anywhere,
+            )?;
+            let reach = |placed: &[Placement], p: &Placement| {
+                oracle::feasible_heading(
+                    robot,
+                    Side::Right,
+                    &p.pose,
+                    &mango_grip(),
+                    &[target(&placed[0].pose, &p.pose)],
+                )
+                .is_some()
+            };
+            s.place(
+                &[PlacementRequest {
+                    name: "mango".into(),
+                    radius: task::GRASP_CLEARANCE,
+                    x: [0.33, 0.50],
+                    y: [-0.40, -0.20],
+                    yaw: [90f64.to_radians() - 0.4, 90f64.to_radians() + 0.4],
+                }],
+                &reach,
+            )?;
+            s.place(&task::distractor_requests(2), &task::anywhere)?;
+            Ok(())
+        })
     }
     fn build(
         &self,

@@ -88,38 +88,39 @@ impl Task for PourWater {
         &["water in container", "bottle returned upright"]
     }
     fn sample_layout(&self, robot: &RobotModel, trial: u64) -> Result<Layout, LayoutError> {
-        let mut s = Sampler::new(self.id(), trial);
-        s.place(
-            &[PlacementRequest {
-                name: "container".into(),
-                radius: 0.06,
-                x: [0.50, 0.56],
-                y: [-0.22, -0.14],
-                yaw: [0.0, 0.0],
-            }],
-            &task::anywhere,
-        )?;
-        let reach = |placed: &[Placement], p: &Placement| {
-            let c = placed[0].pose;
-            let d = c.translation.vector - p.pose.translation.vector;
-            let b = Isometry3::new(p.pose.translation.vector, Vector3::z() * d.y.atan2(d.x));
-            let pour = pour_pose(&b, &c);
-            let tilt = oracle::tilted(&pour, &pour_axis(&b), POUR_ANGLE);
-            oracle::feasible_heading(robot, Side::Right, &b, &bottle_grip(), &[pour, tilt, b])
-                .is_some()
-        };
-        s.place(
-            &[PlacementRequest {
-                name: "bottle".into(),
-                radius: task::GRASP_CLEARANCE,
-                x: [0.34, 0.44],
-                y: [-0.46, -0.34],
-                yaw: [0.0, 0.0],
-            }],
-            &reach,
-        )?;
-        s.place(&task::distractor_requests(2), &task::anywhere)?;
-        Ok(s.finish())
+        task::sample_with_retries(self.id(), trial, |s: &mut Sampler| {
+            s.place(
+                &[PlacementRequest {
+                    name: "container".into(),
+                    radius: 0.06,
+                    x: [0.50, 0.56],
+                    y: [-0.22, -0.14],
+                    yaw: [0.0, 0.0],
+                }],
+                &task::anywhere,
+            )?;
+            let reach = |placed: &[Placement], p: &Placement| {
+                let c = placed[0].pose;
+                let d = c.translation.vector - p.pose.translation.vector;
+                let b = Isometry3::new(p.pose.translation.vector, Vector3::z() * d.y.atan2(d.x));
+                let pour = pour_pose(&b, &c);
+                let tilt = oracle::tilted(&pour, &pour_axis(&b), POUR_ANGLE);
+                oracle::feasible_heading(robot, Side::Right, &b, &bottle_grip(), &[pour, tilt, b])
+                    .is_some()
+            };
+            s.place(
+                &[PlacementRequest {
+                    name: "bottle".into(),
+                    radius: task::GRASP_CLEARANCE,
+                    x: [0.34, 0.44],
+                    y: [-0.46, -0.34],
+                    yaw: [0.0, 0.0],
+                }],
+                &reach,
+            )?;
+            s.place(&task::distractor_requests(2), &task::anywhere)?;
+            Ok(())
+        })
     }
     fn build(
         &self,

@@ -73,54 +73,55 @@ impl Task for SequentialPlace {
         &["carton_1 on tray", "carton_2 on tray"]
     }
     fn sample_layout(&self, robot: &RobotModel, trial: u64) -> Result<Layout, LayoutError> {
-        let mut s = Sampler::new(self.id(), trial);
-        s.place(
-            &[PlacementRequest {
-                name: "tray".into(),
-                radius: 0.155,
-                x: [0.50, 0.56],
-                y: [-0.22, -0.17],
-                yaw: [-0.2, 0.2],
-            }],
-            &task::anywhere,
-        )?;
-        // Carton 1 on the right, carton 2 beside it to the left: the hand wraps each from its
-        // right (−y) side, so taking the right one first keeps the hand clear of the other.
-        for (i, c) in CARTONS.iter().enumerate() {
-            let reach = move |placed: &[Placement], p: &Placement| {
-                let tray = placed[0].pose;
-                oracle::feasible_heading(
-                    robot,
-                    Side::Right,
-                    &p.pose,
-                    &carton_grip(),
-                    &[slot(&tray, i, &p.pose)],
-                )
-                .is_some()
-            };
-            let (x, y) = match s.placed().iter().find(|p| p.name == CARTONS[0]) {
-                None => ([0.33, 0.41], [-0.47, -0.42]),
-                Some(first) => {
-                    let f = first.pose.translation.vector;
-                    (
-                        [f.x - 0.03, f.x + 0.03],
-                        [f.y + CARTON_GAP[0], f.y + CARTON_GAP[1]],
-                    )
-                }
-            };
+        task::sample_with_retries(self.id(), trial, |s: &mut Sampler| {
             s.place(
                 &[PlacementRequest {
-                    name: (*c).into(),
-                    radius: CARTON_RADIUS,
-                    x,
-                    y,
-                    yaw: [90f64.to_radians() - 0.35, 90f64.to_radians() + 0.35],
+                    name: "tray".into(),
+                    radius: 0.155,
+                    x: [0.50, 0.56],
+                    y: [-0.22, -0.17],
+                    yaw: [-0.2, 0.2],
                 }],
-                &reach,
+                &task::anywhere,
             )?;
-        }
-        s.place(&task::distractor_requests(2), &task::anywhere)?;
-        Ok(s.finish())
+            // Carton 1 on the right, carton 2 beside it to the left: the hand wraps each from its
+            // right (−y) side, so taking the right one first keeps the hand clear of the other.
+            for (i, c) in CARTONS.iter().enumerate() {
+                let reach = move |placed: &[Placement], p: &Placement| {
+                    let tray = placed[0].pose;
+                    oracle::feasible_heading(
+                        robot,
+                        Side::Right,
+                        &p.pose,
+                        &carton_grip(),
+                        &[slot(&tray, i, &p.pose)],
+                    )
+                    .is_some()
+                };
+                let (x, y) = match s.placed().iter().find(|p| p.name == CARTONS[0]) {
+                    None => ([0.33, 0.41], [-0.47, -0.42]),
+                    Some(first) => {
+                        let f = first.pose.translation.vector;
+                        (
+                            [f.x - 0.03, f.x + 0.03],
+                            [f.y + CARTON_GAP[0], f.y + CARTON_GAP[1]],
+                        )
+                    }
+                };
+                s.place(
+                    &[PlacementRequest {
+                        name: (*c).into(),
+                        radius: CARTON_RADIUS,
+                        x,
+                        y,
+                        yaw: [90f64.to_radians() - 0.35, 90f64.to_radians() + 0.35],
+                    }],
+                    &reach,
+                )?;
+            }
+            s.place(&task::distractor_requests(2), &task::anywhere)?;
+            Ok(())
+        })
     }
     fn build(
         &self,

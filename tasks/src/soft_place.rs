@@ -4,9 +4,13 @@
 //! the grip) and puts it into a basket.
 //!
 //! *Randomizations (per trial, seeded by task and trial).* Basket centre x ∈ [0.46, 0.56] m,
-//! y ∈ [−0.04, 0.08] m, yaw ±0.25 rad; toy x ∈ [0.33, 0.48] m, y ∈ [−0.40, −0.22] m, yaw 90°
-//! ± 0.3 rad; two distractors. The toy position is kept only if its grasp, pre-grasp and
-//! place poses are reachable.
+//! y ∈ [−0.04, 0.08] m, yaw ±0.25 rad; toy x ∈ [0.30, 0.42] m, y ∈ [−0.32, −0.18] m, yaw
+//! −30° ± 0.3 rad; two distractors. The toy position is kept only if its grasp, pre-grasp and
+//! place poses are reachable. The toy's two-ball axis faces the right hand's natural reach
+//! (−30°), so the grasp heading need not turn far from it, and the toy lies close enough to
+//! the middle that the right shoulder joint (joint 1) stays off its +3.1 rad limit: further
+//! out (y < −0.3) grasps end with joint 1 at the limit, the straight lift fails, and the
+//! joint-space fallback swings the arm to another IK branch and flings the toy.
 //!
 //! *Success (after a 1 s settle).* "toy in basket": at least 75 % of the toy's balls lie inside
 //! the basket's cavity (up to 3 cm over the rim: a toy may stick out), no hand link touches any
@@ -34,8 +38,8 @@ const LIFT: f64 = 0.17;
 /// Fraction of the toy's balls that must end in the basket.
 pub const IN_BASKET_FRACTION: f64 = 0.75;
 
-/// The oracle's grip on the toy: the side wrap across its two-ball (80 mm) side, which the
-/// soft lattice lets the fingers squeeze.
+/// The oracle's grip on the toy: the opposed grasp across its two-ball (80 mm) side, which
+/// the soft lattice lets the fingers squeeze.
 pub fn toy_grip() -> Grip {
     let mut g = Grip::opposed(
         Style::Top {
@@ -45,7 +49,11 @@ pub fn toy_grip() -> Grip {
         2.0 * PLUSH_BALL_RADIUS,
         Some(Vector3::x()),
     );
-    // The soft lattice wants a gentler, slower squeeze (the apple's raised an energy spike).
+    // The soft lattice wants a gentler, slower squeeze (the apple's raised an energy spike),
+    // and sits 2 mm further from the palm and 4 mm deeper along the fingers than the
+    // diameter rule puts it (grasp_probe: 7/10; the rule's centre lets the curling fingers
+    // push the toy back out under the thumb).
+    g.centre_in_hand = Vector3::new(0.066, 0.012, 0.15);
     g.closed = [1.308, 0.2, 0.5, 0.5, 0.5, 0.5];
     g.close_time = 1.5;
     g
@@ -64,39 +72,40 @@ impl Task for SoftPlace {
         &["toy in basket"]
     }
     fn sample_layout(&self, robot: &RobotModel, trial: u64) -> Result<Layout, LayoutError> {
-        let mut s = Sampler::new(self.id(), trial);
-        s.place(
-            &[PlacementRequest {
-                name: "basket".into(),
-                radius: 0.19,
-                x: [0.46, 0.56],
-                y: [-0.04, 0.08],
-                yaw: [-0.25, 0.25],
-            }],
-            &task::anywhere,
-        )?;
-        let reach = |placed: &[Placement], p: &Placement| {
-            oracle::feasible_heading(
-                robot,
-                Side::Right,
-                &p.pose,
-                &toy_grip(),
-                &[target(&placed[0].pose, &p.pose)],
-            )
-            .is_some()
-        };
-        s.place(
-            &[PlacementRequest {
-                name: "toy".into(),
-                radius: task::GRASP_CLEARANCE,
-                x: [0.33, 0.48],
-                y: [-0.40, -0.22],
-                yaw: [90f64.to_radians() - 0.3, 90f64.to_radians() + 0.3],
-            }],
-            &reach,
-        )?;
-        s.place(&task::distractor_requests(2), &task::anywhere)?;
-        Ok(s.finish())
+        task::sample_with_retries(self.id(), trial, |s: &mut Sampler| {
+            s.place(
+                &[PlacementRequest {
+                    name: "basket".into(),
+                    radius: 0.19,
+                    x: [0.46, 0.56],
+                    y: [-0.04, 0.08],
+                    yaw: [-0.25, 0.25],
+                }],
+                &task::anywhere,
+            )?;
+            let reach = |placed: &[Placement], p: &Placement| {
+                oracle::feasible_heading(
+                    robot,
+                    Side::Right,
+                    &p.pose,
+                    &toy_grip(),
+                    &[target(&placed[0].pose, &p.pose)],
+                )
+                .is_some()
+            };
+            s.place(
+                &[PlacementRequest {
+                    name: "toy".into(),
+                    radius: task::GRASP_CLEARANCE,
+                    x: [0.30, 0.42],
+                    y: [-0.32, -0.18],
+                    yaw: [-30f64.to_radians() - 0.3, -30f64.to_radians() + 0.3],
+                }],
+                &reach,
+            )?;
+            s.place(&task::distractor_requests(2), &task::anywhere)?;
+            Ok(())
+        })
     }
     fn build(
         &self,

@@ -212,10 +212,18 @@ pub struct Sampler {
 
 impl Sampler {
     pub fn new(task: &str, trial: u64) -> Self {
+        Self::attempt(task, trial, 0)
+    }
+
+    /// The sampler of a trial's `attempt`-th try (attempt 0 is [`Sampler::new`]): the same
+    /// seed on another ChaCha stream, so a retry is deterministic too.
+    pub fn attempt(task: &str, trial: u64, attempt: u64) -> Self {
+        let mut rng = layout::layout_rng(task, trial);
+        rng.set_stream(attempt);
         Self {
             task: task.into(),
             trial,
-            rng: layout::layout_rng(task, trial),
+            rng,
             camera: Camera::head_mounted(),
             placed: vec![],
             params: BTreeMap::new(),
@@ -273,6 +281,28 @@ impl Sampler {
         }
     }
 }
+
+/// Runs `build` on fresh samplers (attempts 0, 1, …) until one lays the whole scene out: a
+/// later object that finds no room resamples the earlier ones too. Returns the last error
+/// after [`LAYOUT_ATTEMPTS`].
+pub fn sample_with_retries(
+    task: &str,
+    trial: u64,
+    build: impl Fn(&mut Sampler) -> Result<(), LayoutError>,
+) -> Result<Layout, LayoutError> {
+    let mut last = None;
+    for attempt in 0..LAYOUT_ATTEMPTS {
+        let mut s = Sampler::attempt(task, trial, attempt);
+        match build(&mut s) {
+            Ok(()) => return Ok(s.finish()),
+            Err(e) => last = Some(e),
+        }
+    }
+    Err(last.expect("at least one attempt ran"))
+}
+
+/// Whole-layout attempts before a trial's layout counts as impossible.
+pub const LAYOUT_ATTEMPTS: u64 = 8;
 
 /// Always reachable (containers, regions the robot only carries things to).
 pub fn anywhere(_: &[Placement], _: &Placement) -> bool {

@@ -86,20 +86,22 @@ fn open_box(
 const CYLINDER_SEGMENTS: usize = 16;
 
 /// An open cylindrical cup: wall boxes around a circle of inner radius `r`.
+#[allow(clippy::too_many_arguments)]
 fn open_cylinder(
     name: &str,
     r: f64,
     height: f64,
     wall: f64,
+    floor: f64,
     mass: f64,
     friction: f64,
     pose: Isometry3<f64>,
 ) -> ObjectSpec {
     let mut parts = vec![part(
-        [0.0, 0.0, wall * 0.5],
+        [0.0, 0.0, floor * 0.5],
         ObjectShape::Cylinder {
             radius: r + wall,
-            half_height: wall * 0.5,
+            half_height: floor * 0.5,
         },
     )];
     let n = CYLINDER_SEGMENTS;
@@ -189,7 +191,7 @@ fn box_around(
             pose,
         ),
         Cavity::Cylinder { radius, floor, rim } => {
-            open_cylinder(name, radius, rim, floor, mass, friction, pose)
+            open_cylinder(name, radius, rim, floor, floor, mass, friction, pose)
         }
     }
 }
@@ -224,10 +226,13 @@ pub const DRAWER_CAVITY: Cavity = Cavity::Box {
     floor: 0.006,
     rim: 0.10,
 };
-/// Bottle inside (see [`bottle`]).
+/// Bottle inside (see [`bottle`]). Its floor is 10 mm thick: a PET bottle's base is a thick
+/// moulded punt, and a 3 mm floor let the full bottle sink 2 cm into the table when the hand
+/// squeezed it (the contact solver cannot hold a plate thinner than the penetration it lets
+/// build up; measured with the pour-water oracle).
 pub const BOTTLE_CAVITY: Cavity = Cavity::Cylinder {
     radius: 0.030,
-    floor: 0.003,
+    floor: 0.010,
     rim: 0.20,
 };
 
@@ -288,10 +293,17 @@ pub fn container(pose: Isometry3<f64>) -> ObjectSpec {
 }
 
 /// Bottle shell (pour water): an open-topped cylinder, 60 mm inside diameter, 200 mm tall,
-/// 3 mm walls, 120 g empty (a thin plastic bottle; the water comes as particles).
+/// 3 mm walls on a 10 mm floor (see [`BOTTLE_CAVITY`]), 120 g empty (a plastic bottle; the
+/// water comes as particles).
 pub fn bottle(pose: Isometry3<f64>) -> ObjectSpec {
-    box_around("bottle", BOTTLE_CAVITY, 0.12, 0.6, pose)
+    let Cavity::Cylinder { radius, floor, rim } = BOTTLE_CAVITY else {
+        unreachable!("the bottle's cavity is a cylinder")
+    };
+    open_cylinder("bottle", radius, rim, BOTTLE_WALL, floor, 0.12, 0.6, pose)
 }
+
+/// Bottle wall thickness [m].
+pub const BOTTLE_WALL: f64 = 0.003;
 
 /// Cabinet (drawer close) outer size (depth x, width y, height z) [m] and wall thickness: a
 /// small bedside/medicine cabinet, 300 × 340 × 140 mm, 12 mm boards, open at the front (−x).
@@ -391,7 +403,10 @@ pub fn fill_with_water(
     for k in 0..n {
         let (x, y) = cells[k % cells.len()];
         let layer = (k / cells.len()) as f64;
-        let z = 0.003 + r * 1.05 + layer * 2.05 * r;
+        let floor = match BOTTLE_CAVITY {
+            Cavity::Box { floor, .. } | Cavity::Cylinder { floor, .. } => floor,
+        };
+        let z = floor + r * 1.05 + layer * 2.05 * r;
         let mut ball = rigid(
             &format!("water_{k}"),
             ObjectShape::Sphere { radius: r },

@@ -93,7 +93,8 @@ fn main() {
     } else {
         Side::Right
     };
-    let Some(psi) = feasible_heading(&robot, side, &obj, &grip, &[to]) else {
+    let Some(psi) = feasible_heading(&robot, side, &obj, &grip, &[tasks::oracle::Later::At(to)])
+    else {
         println!("{name}: no heading");
         return;
     };

@@ -135,6 +135,10 @@ fn snap(world: &scenes::world::World, ts: f64) {
     use nalgebra::Vector3;
     let robot = world.robot().clone();
     let focus = world.link_pose(robot.right.palm_center).translation.vector;
+    // ZOOM=k brings the cameras k times closer.
+    let zoom: f64 = std::env::var("ZOOM")
+        .map(|v| v.parse().unwrap())
+        .unwrap_or(1.0);
     for (vi, off) in [
         Vector3::new(0.0, -0.5, 0.1),
         Vector3::new(0.5, 0.0, 0.1),
@@ -146,7 +150,7 @@ fn snap(world: &scenes::world::World, ts: f64) {
     {
         let cam = scenes::camera::Camera::looking_at(
             scenes::camera::Intrinsics::d435i_848x480().downsampled(2),
-            (focus + off).into(),
+            (focus + off / zoom).into(),
             focus.into(),
         );
         let img = scenes::camera::render(world, &cam);

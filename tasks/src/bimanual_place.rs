@@ -105,7 +105,7 @@ impl Task for BimanualPlace {
                         *side,
                         &p.pose,
                         &grip(fruit),
-                        &[on_spot(&placed[k].pose, &p.pose)],
+                        &[oracle::Later::At(on_spot(&placed[k].pose, &p.pose))],
                     )
                     .is_some()
                 };

@@ -108,7 +108,7 @@ impl Task for DrawerClose {
                     Side::Right,
                     &p.pose,
                     &box_grip(),
-                    &[target(&placed[0].pose, opening, &p.pose)],
+                    &[oracle::Later::At(target(&placed[0].pose, opening, &p.pose))],
                 )
                 .is_some()
             };

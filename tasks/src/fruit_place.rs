@@ -74,7 +74,7 @@ impl Task for FruitPlace {
                     Side::Right,
                     &p.pose,
                     &mango_grip(),
-                    &[target(&placed[0].pose, &p.pose)],
+                    &[oracle::Later::At(target(&placed[0].pose, &p.pose))],
                 )
                 .is_some()
             };

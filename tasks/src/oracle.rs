@@ -4,10 +4,15 @@
 //! kinematic model's IK; the executor plays them with real contacts, so a grasp holds only if
 //! friction holds it.
 //!
-//! The one grasp is the side wrap measured in `scenes::scenario` (the power grasp): palm
-//! vertical against the object, fingers horizontal and curling round its far side, thumb bent
-//! under. Its geometry is expressed relative to the object's thickness `across` (palm normal
-//! direction) so the same primitive takes cartons, fruit, the bottle and the plush toy.
+//! Grasps ([`Grip`]): the side wrap measured in `scenes::scenario` (palm vertical against a
+//! box, fingers curling round its far side; boxes up to ~45 mm thick) and the opposed-thumb
+//! grasp ([`Grip::opposed`]) for round objects and the bottle (palm on the object, thumb
+//! opposed, fingers just past contact, the object entering along the thumb's line). Motions:
+//! free-space transfers at a safe height with curled fingers, straight approaches, carries
+//! that keep the hand's orientation (with a little placing slack), pours by the wrist roll,
+//! fist pushes, releases that rise out of containers. Straight segments fall back to joint-
+//! space moves where the per-tick IK cannot follow the line. [`run_script`] plays a task's
+//! steps closed-loop on the true poses.
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use scenes::description::Side;
@@ -28,6 +33,8 @@ pub const PRESHAPE: [f64; 6] = [0.0, 0.3, 0.0, 0.0, 0.0, 0.0];
 /// How far a side grip's hand rises straight up after letting go [m] (clears the 10 cm drawer
 /// walls).
 const RETREAT_RISE: f64 = 0.12;
+/// Hand posture for free-space travel: fingers curled to 1.2 rad, thumb along the index.
+pub const COMPACT: [f64; 6] = [0.0, 0.0, 1.2, 1.2, 1.2, 1.2];
 /// A fist for pushing: fingers at their limit, thumb folded beside the index.
 pub const FIST: [f64; 6] = [0.0, 0.3, 1.47, 1.47, 1.47, 1.47];
 /// The fist's front along the hand's z from the hand base (MCP joints at 0.137 m plus the
@@ -177,12 +184,6 @@ const OPPOSED_ALONG: f64 = 0.105;
 /// Opposed grasp approach: the hand starts 5 cm back along the palm normal and 3.4 cm back
 /// along the fingers, so the object enters along the thumb.
 pub const OPPOSED_APPROACH: Vector3<f64> = Vector3::new(0.05, 0.0, 0.034);
-
-/// The oracle's grip for a round object `across` wide at the grasp, centre `height` above its
-/// bottom: the side wrap (the best grasp found so far for round objects; see the module doc).
-pub fn round_grip(across: f64, height: f64, palm_axis: Option<Vector3<f64>>) -> Grip {
-    Grip::side(across, height, palm_axis)
-}
 
 /// World orientation of the hand base for `style` with the fingers heading `psi` [rad] about
 /// the vertical. Side: the palm normal is the heading turned +90° (right hand) or −90° (left),
@@ -418,15 +419,29 @@ pub fn chain_reachable(robot: &RobotModel, side: Side, poses: &[Isometry3<f64>])
     true
 }
 
-/// The first heading from which the grasp and every `carried_to` pose of the object (the hand
+/// Where a script takes a grasped object next.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Later {
+    /// Carried (upright, the hand keeping its orientation) to this object pose.
+    At(Isometry3<f64>),
+    /// Poured: see [`crate::task::Step::Pour`].
+    Pour {
+        mouth: Vector3<f64>,
+        over: nalgebra::Point3<f64>,
+        angle: f64,
+    },
+}
+
+/// The first heading from which the grasp and every later pose of the object (the hand
 /// following it rigidly) can be reached the way the oracle moves: above the pre-grasp, down to
-/// it, in to the grasp, up, across and down to each target in turn.
+/// it, in to the grasp, up, then each carry target (from above) or pour (upright, then rolled)
+/// in turn.
 pub fn feasible_heading(
     robot: &RobotModel,
     side: Side,
     object: &Isometry3<f64>,
     grip: &Grip,
-    carried_to: &[Isometry3<f64>],
+    later: &[Later],
 ) -> Option<f64> {
     let up = |p: &Isometry3<f64>, dz: f64| {
         Isometry3::from_parts(
@@ -438,17 +453,56 @@ pub fn feasible_heading(
         let g = grasp_pose(side, object, grip, psi);
         let pre = pregrasp_for(side, grip, &g);
         let mut chain = vec![above_pregrasp(grip, &pre), pre, g, up(&g, CHECK_LIFT)];
-        for to in carried_to {
-            // The hand follows the object rigidly (a carry keeps its orientation; a pour
-            // target is tilted).
-            let moved = *to * object.inverse() * g;
-            if to.rotation.angle_to(&object.rotation) < 1e-6 {
-                chain.push(up(&moved, CHECK_LIFT));
+        for l in later {
+            match l {
+                Later::At(to) => {
+                    let moved = Isometry3::from_parts(
+                        Translation3::from(
+                            g.translation.vector + to.translation.vector
+                                - object.translation.vector,
+                        ),
+                        g.rotation,
+                    );
+                    chain.push(up(&moved, CHECK_LIFT));
+                    chain.push(moved);
+                }
+                Later::Pour { mouth, over, angle } => {
+                    let (upright, rolled) = pour_hand_poses(&g, object, mouth, over, *angle);
+                    chain.push(upright);
+                    chain.push(rolled);
+                }
             }
-            chain.push(moved);
         }
         chain_reachable(robot, side, &chain)
     })
+}
+
+/// The hand-base poses of a pour with the hand at `hand` holding the object at `object`:
+/// upright, placed so that rolling the hand about its own z axis (the wrist roll, the RM65's
+/// joint 6) by `angle` puts the object's `mouth` at `over`; and rolled. The roll's sign tips
+/// the mouth away from the palm (the side the object is held on).
+pub fn pour_hand_poses(
+    hand: &Isometry3<f64>,
+    object: &Isometry3<f64>,
+    mouth: &Vector3<f64>,
+    over: &nalgebra::Point3<f64>,
+    angle: f64,
+) -> (Isometry3<f64>, Isometry3<f64>) {
+    let m = (hand.inverse() * (object * nalgebra::Point3::from(*mouth))).coords;
+    let roll = |a: f64| UnitQuaternion::from_axis_angle(&Vector3::z_axis(), a);
+    // The mouth should end further out along the palm normal (hand x) than it starts.
+    let sign = if (roll(angle) * m).x >= (roll(-angle) * m).x {
+        1.0
+    } else {
+        -1.0
+    };
+    let r = roll(sign * angle);
+    let rolled_rot = hand.rotation * r;
+    let p = over.coords - rolled_rot * m;
+    (
+        Isometry3::from_parts(Translation3::from(p), hand.rotation),
+        Isometry3::from_parts(Translation3::from(p), rolled_rot),
+    )
 }
 
 /// An object held by a hand: where the hand base is relative to the object's frame at grasp.
@@ -563,15 +617,22 @@ impl<'a> Oracle<'a> {
                 "transfer",
             )?;
         }
-        let t_across = (1.875 * d_across / TRAVEL_SPEED)
-            .max(1.875 * turn / JOINT_SPEED)
-            .max(0.6);
+        let t_across = (1.875 * d_across / TRAVEL_SPEED).max(0.6);
         let mut high = Oracle {
             robot: self.robot,
             plan: self.plan.clone(),
         };
+        // Turn to the goal's orientation where the hand is (raised), then move across: turning
+        // while crossing swept the 20 cm fingers-to-wrist length through tall objects.
+        let turned = at(&here, goal.rotation);
         let via_height = high
-            .move_hand_base_free(side, &across, t_across, "transfer")
+            .move_hand_base_free(
+                side,
+                &turned,
+                (1.875 * turn / JOINT_SPEED).max(0.6),
+                "transfer",
+            )
+            .and_then(|_| high.move_hand_base_free(side, &across, t_across, "transfer"))
             .and_then(|_| {
                 if d_down > 1e-3 {
                     high.move_hand_base(
@@ -644,12 +705,14 @@ impl<'a> Oracle<'a> {
     ) -> Result<Held, OracleError> {
         let g = grasp_pose(side, object, grip, psi);
         self.plan.phase(&format!("reach {name}"));
-        self.plan.move_hand(side, &grip.preshape, 0.5);
-        // Free-space move to a point above the pre-grasp, then straight down to it: a joint-
-        // space path from far away can sweep low over the table.
+        // Travel with the fingers curled (a 21 cm open hand turning near the table knocked
+        // tall objects over), open to the preshape above the pre-grasp, then go straight
+        // down to it: a joint-space path from far away can sweep low over the table.
+        self.plan.move_hand(side, &COMPACT, 0.5);
         let pre = pregrasp_for(side, grip, &g);
         let above = above_pregrasp(grip, &pre);
         self.transfer(side, &above)?;
+        self.plan.move_hand(side, &grip.preshape, 0.5);
         self.move_hand_base(side, &pre, 0.8, "pre-grasp")?;
         if grip.approach_from.is_none() {
             self.move_hand_base(
@@ -798,43 +861,73 @@ impl<'a> Oracle<'a> {
         Ok(())
     }
 
-    /// Tilts the held object about the world axis `axis` through the grasp centre by `angle`
-    /// (in four slerped segments), holds, and turns it back.
+    /// Pours from the held object: lifts it, carries it upright to where the wrist roll puts
+    /// its mouth over `over` (see [`pour_hand_poses`]), rolls in four steps, holds, rolls back.
+    #[allow(clippy::too_many_arguments)]
     pub fn pour(
         &mut self,
         held: &Held,
         name: &str,
-        axis: &Vector3<f64>,
+        mouth: &Vector3<f64>,
+        over: &nalgebra::Point3<f64>,
         angle: f64,
         hold: f64,
     ) -> Result<(), ReachError> {
         let side = held.side;
-        let start = self.plan.link_pose(self.robot.side(side).hand_base);
-        // Pivot: the object's axis 10 cm above its bottom, where the current hand holds it.
-        let obj_now = start * held.hand.inverse() * held.object;
-        let pivot = (obj_now * nalgebra::Point3::new(0.0, 0.0, POUR_PIVOT)).coords;
-        let Some(ax) = nalgebra::Unit::try_new(*axis, 1e-9) else {
-            return Ok(());
-        };
+        let (upright, rolled) = pour_hand_poses(&held.hand, &held.object, mouth, over, angle);
+        let here = self.plan.link_pose(self.robot.side(side).hand_base);
+        let lift = Isometry3::from_parts(
+            Translation3::from(here.translation.vector + Vector3::z() * POUR_LIFT),
+            here.rotation,
+        );
+        let above = Isometry3::from_parts(
+            Translation3::new(
+                upright.translation.x,
+                upright.translation.y,
+                upright.translation.z.max(lift.translation.z),
+            ),
+            upright.rotation,
+        );
+        self.plan.phase(&format!("lift {name}"));
+        self.move_hand_base(side, &lift, 0.8, "lift")?;
+        self.plan.phase(&format!("carry {name}"));
+        let d = (above.translation.vector - lift.translation.vector).norm();
+        self.move_hand_base_free(side, &above, (1.875 * d / CARRY_SPEED).max(0.8), "carry")?;
+        self.move_hand_base(side, &upright, 0.6, "carry")?;
         self.plan.phase(&format!("pour {name}"));
+        if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
+            let q = self.plan.configuration();
+            let arm: Vec<f64> = self
+                .robot
+                .side(side)
+                .arm_dofs
+                .iter()
+                .map(|&d| q[d])
+                .collect();
+            let fk = self.plan.link_pose(self.robot.side(side).hand_base);
+            eprintln!(
+                "oracle: pour from arm {arm:.2?}; hand at {:.3?} (planned {:.3?}); roll {:.2} rad",
+                fk.translation.vector,
+                upright.translation.vector,
+                upright.rotation.angle_to(&rolled.rotation)
+            );
+        }
         let segments = 4;
         for k in 1..=segments {
-            let r = UnitQuaternion::from_axis_angle(&ax, angle * k as f64 / segments as f64);
-            let pose = Isometry3::from_parts(
-                Translation3::from(pivot + r * (start.translation.vector - pivot)),
-                r * start.rotation,
-            );
-            self.move_hand_base(side, &pose, 0.6, "pour")?;
+            let r = upright
+                .rotation
+                .slerp(&rolled.rotation, k as f64 / segments as f64);
+            let pose = Isometry3::from_parts(upright.translation, r);
+            self.move_hand_base(side, &pose, POUR_TIME / segments as f64, "pour")?;
         }
         self.plan.hold(hold);
         self.plan.phase(&format!("unpour {name}"));
         for k in (0..segments).rev() {
-            let r = UnitQuaternion::from_axis_angle(&ax, angle * k as f64 / segments as f64);
-            let pose = Isometry3::from_parts(
-                Translation3::from(pivot + r * (start.translation.vector - pivot)),
-                r * start.rotation,
-            );
-            self.move_hand_base(side, &pose, 0.6, "unpour")?;
+            let r = upright
+                .rotation
+                .slerp(&rolled.rotation, k as f64 / segments as f64);
+            let pose = Isometry3::from_parts(upright.translation, r);
+            self.move_hand_base(side, &pose, POUR_TIME / segments as f64, "unpour")?;
         }
         Ok(())
     }
@@ -1010,7 +1103,7 @@ pub fn run_script(
                 Step::Grasp { hand, object } => {
                     let p = pose(world, object);
                     let g = grip(object);
-                    let targets = later_poses(&flat, object);
+                    let targets = later_steps(&flat, object);
                     // The true pose can differ a little from the layout's (the object settled,
                     // or was nudged); if the full chain no longer passes, the grasp alone will do
                     // and the carry finds its own way (straight or joint space).
@@ -1029,13 +1122,14 @@ pub fn run_script(
                 Step::Carry { .. } | Step::Together(_) => {}
                 Step::Pour {
                     object,
-                    axis,
+                    mouth,
+                    over,
                     angle,
                     hold,
                     ..
                 } => {
                     if let Some(h) = held_by(&held, object) {
-                        o.pour(&h, object, axis, *angle, *hold)?;
+                        o.pour(&h, object, mouth, over, *angle, *hold)?;
                     }
                 }
                 Step::Release { object, hand } => {
@@ -1089,46 +1183,33 @@ fn shifts(slack: f64) -> Vec<[f64; 2]> {
     v
 }
 
-/// Where a script takes an object after grasping it: each carry's target and, for a pour, the
-/// tilted pose at its end.
-pub fn later_poses(steps: &[&crate::task::Step], object: &str) -> Vec<Isometry3<f64>> {
+/// Where a script takes an object after grasping it, in order.
+pub fn later_steps(steps: &[&crate::task::Step], object: &str) -> Vec<Later> {
     use crate::task::Step;
-    let mut out: Vec<Isometry3<f64>> = vec![];
-    for s in steps {
-        match s {
-            Step::Carry { object: o, to, .. } if o == object => out.push(*to),
+    steps
+        .iter()
+        .filter_map(|s| match s {
+            Step::Carry { object: o, to, .. } if o == object => Some(Later::At(*to)),
             Step::Pour {
                 object: o,
-                axis,
+                mouth,
+                over,
                 angle,
                 ..
-            } if o == object => {
-                if let Some(last) = out.last().copied() {
-                    out.push(tilted(&last, axis, *angle));
-                }
-            }
-            _ => {}
-        }
-    }
-    out
+            } if o == object => Some(Later::Pour {
+                mouth: *mouth,
+                over: *over,
+                angle: *angle,
+            }),
+            _ => None,
+        })
+        .collect()
 }
 
-/// An object pose turned by `angle` about the world axis `axis` through its pour pivot (its
-/// axis [`POUR_PIVOT`] above its bottom), as [`Oracle::pour`] turns it.
-pub fn tilted(pose: &Isometry3<f64>, axis: &Vector3<f64>, angle: f64) -> Isometry3<f64> {
-    let Some(ax) = nalgebra::Unit::try_new(*axis, 1e-9) else {
-        return *pose;
-    };
-    let pivot = (pose * nalgebra::Point3::new(0.0, 0.0, POUR_PIVOT)).coords;
-    let r = UnitQuaternion::from_axis_angle(&ax, angle);
-    Isometry3::from_parts(
-        Translation3::from(pivot + r * (pose.translation.vector - pivot)),
-        r * pose.rotation,
-    )
-}
-
-/// Height of the pour pivot on the object's axis above its bottom [m].
-pub const POUR_PIVOT: f64 = 0.10;
+/// A pour lifts the object this much before carrying it over [m] and rolls over this long [s]
+/// (a calm pour).
+const POUR_LIFT: f64 = 0.06;
+const POUR_TIME: f64 = 2.0;
 
 /// Peak carrying speed of the oracle [m/s] (a calm human pace; the grasp tests carry at 0.31).
 pub const CARRY_SPEED: f64 = 0.25;

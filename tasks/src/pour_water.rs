@@ -1,7 +1,7 @@
 //! **Pour water.**
 //!
 //! *Task.* The right hand picks up a bottle holding water (60 damped balls), pours into a cup
-//! and puts the bottle back where it stood.
+//! (rolling the wrist so the mouth tips over the cup) and puts the bottle back where it stood.
 //!
 //! *Randomizations (per trial, seeded by task and trial).* Container (cup) x ∈ [0.50, 0.56] m,
 //! y ∈ [−0.22, −0.14] m; bottle x ∈ [0.34, 0.44] m, y ∈ [−0.46, −0.34] m; two distractors.
@@ -21,7 +21,7 @@ use crate::success::{
     self, FailureLabel, Outcome, Stage, at_rest, fraction_in_cavity, released, tilt,
 };
 use crate::task::{self, Layout, Sampler, Step, Task, TaskScene};
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, Point3, Vector3};
 use scenes::config::PhysicsConfig;
 use scenes::description::Side;
 use scenes::executor::EpisodeLog;
@@ -43,10 +43,10 @@ pub const RETURN_DISTANCE: f64 = 0.05;
 /// Pouring tilt [rad] and how long it is held [s].
 const POUR_ANGLE: f64 = 1.9;
 const POUR_HOLD: f64 = 1.5;
-/// The pivot of the pour (bottle axis 10 cm up) sits this far before the cup centre and this
-/// high, so the tilted mouth is over the cup [m].
-const POUR_BACK: f64 = 0.095;
-const POUR_PIVOT_HEIGHT: f64 = 0.17;
+/// The bottle's mouth (the centre of its open top) in its frame [m], and where the pour puts
+/// it: this far above the cup's rim, over its centre [m].
+const MOUTH: [f64; 3] = [0.0, 0.0, 0.20];
+const MOUTH_OVER_RIM: f64 = 0.03;
 /// Bottle outer diameter [m] (60 mm inside, 3 mm walls).
 const BOTTLE_DIAMETER: f64 = 0.066;
 
@@ -66,18 +66,12 @@ fn bottle_pose(layout: &Layout) -> Isometry3<f64> {
     Isometry3::new(b, Vector3::z() * d.y.atan2(d.x))
 }
 
-/// The pour's tilt axis: horizontal, across the direction from the bottle to the cup (a
-/// positive turn tips the mouth towards the cup).
-fn pour_axis(bottle: &Isometry3<f64>) -> Vector3<f64> {
-    Vector3::z().cross(&(bottle.rotation * Vector3::x()))
-}
-
-/// Bottle frame pose while pouring (upright, before the tilt).
-fn pour_pose(bottle: &Isometry3<f64>, container: &Isometry3<f64>) -> Isometry3<f64> {
-    let d = bottle.rotation * Vector3::x();
-    let c = container.translation.vector;
-    let pivot = c - d * POUR_BACK + Vector3::z() * POUR_PIVOT_HEIGHT;
-    Isometry3::from_parts((pivot - Vector3::z() * 0.10).into(), bottle.rotation)
+/// Where the tilted bottle's mouth goes: over the cup's centre, a little above its rim.
+fn pour_point(container: &Isometry3<f64>) -> Point3<f64> {
+    let rim = match CONTAINER_CAVITY {
+        library::Cavity::Box { rim, .. } | library::Cavity::Cylinder { rim, .. } => rim,
+    };
+    container * Point3::new(0.0, 0.0, rim + MOUTH_OVER_RIM)
 }
 
 impl Task for PourWater {
@@ -103,10 +97,21 @@ impl Task for PourWater {
                 let c = placed[0].pose;
                 let d = c.translation.vector - p.pose.translation.vector;
                 let b = Isometry3::new(p.pose.translation.vector, Vector3::z() * d.y.atan2(d.x));
-                let pour = pour_pose(&b, &c);
-                let tilt = oracle::tilted(&pour, &pour_axis(&b), POUR_ANGLE);
-                oracle::feasible_heading(robot, Side::Right, &b, &bottle_grip(), &[pour, tilt, b])
-                    .is_some()
+                oracle::feasible_heading(
+                    robot,
+                    Side::Right,
+                    &b,
+                    &bottle_grip(),
+                    &[
+                        oracle::Later::Pour {
+                            mouth: MOUTH.into(),
+                            over: pour_point(&c),
+                            angle: POUR_ANGLE,
+                        },
+                        oracle::Later::At(b),
+                    ],
+                )
+                .is_some()
             };
             s.place(
                 &[PlacementRequest {
@@ -160,17 +165,11 @@ impl Task for PourWater {
                 hand: Side::Right,
                 object: "bottle".into(),
             },
-            Step::Carry {
-                hand: Side::Right,
-                object: "bottle".into(),
-                to: pour_pose(&b, &c),
-                lift: 0.05,
-                slack: 0.0,
-            },
             Step::Pour {
                 hand: Side::Right,
                 object: "bottle".into(),
-                axis: pour_axis(&b),
+                mouth: MOUTH.into(),
+                over: pour_point(&c),
                 angle: POUR_ANGLE,
                 hold: POUR_HOLD,
             },

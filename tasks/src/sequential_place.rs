@@ -94,7 +94,7 @@ impl Task for SequentialPlace {
                         Side::Right,
                         &p.pose,
                         &carton_grip(),
-                        &[slot(&tray, i, &p.pose)],
+                        &[oracle::Later::At(slot(&tray, i, &p.pose))],
                     )
                     .is_some()
                 };

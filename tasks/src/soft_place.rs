@@ -89,7 +89,7 @@ impl Task for SoftPlace {
                     Side::Right,
                     &p.pose,
                     &toy_grip(),
-                    &[target(&placed[0].pose, &p.pose)],
+                    &[oracle::Later::At(target(&placed[0].pose, &p.pose))],
                 )
                 .is_some()
             };

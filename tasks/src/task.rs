@@ -83,12 +83,14 @@ pub enum Step {
         lift: f64,
         slack: f64,
     },
-    /// Tilt the held object about the horizontal axis `axis` (world) by `angle` [rad], hold it
-    /// there for `hold` [s] and bring it back upright.
+    /// Pour from the held object: bring it upright to where rolling the wrist by `angle`
+    /// [rad] puts its `mouth` (a point in the object's frame) at `over` (world), roll, hold
+    /// for `hold` [s] and roll back upright.
     Pour {
         hand: Side,
         object: String,
-        axis: Vector3<f64>,
+        mouth: Vector3<f64>,
+        over: Point3<f64>,
         angle: f64,
         hold: f64,
     },

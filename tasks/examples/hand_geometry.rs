@@ -25,6 +25,8 @@ fn main() {
             && (n.contains("thumb")
                 || n.contains("index")
                 || n.contains("pinky")
+                || n.contains("middle")
+                || n.contains("ring")
                 || n.contains("palm")
                 || n.contains("tip"))
         {

@@ -51,15 +51,33 @@ pub fn grip(fruit: &str) -> Grip {
         Grip::opposed(top, 2.0 * APPLE_SEMI_AXES[0], APPLE_SEMI_AXES[2], None)
     } else {
         let mut g = Grip::opposed(
-            top,
+            Style::Top {
+                pitch: LEMON_PITCH.to_radians(),
+            },
             2.0 * LEMON_SEMI_AXES[1],
             LEMON_SEMI_AXES[2],
-            Some(Vector3::y()),
+            Some(Vector3::x()),
         );
-        g.closed = [1.308, 0.35, 0.8, 0.8, 0.8, 0.8];
+        g.centre_in_hand = Vector3::from(LEMON_CENTRE);
+        g.preshape = LEMON_PRESHAPE;
+        g.closed = LEMON_CLOSED;
+        g.release = LEMON_PRESHAPE;
+        g.close_time = LEMON_CLOSE_TIME;
         g
     }
 }
+
+/// The lemon's grip: the opposed grasp with its 70 mm axis along the fingers (squeezed end
+/// to end, so it cannot roll in the grip as it does held across that axis), fingers tipped
+/// down 40° and the lemon 16 cm out along them. The 25° apple grip put the thumb ~18 mm into
+/// the table beside this smaller fruit (it jammed); here its open thumb clears the table by
+/// ~7 mm and ~5 mm of the lemon's end (hand_geometry), the thumb meets the lemon at pitch
+/// ≈ 0.17 and the fingers at 0.3–0.6, and both close gently just past contact, slowly.
+const LEMON_PITCH: f64 = 40.0;
+const LEMON_CENTRE: [f64; 3] = [0.056, 0.012, 0.16];
+const LEMON_PRESHAPE: [f64; 6] = [1.308, 0.12, 0.0, 0.0, 0.0, 0.0];
+const LEMON_CLOSED: [f64; 6] = [1.308, 0.35, 0.5, 0.45, 0.5, 0.7];
+const LEMON_CLOSE_TIME: f64 = 1.5;
 
 fn on_spot(spot: &Isometry3<f64>, fruit: &Isometry3<f64>) -> Isometry3<f64> {
     Isometry3::from_parts(spot.translation, fruit.rotation)

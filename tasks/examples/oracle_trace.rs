@@ -101,6 +101,16 @@ fn main() {
             .map(|p| p.name.as_str())
             .unwrap_or("-");
         let mut line = format!("{:5.1} {:22}", f.time, ph);
+        if let Some(d) = std::env::var("QD")
+            .ok()
+            .and_then(|v| v.parse::<usize>().ok())
+        {
+            // Commanded and measured value of one configuration index.
+            line += &format!(
+                " q[{d}] cmd {:.2} meas {:.2}",
+                f.commanded[d], f.measured[d]
+            );
+        }
         for (r, i) in &roles {
             let p = f.objects[*i].translation.vector;
             let touch: Vec<&str> = f

@@ -654,21 +654,6 @@ impl<'a> Oracle<'a> {
         Ok(())
     }
 
-    /// Moves the hand base of `side` to `hand` by a joint-space motion, choosing the IK
-    /// solution with room to the joint limits.
-    pub fn move_hand_base_joint_space(
-        &mut self,
-        side: Side,
-        hand: &Isometry3<f64>,
-        duration: f64,
-        segment: &str,
-    ) -> Result<(), ReachError> {
-        let g = self.palm_goal(side, hand);
-        self.plan
-            .move_palm_joint_space(side, g, duration, segment)?;
-        Ok(())
-    }
-
     /// Moves the hand base of `side` to `hand` in free space: straight if the arm can follow
     /// the line, else by a joint-space motion.
     pub fn move_hand_base_free(
@@ -992,14 +977,6 @@ impl<'a> Oracle<'a> {
         let back = pregrasp(&here, 0.08, RETREAT_RISE);
         self.move_hand_base(side, &back, 0.6, "retreat")?;
         Ok(())
-    }
-
-    /// Returns `side`'s arm to the home configuration (joint space).
-    pub fn go_home(&mut self, side: Side, duration: f64) {
-        let home = self.robot.home_configuration();
-        let c = self.robot.side(side);
-        self.plan.phase("home");
-        self.plan.move_joints(&c.arm_dofs.clone(), &home, duration);
     }
 }
 

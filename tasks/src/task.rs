@@ -96,8 +96,8 @@ pub enum Step {
     },
     /// Open the hand and withdraw it.
     Release { hand: Side, object: String },
-    /// Push the object with the flat palm from `contact` (world point on its surface) along
-    /// `direction` (unit, horizontal) by `distance` [m].
+    /// Push the object from `contact` (world point on its surface) along `direction` (unit,
+    /// horizontal) by `distance` [m] (the oracle pushes with the front of its fist).
     Push {
         hand: Side,
         object: String,

@@ -189,6 +189,22 @@ pub fn render(world: &World, camera: &Camera) -> DepthImage {
 }
 
 impl DepthImage {
+    /// A binary PPM (P6) picture for a look at a scene: each pixel the colour `colour` gives
+    /// its label, darker with depth (no return is black). Development aid: snapshots of trials.
+    pub fn to_ppm(&self, colour: impl Fn(Option<Tag>) -> [u8; 3]) -> Vec<u8> {
+        let (w, h) = (self.intrinsics.width, self.intrinsics.height);
+        let mut out = format!("P6\n{w} {h}\n255\n").into_bytes();
+        for (z, label) in self.depth.iter().zip(&self.labels) {
+            let shade = if *z > 0.0 {
+                (1.3 - *z as f64 * 1.2).clamp(0.2, 1.0)
+            } else {
+                0.0
+            };
+            out.extend(colour(*label).map(|c| (c as f64 * shade) as u8));
+        }
+        out
+    }
+
     /// Adds stereo depth noise in place; `standard_normal` yields N(0, 1) samples (the caller
     /// owns the seeded generator, so the noise is deterministic per trial).
     pub fn add_noise(&mut self, noise: &DepthNoise, standard_normal: &mut dyn FnMut() -> f64) {
@@ -225,6 +241,36 @@ mod tests {
     use super::*;
     use crate::config::PhysicsConfig;
     use crate::objects::ObjectSpec;
+
+    #[test]
+    fn ppm_snapshot_has_one_shaded_pixel_per_ray() {
+        let img = DepthImage {
+            intrinsics: Intrinsics {
+                width: 2,
+                height: 2,
+                ..Intrinsics::d435i_848x480()
+            },
+            world_t_camera: Isometry3::identity(),
+            depth: vec![0.5, 0.0, 0.5, 2.0],
+            labels: vec![Some(Tag::Table), None, Some(Tag::Floor), Some(Tag::Table)],
+        };
+        let (w, h) = (img.intrinsics.width, img.intrinsics.height);
+        assert_eq!(w * h, 4);
+        let ppm = img.to_ppm(|l| {
+            if l == Some(Tag::Table) {
+                [200, 100, 0]
+            } else {
+                [50, 50, 50]
+            }
+        });
+        let header = format!("P6\n{w} {h}\n255\n");
+        assert!(ppm.starts_with(header.as_bytes()));
+        let px = &ppm[header.len()..];
+        assert_eq!(px.len(), 12);
+        assert_eq!(&px[0..3], &[140, 70, 0], "0.5 m: shade 0.7");
+        assert_eq!(&px[3..6], &[0, 0, 0], "no return is black");
+        assert_eq!(&px[9..12], &[40, 20, 0], "far: shade floor 0.2");
+    }
 
     #[test]
     fn d435i_field_of_view_matches_the_datasheet() {

@@ -172,43 +172,8 @@ fn main() {
                 focus.into(),
             );
             let img = scenes::camera::render(&world, &cam);
-            let (w, h) = (img.intrinsics.width, img.intrinsics.height);
-            let mut px = Vec::with_capacity(w * h * 3);
-            for i in 0..w * h {
-                let z = img.depth[i];
-                let shade = if z > 0.0 {
-                    (1.3 - z as f64 * 1.2).clamp(0.2, 1.0)
-                } else {
-                    0.0
-                };
-                let base: [f64; 3] = match img.labels[i] {
-                    Some(scenes::world::Tag::Object(o)) if ids.contains(&o) => [255.0, 40.0, 40.0],
-                    Some(scenes::world::Tag::Object(_)) => [200.0, 120.0, 60.0],
-                    Some(scenes::world::Tag::Robot(l)) => {
-                        let n = &robot.kinematics.links()[l].name;
-                        if n.contains("thumb") {
-                            [60.0, 230.0, 60.0]
-                        } else if n.contains("index") {
-                            [250.0, 230.0, 50.0]
-                        } else if n.contains("middle") {
-                            [50.0, 230.0, 230.0]
-                        } else if n.contains("ring") {
-                            [230.0, 60.0, 230.0]
-                        } else if n.contains("pinky") {
-                            [255.0, 150.0, 0.0]
-                        } else {
-                            [90.0, 90.0, 255.0]
-                        }
-                    }
-                    Some(_) => [170.0, 170.0, 170.0],
-                    None => [0.0, 0.0, 0.0],
-                };
-                for b in base {
-                    px.push((b * shade) as u8);
-                }
-            }
-            let mut out = format!("P6\n{w} {h}\n255\n").into_bytes();
-            out.extend(px);
+            let out = img.to_ppm(|label| colour(&robot, label));
+            std::fs::create_dir_all("/tmp/probe").unwrap();
             std::fs::write(format!("/tmp/probe/snap_{ts:.1}_{vi}.ppm"), out).unwrap();
         }
     }
@@ -277,4 +242,32 @@ fn main() {
         log.sim_time,
         t.elapsed().as_secs_f64()
     );
+}
+
+/// Snapshot colours: target red, other objects warm, each finger its own colour, arm blue.
+fn colour(robot: &scenes::robot::RobotModel, label: Option<scenes::world::Tag>) -> [u8; 3] {
+    match label {
+        Some(scenes::world::Tag::Object(o)) => [
+            [255, 40, 40],
+            [200, 120, 60],
+            [230, 200, 120],
+            [120, 200, 90],
+        ][o % 4],
+        Some(scenes::world::Tag::Robot(l)) => {
+            let n = &robot.kinematics.links()[l].name;
+            [
+                ("thumb", [60, 230, 60]),
+                ("index", [250, 230, 50]),
+                ("middle", [50, 230, 230]),
+                ("ring", [230, 60, 230]),
+                ("pinky", [255, 150, 0]),
+            ]
+            .iter()
+            .find(|(f, _)| n.contains(f))
+            .map(|(_, c)| *c)
+            .unwrap_or([90, 90, 255])
+        }
+        Some(_) => [170, 170, 170],
+        None => [0, 0, 0],
+    }
 }

@@ -27,7 +27,6 @@ use scenes::executor::EpisodeLog;
 use scenes::library::{self, APPLE_SEMI_AXES, LEMON_SEMI_AXES};
 use scenes::robot::RobotModel;
 use scenes::world::WorldError;
-use std::collections::BTreeMap;
 use std::sync::Arc;
 
 pub struct BimanualPlace;
@@ -153,26 +152,10 @@ impl Task for BimanualPlace {
         physics: PhysicsConfig,
         layout: &Layout,
     ) -> Result<TaskScene, WorldError> {
-        let mut world = task::new_world(robot, physics)?;
-        let mut roles = BTreeMap::new();
-        roles.insert(
-            "apple".into(),
-            vec![world.add_object(library::apple(layout.pose("apple")))?],
-        );
-        roles.insert(
-            "lemon".into(),
-            vec![world.add_object(library::lemon(layout.pose("lemon")))?],
-        );
-        roles.insert(
-            "distractors".into(),
-            task::add_distractors(&mut world, layout)?,
-        );
-        world.step();
-        Ok(TaskScene {
-            world,
-            layout: layout.clone(),
-            roles,
-            joints: BTreeMap::new(),
+        TaskScene::build(robot, physics, layout, |b| {
+            b.object("apple", library::apple(layout.pose("apple")))?;
+            b.object("lemon", library::lemon(layout.pose("lemon")))?;
+            Ok(())
         })
     }
     fn script(&self, layout: &Layout) -> Vec<Step> {

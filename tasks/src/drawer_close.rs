@@ -25,7 +25,6 @@ use scenes::executor::EpisodeLog;
 use scenes::library::{self, DRAWER_CAVITY, MEDICINE_BOX_SIZE};
 use scenes::robot::RobotModel;
 use scenes::world::WorldError;
-use std::collections::BTreeMap;
 use std::sync::Arc;
 
 pub struct DrawerClose;
@@ -132,31 +131,20 @@ impl Task for DrawerClose {
         physics: PhysicsConfig,
         layout: &Layout,
     ) -> Result<TaskScene, WorldError> {
-        let mut world = task::new_world(robot, physics)?;
-        let mut roles = BTreeMap::new();
-        let mut joints = BTreeMap::new();
-        let (c, d, j) = library::add_cabinet(
-            &mut world,
-            layout.pose("cabinet"),
-            layout.param("drawer_opening"),
-        )?;
-        roles.insert("cabinet".into(), vec![c]);
-        roles.insert("drawer".into(), vec![d]);
-        joints.insert("drawer".into(), j);
-        roles.insert(
-            "medicine_box".into(),
-            vec![world.add_object(library::medicine_box(layout.pose("medicine_box")))?],
-        );
-        roles.insert(
-            "distractors".into(),
-            task::add_distractors(&mut world, layout)?,
-        );
-        world.step();
-        Ok(TaskScene {
-            world,
-            layout: layout.clone(),
-            roles,
-            joints,
+        TaskScene::build(robot, physics, layout, |b| {
+            let (c, d, j) = library::add_cabinet(
+                &mut b.world,
+                layout.pose("cabinet"),
+                layout.param("drawer_opening"),
+            )?;
+            b.group("cabinet", vec![c]);
+            b.group("drawer", vec![d]);
+            b.joint("drawer", j);
+            b.object(
+                "medicine_box",
+                library::medicine_box(layout.pose("medicine_box")),
+            )?;
+            Ok(())
         })
     }
     fn script(&self, layout: &Layout) -> Vec<Step> {

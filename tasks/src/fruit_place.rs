@@ -23,7 +23,6 @@ use scenes::executor::EpisodeLog;
 use scenes::library::{self, FRUIT_BASKET_CAVITY, MANGO_SEMI_AXES};
 use scenes::robot::RobotModel;
 use scenes::world::WorldError;
-use std::collections::BTreeMap;
 use std::sync::Arc;
 
 pub struct FruitPlace;
@@ -98,26 +97,13 @@ impl Task for FruitPlace {
         physics: PhysicsConfig,
         layout: &Layout,
     ) -> Result<TaskScene, WorldError> {
-        let mut world = task::new_world(robot, physics)?;
-        let mut roles = BTreeMap::new();
-        roles.insert(
-            "fruit_basket".into(),
-            vec![world.add_object(library::fruit_basket(layout.pose("fruit_basket")))?],
-        );
-        roles.insert(
-            "mango".into(),
-            vec![world.add_object(library::mango(layout.pose("mango")))?],
-        );
-        roles.insert(
-            "distractors".into(),
-            task::add_distractors(&mut world, layout)?,
-        );
-        world.step();
-        Ok(TaskScene {
-            world,
-            layout: layout.clone(),
-            roles,
-            joints: BTreeMap::new(),
+        TaskScene::build(robot, physics, layout, |b| {
+            b.object(
+                "fruit_basket",
+                library::fruit_basket(layout.pose("fruit_basket")),
+            )?;
+            b.object("mango", library::mango(layout.pose("mango")))?;
+            Ok(())
         })
     }
     fn script(&self, layout: &Layout) -> Vec<Step> {

@@ -28,7 +28,6 @@ use scenes::executor::EpisodeLog;
 use scenes::library::{self, CONTAINER_CAVITY};
 use scenes::robot::RobotModel;
 use scenes::world::WorldError;
-use std::collections::BTreeMap;
 use std::sync::Arc;
 
 pub struct PourWater;
@@ -133,28 +132,12 @@ impl Task for PourWater {
         physics: PhysicsConfig,
         layout: &Layout,
     ) -> Result<TaskScene, WorldError> {
-        let mut world = task::new_world(robot, physics)?;
-        let mut roles = BTreeMap::new();
-        roles.insert(
-            "container".into(),
-            vec![world.add_object(library::container(layout.pose("container")))?],
-        );
-        let b = world.add_object(library::bottle(bottle_pose(layout)))?;
-        roles.insert("bottle".into(), vec![b]);
-        roles.insert(
-            "water".into(),
-            library::fill_with_water(&mut world, b, WATER_BALLS)?,
-        );
-        roles.insert(
-            "distractors".into(),
-            task::add_distractors(&mut world, layout)?,
-        );
-        world.step();
-        Ok(TaskScene {
-            world,
-            layout: layout.clone(),
-            roles,
-            joints: BTreeMap::new(),
+        TaskScene::build(robot, physics, layout, |b| {
+            b.object("container", library::container(layout.pose("container")))?;
+            let bottle = b.object("bottle", library::bottle(bottle_pose(layout)))?;
+            let water = library::fill_with_water(&mut b.world, bottle, WATER_BALLS)?;
+            b.group("water", water);
+            Ok(())
         })
     }
     fn script(&self, layout: &Layout) -> Vec<Step> {

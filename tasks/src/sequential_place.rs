@@ -26,7 +26,6 @@ use scenes::executor::EpisodeLog;
 use scenes::library::{self, CARTON_SIZE, TRAY_CAVITY};
 use scenes::robot::RobotModel;
 use scenes::world::WorldError;
-use std::collections::BTreeMap;
 use std::sync::Arc;
 
 pub struct SequentialPlace;
@@ -129,28 +128,12 @@ impl Task for SequentialPlace {
         physics: PhysicsConfig,
         layout: &Layout,
     ) -> Result<TaskScene, WorldError> {
-        let mut world = task::new_world(robot, physics)?;
-        let mut roles = BTreeMap::new();
-        roles.insert(
-            "tray".into(),
-            vec![world.add_object(library::tray(layout.pose("tray")))?],
-        );
-        for c in CARTONS {
-            roles.insert(
-                c.into(),
-                vec![world.add_object(library::carton(c, layout.pose(c)))?],
-            );
-        }
-        roles.insert(
-            "distractors".into(),
-            task::add_distractors(&mut world, layout)?,
-        );
-        world.step();
-        Ok(TaskScene {
-            world,
-            layout: layout.clone(),
-            roles,
-            joints: BTreeMap::new(),
+        TaskScene::build(robot, physics, layout, |b| {
+            b.object("tray", library::tray(layout.pose("tray")))?;
+            for c in CARTONS {
+                b.object(c, library::carton(c, layout.pose(c)))?;
+            }
+            Ok(())
         })
     }
     fn script(&self, layout: &Layout) -> Vec<Step> {

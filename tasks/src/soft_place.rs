@@ -113,26 +113,11 @@ impl Task for SoftPlace {
         physics: PhysicsConfig,
         layout: &Layout,
     ) -> Result<TaskScene, WorldError> {
-        let mut world = task::new_world(robot, physics)?;
-        let mut roles = BTreeMap::new();
-        roles.insert(
-            "basket".into(),
-            vec![world.add_object(library::basket(layout.pose("basket")))?],
-        );
-        roles.insert(
-            "toy".into(),
-            library::add_plush(&mut world, layout.pose("toy"))?,
-        );
-        roles.insert(
-            "distractors".into(),
-            task::add_distractors(&mut world, layout)?,
-        );
-        world.step();
-        Ok(TaskScene {
-            world,
-            layout: layout.clone(),
-            roles,
-            joints: BTreeMap::new(),
+        TaskScene::build(robot, physics, layout, |b| {
+            b.object("basket", library::basket(layout.pose("basket")))?;
+            let toy = library::add_plush(&mut b.world, layout.pose("toy"))?;
+            b.group("toy", toy);
+            Ok(())
         })
     }
     fn script(&self, layout: &Layout) -> Vec<Step> {

@@ -55,7 +55,61 @@ pub struct TaskScene {
     pub joints: BTreeMap<String, usize>,
 }
 
+/// What a task's scene builder adds objects through (see [`TaskScene::build`]).
+pub struct SceneBuilder {
+    pub world: World,
+    roles: BTreeMap<String, Vec<usize>>,
+    joints: BTreeMap<String, usize>,
+}
+
+impl SceneBuilder {
+    /// Adds one object under `role`; returns its index.
+    pub fn object(
+        &mut self,
+        role: &str,
+        spec: scenes::objects::ObjectSpec,
+    ) -> Result<usize, WorldError> {
+        let i = self.world.add_object(spec)?;
+        self.roles.insert(role.into(), vec![i]);
+        Ok(i)
+    }
+    /// Names a group of objects already added (a toy's balls, the water).
+    pub fn group(&mut self, role: &str, ids: Vec<usize>) {
+        self.roles.insert(role.into(), ids);
+    }
+    /// Names an object joint already added.
+    pub fn joint(&mut self, role: &str, id: usize) {
+        self.joints.insert(role.into(), id);
+    }
+}
+
 impl TaskScene {
+    /// Builds a trial world: the default table with the robot at home, the task's objects
+    /// (added by `add`, which names their roles), then the layout's distractors; steps once so
+    /// ray casts see every collider.
+    pub fn build(
+        robot: Arc<RobotModel>,
+        physics: PhysicsConfig,
+        layout: &Layout,
+        add: impl FnOnce(&mut SceneBuilder) -> Result<(), WorldError>,
+    ) -> Result<TaskScene, WorldError> {
+        let mut b = SceneBuilder {
+            world: new_world(robot, physics)?,
+            roles: BTreeMap::new(),
+            joints: BTreeMap::new(),
+        };
+        add(&mut b)?;
+        let d = add_distractors(&mut b.world, layout)?;
+        b.group("distractors", d);
+        b.world.step();
+        Ok(TaskScene {
+            world: b.world,
+            layout: layout.clone(),
+            roles: b.roles,
+            joints: b.joints,
+        })
+    }
+
     /// The first object of a role.
     pub fn object(&self, role: &str) -> usize {
         self.group(role)[0]

@@ -52,8 +52,13 @@ pub fn toy_grip() -> Grip {
     // The soft lattice wants a gentler, slower squeeze (the apple's raised an energy spike),
     // and sits 2 mm further from the palm and 4 mm deeper along the fingers than the
     // diameter rule puts it (grasp_probe: 7/10; the rule's centre lets the curling fingers
-    // push the toy back out under the thumb).
-    g.centre_in_hand = Vector3::new(0.066, 0.012, 0.15);
+    // push the toy back out under the thumb). Across the fingers it sits 14 mm further
+    // towards the index than the apple (26 mm): the opposed thumb pushes the 100 mm-wide
+    // toy towards the pinky, and from the apple's 12 mm it slid out sideways (first contact
+    // on the middle finger, then ring, pinky: oracle sweep 14/20 missed or dropped). Measured
+    // over soft_place trials 0–39: 24 mm 34/40, 26 mm 40/40, 27–28 mm 38–39/40, 33 mm
+    // 14/20, 36 mm 6/20 (dropped).
+    g.centre_in_hand = Vector3::new(0.066, 0.026, 0.15);
     g.closed = [1.308, 0.2, 0.5, 0.5, 0.5, 0.5];
     g.close_time = 1.5;
     g

@@ -236,6 +236,35 @@ impl DepthImage {
     }
 }
 
+/// Snapshot colours for [`DepthImage::to_ppm`]: objects in four warm colours by index, each
+/// finger of either hand its own colour, the rest of the robot blue, table and floor grey.
+pub fn label_colour(robot: &crate::robot::RobotModel, label: Option<Tag>) -> [u8; 3] {
+    match label {
+        Some(Tag::Object(o)) => [
+            [255, 40, 40],
+            [200, 120, 60],
+            [230, 200, 120],
+            [120, 200, 90],
+        ][o % 4],
+        Some(Tag::Robot(l)) => {
+            let n = &robot.kinematics.links()[l].name;
+            [
+                ("thumb", [60, 230, 60]),
+                ("index", [250, 230, 50]),
+                ("middle", [50, 230, 230]),
+                ("ring", [230, 60, 230]),
+                ("pinky", [255, 150, 0]),
+            ]
+            .iter()
+            .find(|(f, _)| n.contains(f))
+            .map(|(_, c)| *c)
+            .unwrap_or([90, 90, 255])
+        }
+        Some(_) => [170, 170, 170],
+        None => [0, 0, 0],
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

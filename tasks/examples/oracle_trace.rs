@@ -164,36 +164,8 @@ fn snap(world: &scenes::world::World, ts: f64) {
             focus.into(),
         );
         let img = scenes::camera::render(world, &cam);
-        let out = img.to_ppm(|label| colour(&robot, label));
+        let out = img.to_ppm(|label| scenes::camera::label_colour(&robot, label));
         std::fs::create_dir_all("/tmp/probe").unwrap();
         std::fs::write(format!("/tmp/probe/task_{ts:.1}_{vi}.ppm"), out).unwrap();
-    }
-}
-
-/// Snapshot colours: target red, other objects warm, each finger its own colour, arm blue.
-fn colour(robot: &scenes::robot::RobotModel, label: Option<scenes::world::Tag>) -> [u8; 3] {
-    match label {
-        Some(scenes::world::Tag::Object(o)) => [
-            [255, 40, 40],
-            [200, 120, 60],
-            [230, 200, 120],
-            [120, 200, 90],
-        ][o % 4],
-        Some(scenes::world::Tag::Robot(l)) => {
-            let n = &robot.kinematics.links()[l].name;
-            [
-                ("thumb", [60, 230, 60]),
-                ("index", [250, 230, 50]),
-                ("middle", [50, 230, 230]),
-                ("ring", [230, 60, 230]),
-                ("pinky", [255, 150, 0]),
-            ]
-            .iter()
-            .find(|(f, _)| n.contains(f))
-            .map(|(_, c)| *c)
-            .unwrap_or([90, 90, 255])
-        }
-        Some(_) => [170, 170, 170],
-        None => [0, 0, 0],
     }
 }

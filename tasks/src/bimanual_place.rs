@@ -142,7 +142,6 @@ impl Task for BimanualPlace {
                     &reach,
                 )?;
             }
-            s.place(&task::distractor_requests(2), &task::anywhere)?;
             Ok(())
         })
     }

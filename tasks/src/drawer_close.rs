@@ -121,7 +121,6 @@ impl Task for DrawerClose {
                 }],
                 &reach,
             )?;
-            s.place(&task::distractor_requests(2), &task::anywhere)?;
             Ok(())
         })
     }

@@ -87,7 +87,6 @@ impl Task for FruitPlace {
                 }],
                 &reach,
             )?;
-            s.place(&task::distractor_requests(2), &task::anywhere)?;
             Ok(())
         })
     }

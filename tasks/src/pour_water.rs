@@ -122,7 +122,6 @@ impl Task for PourWater {
                 }],
                 &reach,
             )?;
-            s.place(&task::distractor_requests(2), &task::anywhere)?;
             Ok(())
         })
     }

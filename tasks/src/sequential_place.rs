@@ -118,7 +118,6 @@ impl Task for SequentialPlace {
                     &reach,
                 )?;
             }
-            s.place(&task::distractor_requests(2), &task::anywhere)?;
             Ok(())
         })
     }

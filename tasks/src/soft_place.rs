@@ -108,7 +108,6 @@ impl Task for SoftPlace {
                 }],
                 &reach,
             )?;
-            s.place(&task::distractor_requests(2), &task::anywhere)?;
             Ok(())
         })
     }

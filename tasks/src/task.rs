@@ -338,8 +338,9 @@ impl Sampler {
     }
 }
 
-/// Runs `build` on fresh samplers (attempts 0, 1, …) until one lays the whole scene out: a
-/// later object that finds no room resamples the earlier ones too. Returns the last error
+/// Runs `build` on fresh samplers (attempts 0, 1, …), then places [`DISTRACTORS`] distractors,
+/// until one attempt lays the whole scene out: a later object that finds no room resamples the
+/// earlier ones too. Returns the last error
 /// after [`LAYOUT_ATTEMPTS`].
 pub fn sample_with_retries(
     task: &str,
@@ -349,7 +350,11 @@ pub fn sample_with_retries(
     let mut last = None;
     for attempt in 0..LAYOUT_ATTEMPTS {
         let mut s = Sampler::attempt(task, trial, attempt);
-        match build(&mut s) {
+        let laid_out = build(&mut s).and_then(|()| {
+            s.place(&distractor_requests(DISTRACTORS), &anywhere)
+                .map(|_| ())
+        });
+        match laid_out {
             Ok(()) => return Ok(s.finish()),
             Err(e) => last = Some(e),
         }
@@ -357,6 +362,8 @@ pub fn sample_with_retries(
     Err(last.expect("at least one attempt ran"))
 }
 
+/// Distractors on every task's table (clutter, as in the paper's scenes).
+pub const DISTRACTORS: usize = 2;
 /// Whole-layout attempts before a trial's layout counts as impossible.
 pub const LAYOUT_ATTEMPTS: u64 = 8;
 

@@ -11,6 +11,7 @@
 //! - [`world`]: the Rapier world (robot multibodies, objects, contacts, rays).
 //! - [`executor`]: plays a [`executor::RobotPlan`] with the health monitor, recording an
 //!   [`executor::EpisodeLog`].
+//! - [`human`]: the human demonstrator's kinematic body and hands (21 MANO keypoints).
 //! - [`ik`]: per-frame box-constrained inverse kinematics.
 //! - [`script`]: plans from Cartesian waypoints (minimum-jerk palm moves, hand blends).
 //! - [`scenario`]: reference physics scenarios (box grasps, a dropped box) for the self-check,
@@ -19,6 +20,7 @@ pub mod camera;
 pub mod config;
 pub mod description;
 pub mod executor;
+pub mod human;
 pub mod ik;
 pub mod kinematics;
 pub mod library;

@@ -278,6 +278,79 @@ fn object_shape(s: &ObjectShape) -> Option<SharedShape> {
     Some(SharedShape::compound(parts))
 }
 
+/// Geometric queries on an object's collision shape outside any world (the human
+/// demonstration touches objects kinematically; perception measures distances to them).
+/// Runs on the same Rapier/parry shape the world would build, in f32 like the world.
+#[derive(Clone)]
+pub struct ShapeQuery {
+    shape: SharedShape,
+}
+
+impl std::fmt::Debug for ShapeQuery {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ShapeQuery")
+    }
+}
+
+impl ShapeQuery {
+    /// The query shape of `shape`; `None` if a convex hull is degenerate.
+    pub fn new(shape: &ObjectShape) -> Option<Self> {
+        object_shape(shape).map(|shape| Self { shape })
+    }
+
+    /// Distance [m] from `point` to the shape placed at `world_t_object`; 0 inside.
+    pub fn distance(&self, world_t_object: &Isometry3<f64>, point: &Point3<f64>) -> f64 {
+        self.shape
+            .distance_to_point(&pose32(world_t_object), v32(&point.coords), true) as f64
+    }
+
+    /// Distance along the ray from `origin` in direction `dir` (normalised here) to the
+    /// shape's surface, if it is hit within `max_dist` [m] (a ray starting inside hits at 0).
+    pub fn cast_ray(
+        &self,
+        world_t_object: &Isometry3<f64>,
+        origin: &Point3<f64>,
+        dir: &Vector3<f64>,
+        max_dist: f64,
+    ) -> Option<f64> {
+        let d = dir.try_normalize(1e-12)?;
+        let ray = Ray::new(v32(&origin.coords), v32(&d));
+        self.shape
+            .cast_ray(&pose32(world_t_object), &ray, max_dist as f32, true)
+            .map(|t| t as f64)
+    }
+
+    /// Points on the shape's outer surface in the object frame: rays from a sphere of
+    /// `n` directions (a Fibonacci lattice) around the shape, cast towards its centre.
+    pub fn surface_points(&self, n: usize) -> Vec<Point3<f64>> {
+        let aabb = self.shape.compute_local_aabb();
+        let centre = Vector3::new(
+            ((aabb.mins.x + aabb.maxs.x) * 0.5) as f64,
+            ((aabb.mins.y + aabb.maxs.y) * 0.5) as f64,
+            ((aabb.mins.z + aabb.maxs.z) * 0.5) as f64,
+        );
+        let half = Vector3::new(
+            ((aabb.maxs.x - aabb.mins.x) * 0.5) as f64,
+            ((aabb.maxs.y - aabb.mins.y) * 0.5) as f64,
+            ((aabb.maxs.z - aabb.mins.z) * 0.5) as f64,
+        );
+        let r = half.norm() + 0.01;
+        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+        let id = Isometry3::identity();
+        (0..n)
+            .filter_map(|i| {
+                let z = 1.0 - 2.0 * (i as f64 + 0.5) / n as f64;
+                let rho = (1.0 - z * z).max(0.0).sqrt();
+                let a = golden * i as f64;
+                let dir = Vector3::new(rho * a.cos(), rho * a.sin(), z);
+                let origin = Point3::from(centre + dir * r);
+                self.cast_ray(&id, &origin, &-dir, 2.0 * r)
+                    .map(|t| origin - dir * t)
+            })
+            .collect()
+    }
+}
+
 impl World {
     /// Builds the world with the robot at `q0` (its configuration vector), at rest.
     pub fn new(
@@ -870,6 +943,11 @@ impl World {
         self.pw.insert_impulse_joint(b1, b2, joint);
         self.object_joints.push(ObjectJointEntry { spec });
         Ok(self.object_joints.len() - 1)
+    }
+
+    /// The spec an object joint was added with.
+    pub fn object_joint_spec(&self, joint: usize) -> &ObjectJointSpec {
+        &self.object_joints[joint].spec
     }
 
     /// Position of an object joint: for a prismatic joint, the slide [m] of the child's anchor

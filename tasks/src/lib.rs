@@ -1,8 +1,10 @@
 //! `tasks`: the six tabletop tasks ([`task::Task`], one file each), their seeded layouts
 //! ([`layout`]), staged-success predicates and failure labels ([`success`]) and the privileged
-//! oracle that proves each solvable ([`oracle`]). Demonstrators, perception and the demo file
-//! format come with the demonstrations issue.
+//! oracle that proves each solvable ([`oracle`]); synthetic human demonstrations ([`demo`]) by
+//! demonstrator profiles ([`demonstrator`]).
 pub mod bimanual_place;
+pub mod demo;
+pub mod demonstrator;
 pub mod drawer_close;
 pub mod fruit_place;
 pub mod layout;

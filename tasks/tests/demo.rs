@@ -1,0 +1,191 @@
+//! Physical plausibility of the synthetic demonstrations: every task by every built-in
+//! demonstrator (noise-free recordings).
+
+use scenes::human::{self, FINGER_RADIUS, FINGERTIPS, HandModel};
+use scenes::world::ShapeQuery;
+use tasks::demo::{DEMO_RATE, HumanDemo, PhaseKind, hand_index, synthesize};
+use tasks::demonstrator::{Demonstrator, built_in_ids};
+
+fn all_demos() -> Vec<HumanDemo> {
+    let mut out = vec![];
+    for task in tasks::task::all() {
+        for id in built_in_ids() {
+            let d = Demonstrator::built_in(id);
+            out.push(
+                synthesize(task.as_ref(), &d, 0)
+                    .unwrap_or_else(|e| panic!("{} by {id}: {e}", task.id())),
+            );
+        }
+    }
+    out
+}
+
+fn check(demo: &HumanDemo) {
+    let name = format!("{} by {}", demo.task, demo.demonstrator.id);
+    let d = &demo.demonstrator;
+    let queries: Vec<ShapeQuery> = demo
+        .objects
+        .iter()
+        .map(|o| ShapeQuery::new(&o.shape).unwrap())
+        .collect();
+    let first = &demo.frames[0];
+    let bone = |f: &tasks::demo::DemoFrame, h: usize, (a, b): (usize, usize)| {
+        (f.hands[h][b] - f.hands[h][a]).norm()
+    };
+    for (i, f) in demo.frames.iter().enumerate() {
+        assert!(
+            (f.t - i as f64 / DEMO_RATE).abs() < 1e-9,
+            "{name}: frame {i} at {}",
+            f.t
+        );
+        for h in 0..2 {
+            // Bone lengths stay what they were.
+            for b in HandModel::bones() {
+                let (l0, l) = (bone(first, h, b), bone(f, h, b));
+                assert!(
+                    (l - l0).abs() < 1e-6,
+                    "{name}: frame {i} hand {h} bone {b:?}: {l} vs {l0}"
+                );
+            }
+            let s = human::shoulder_index(if h == 0 {
+                scenes::description::Side::Left
+            } else {
+                scenes::description::Side::Right
+            });
+            let (sh, el, wr) = (f.body[s], f.body[s + 1], f.body[s + 2]);
+            assert!(
+                ((el - sh).norm() - d.upper_arm).abs() < 1e-6,
+                "{name}: upper arm"
+            );
+            assert!(
+                ((wr - el).norm() - d.forearm).abs() < 1e-6,
+                "{name}: forearm"
+            );
+            assert!((wr.coords - f.wrists[h].translation.vector).norm() < 1e-12);
+            // Joint angles stay human.
+            assert!(
+                f.hand_poses[h].within_ranges(),
+                "{name}: frame {i} hand {h}"
+            );
+            let flex = human::elbow_flexion(&sh, &el, &wr);
+            assert!(
+                (human::range::ELBOW[0]..=human::range::ELBOW[1]).contains(&flex),
+                "{name}: frame {i} elbow {flex}"
+            );
+            let bend = human::wrist_bend(&el, &f.wrists[h]);
+            assert!(
+                bend <= human::range::WRIST_BEND,
+                "{name}: frame {i} wrist bend {bend}"
+            );
+        }
+    }
+    // Objects move only while a hand holds (or pushes) them.
+    let moving = [
+        PhaseKind::Grasp,
+        PhaseKind::Transport,
+        PhaseKind::Pour,
+        PhaseKind::Push,
+    ];
+    for (i, w) in demo.frames.windows(2).enumerate() {
+        for (o, obj) in demo.objects.iter().enumerate() {
+            let (a, b) = (w[0].objects[o], w[1].objects[o]);
+            let moved = (b.translation.vector - a.translation.vector).norm() > 1e-9
+                || (a.rotation.inverse() * b.rotation).angle() > 1e-9;
+            if !moved {
+                continue;
+            }
+            let t = w[1].t;
+            let handled = demo.phases.iter().any(|p| {
+                moving.contains(&p.kind)
+                    && p.object.as_deref() == Some(obj.name.as_str())
+                    && p.start <= t + 1e-9
+                    && t <= p.end + 1e-9
+            });
+            assert!(
+                handled,
+                "{name}: {} moved at frame {i} with no hand on it",
+                obj.name
+            );
+            assert!(obj.movable, "{name}: fixed {} moved", obj.name);
+        }
+    }
+    // Each grasp closes with at least three digit pads on the object, and the holding hand
+    // never sinks a keypoint a centimetre into what it holds.
+    let scale = d.hand_scale;
+    for p in demo.phases.iter().filter(|p| p.kind == PhaseKind::Grasp) {
+        let o = demo.object_index(p.object.as_deref().unwrap()).unwrap();
+        let h = hand_index(p.hand);
+        let f = &demo.frames[((p.end * DEMO_RATE).round() as usize).min(demo.frames.len() - 1)];
+        let touching = FINGERTIPS
+            .iter()
+            .filter(|&&k| {
+                queries[o].distance(&f.objects[o], &f.hands[h][k]) - FINGER_RADIUS * scale < 0.005
+            })
+            .count();
+        assert!(
+            touching >= 3,
+            "{name}: grasp of {} with {touching} pads",
+            demo.objects[o].name
+        );
+        assert!(
+            f.contacts[h].iter().filter(|&&c| c).count() >= 2,
+            "{name}: contact flags {:?}",
+            f.contacts[h]
+        );
+    }
+    for p in demo
+        .phases
+        .iter()
+        .filter(|p| p.kind == PhaseKind::Transport)
+    {
+        let o = demo.object_index(p.object.as_deref().unwrap()).unwrap();
+        let h = hand_index(p.hand);
+        for f in demo
+            .frames
+            .iter()
+            .filter(|f| f.t >= p.start && f.t <= p.end)
+        {
+            for k in &f.hands[h] {
+                let inside = FINGER_RADIUS * scale - queries[o].distance(&f.objects[o], k);
+                assert!(
+                    inside < 0.01 + FINGER_RADIUS * scale,
+                    "{name}: hand {} m into {}",
+                    inside,
+                    demo.objects[o].name
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn demonstrations_are_physically_plausible() {
+    let demos = all_demos();
+    assert_eq!(demos.len(), 18);
+    for demo in &demos {
+        check(demo);
+    }
+    // Demonstrators differ in speed and hand size.
+    let sp: Vec<&HumanDemo> = demos
+        .iter()
+        .filter(|d| d.task == "sequential_place")
+        .collect();
+    let dur = |d: &HumanDemo| d.frames.last().unwrap().t;
+    assert!(
+        dur(sp[1]) < dur(sp[0]) && dur(sp[0]) < dur(sp[2]),
+        "speed 0.5 < 0.35 < 0.25 m/s"
+    );
+    let span = |d: &HumanDemo| (d.frames[0].hands[1][12] - d.frames[0].hands[1][0]).norm();
+    assert!(span(sp[2]) > span(sp[0]) && span(sp[0]) > span(sp[1]));
+}
+
+#[test]
+fn demonstrations_are_deterministic_and_seeded() {
+    let task = tasks::task::by_id("fruit_place").unwrap();
+    let d = Demonstrator::built_in("2");
+    let a = synthesize(task.as_ref(), &d, 0).unwrap();
+    let b = synthesize(task.as_ref(), &d, 0).unwrap();
+    assert_eq!(a, b);
+    let c = synthesize(task.as_ref(), &d, 1).unwrap();
+    assert_ne!(a.layout, c.layout, "another seed, another demo layout");
+}

@@ -281,6 +281,9 @@ fn object_shape(s: &ObjectShape) -> Option<SharedShape> {
 /// Geometric queries on an object's collision shape outside any world (the human
 /// demonstration touches objects kinematically; perception measures distances to them).
 /// Runs on the same Rapier/parry shape the world would build, in f32 like the world.
+/// Primitives are exact; parry's convex-hull point queries are iterative (GJK) and were
+/// measured up to ~6 mm off for points on the hull (`shape_query_tests`), so distances to
+/// the fruit hulls carry that error.
 #[derive(Clone)]
 pub struct ShapeQuery {
     shape: SharedShape,
@@ -344,8 +347,13 @@ impl ShapeQuery {
                 let a = golden * i as f64;
                 let dir = Vector3::new(rho * a.cos(), rho * a.sin(), z);
                 let origin = Point3::from(centre + dir * r);
-                self.cast_ray(&id, &origin, &-dir, 2.0 * r)
-                    .map(|t| origin - dir * t)
+                let hit = origin - dir * self.cast_ray(&id, &origin, &-dir, 2.0 * r)?;
+                // Snap onto the surface as the point queries see it (parry's convex-hull
+                // ray casts and point projections can disagree by millimetres near vertices).
+                let proj = self
+                    .shape
+                    .project_point(&pose32(&id), v32(&hit.coords), false);
+                Some(Point3::from(v64(proj.point)))
             })
             .collect()
     }
@@ -1295,5 +1303,58 @@ mod tests {
                 );
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod shape_query_tests {
+    use super::*;
+
+    #[test]
+    fn surface_points_lie_on_the_surface() {
+        let shapes = [
+            ObjectShape::Cuboid {
+                half_extents: [0.02, 0.03, 0.05],
+            },
+            ObjectShape::ConvexHull {
+                points: crate::objects::ellipsoid_points([0.04, 0.03, 0.05], 8, 12)
+                    .into_iter()
+                    .map(|p| [p[0], p[1], p[2] + 0.05])
+                    .collect(),
+            },
+            ObjectShape::Cylinder {
+                radius: 0.03,
+                half_height: 0.06,
+            },
+        ];
+        let pose = Isometry3::new(Vector3::new(0.3, -0.1, 0.02), Vector3::new(0.1, 0.2, 1.0));
+        for s in &shapes {
+            let q = ShapeQuery::new(s).unwrap();
+            let pts = q.surface_points(200);
+            assert!(pts.len() > 150, "{s:?}");
+            for p in &pts {
+                let d = q.distance(&Isometry3::identity(), p);
+                assert!(d < 1e-4, "{d} at {p:?}");
+                let d = q.distance(&pose, &(pose * p));
+                let tol = if matches!(s, ObjectShape::ConvexHull { .. }) {
+                    7e-3
+                } else {
+                    1e-4
+                };
+                assert!(d < tol, "posed: {d} at {p:?}");
+            }
+        }
+    }
+}
+#[cfg(test)]
+mod pose_conversion_tests {
+    use super::*;
+    #[test]
+    fn pose32_rotates_like_nalgebra() {
+        let pose = Isometry3::new(Vector3::new(0.3, -0.1, 0.02), Vector3::new(0.1, 0.2, 1.0));
+        let p = Vector3::new(0.01, 0.02, 0.03);
+        let a = pose * Point3::from(p);
+        let b = pose32(&pose) * v32(&p);
+        assert!((v64(b) - a.coords).norm() < 1e-6, "{a:?} vs {b:?}");
     }
 }

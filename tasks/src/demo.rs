@@ -531,7 +531,7 @@ fn close_on(
                 }
                 c
             };
-            let Some(next) = [0.0, 0.01, 0.02, 0.04, 0.06]
+            let Some(next) = [0.0, 0.01, 0.02, 0.04, 0.06, 0.1, 0.15]
                 .iter()
                 .map(|&b| curl(&pose, b))
                 .find(|c| *c != pose && !inside(c))

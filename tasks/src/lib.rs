@@ -1,7 +1,8 @@
 //! `tasks`: the six tabletop tasks ([`task::Task`], one file each), their seeded layouts
 //! ([`layout`]), staged-success predicates and failure labels ([`success`]) and the privileged
 //! oracle that proves each solvable ([`oracle`]); synthetic human demonstrations ([`demo`]) by
-//! demonstrator profiles ([`demonstrator`]).
+//! demonstrator profiles ([`demonstrator`]), and the perception model that is all a method
+//! sees of them and of a trial ([`perception`]).
 pub mod bimanual_place;
 pub mod demo;
 pub mod demonstrator;
@@ -9,6 +10,7 @@ pub mod drawer_close;
 pub mod fruit_place;
 pub mod layout;
 pub mod oracle;
+pub mod perception;
 pub mod pour_water;
 pub mod sequential_place;
 pub mod soft_place;

@@ -189,3 +189,128 @@ fn demonstrations_are_deterministic_and_seeded() {
     let c = synthesize(task.as_ref(), &d, 1).unwrap();
     assert_ne!(a.layout, c.layout, "another seed, another demo layout");
 }
+
+mod perception {
+    use super::*;
+    use std::sync::Arc;
+    use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+
+    fn demo() -> HumanDemo {
+        let task = tasks::task::by_id("fruit_place").unwrap();
+        synthesize(task.as_ref(), &Demonstrator::built_in("1"), 0).unwrap()
+    }
+
+    #[test]
+    fn ideal_perception_gives_the_demo_back() {
+        let demo = demo();
+        let obs = observe_demo(&demo, 3, &PerceptionConfig::ideal());
+        assert_eq!(obs.frames().len(), demo.frames.len());
+        for (o, f) in obs.frames().iter().zip(&demo.frames) {
+            assert_eq!(o.t(), f.t);
+            assert_eq!(o.body(), f.body.as_slice());
+            assert_eq!(
+                o.hand(scenes::description::Side::Left),
+                Some(f.hands[0].as_slice())
+            );
+            assert_eq!(
+                o.hand(scenes::description::Side::Right),
+                Some(f.hands[1].as_slice())
+            );
+            assert_eq!(o.objects(), f.objects.as_slice());
+        }
+        // Every grasp of the demo shows up as a contact event of that hand and object.
+        for p in demo.phases.iter().filter(|p| p.kind == PhaseKind::Grasp) {
+            let k = (p.end * DEMO_RATE).round() as usize;
+            assert!(
+                obs.contacts().iter().any(|c| c.hand == p.hand
+                    && Some(c.object.as_str()) == p.object.as_deref()
+                    && c.start <= k
+                    && k <= c.end),
+                "{:?} not in {:?}",
+                p,
+                obs.contacts()
+            );
+        }
+        // The first-frame clouds lie on the objects' surfaces.
+        let mango = obs.object_index("mango").unwrap();
+        let cloud = obs.objects()[mango].cloud();
+        assert!(cloud.len() > 20, "{} mango points", cloud.len());
+        let q = ShapeQuery::new(obs.objects()[mango].shape()).unwrap();
+        let pose = obs.objects()[mango].pose();
+        let worst = cloud
+            .iter()
+            .map(|p| q.distance(pose, p))
+            .fold(0.0, f64::max);
+        // (parry's hull point queries are up to ~6 mm off: `scenes::world::ShapeQuery`)
+        assert!(worst < 7e-3, "cloud point {worst} m off the mango");
+    }
+
+    #[test]
+    fn noisy_perception_is_seeded_per_trial_and_as_noisy_as_stated() {
+        let demo = demo();
+        let c = PerceptionConfig::default();
+        let a = observe_demo(&demo, 0, &c);
+        assert_eq!(
+            a,
+            observe_demo(&demo, 0, &c),
+            "same trial, same observation"
+        );
+        assert_ne!(a, observe_demo(&demo, 1, &c), "another trial, other noise");
+        let side = scenes::description::Side::Right;
+        let (mut n, mut dropped, mut err) = (0usize, 0usize, 0.0);
+        for (o, f) in a.frames().iter().zip(&demo.frames) {
+            match o.hand(side) {
+                None => dropped += 1,
+                Some(kp) => {
+                    for (p, q) in kp.iter().zip(&f.hands[1]) {
+                        err += (p - q).norm();
+                        n += 1;
+                    }
+                }
+            }
+        }
+        let frames = demo.frames.len() as f64;
+        let mean = err / n as f64;
+        // 6 mm articulation plus a 2 cm/axis offset: a mean 3-D error of 2–5 cm.
+        assert!((0.015..0.06).contains(&mean), "mean keypoint error {mean}");
+        assert!(
+            dropped > 0 && (dropped as f64) < 0.08 * frames,
+            "{dropped} dropped"
+        );
+    }
+
+    #[test]
+    fn the_scene_is_observed_with_every_object_and_its_cloud() {
+        let task = tasks::task::by_id("pour_water").unwrap();
+        let robot = Arc::new(scenes::robot::RobotModel::project_default());
+        let layout = task.sample_layout(&robot, 0).unwrap();
+        let scene = task
+            .build(robot, scenes::config::PhysicsConfig::default(), &layout)
+            .unwrap();
+        let c = PerceptionConfig::default();
+        let obs = observe_scene(task.as_ref(), &scene, "1", &c);
+        assert_eq!(obs, observe_scene(task.as_ref(), &scene, "1", &c));
+        for name in ["bottle", "container", "distractor_0", "distractor_1"] {
+            let o = obs.object(name).unwrap_or_else(|| panic!("no {name}"));
+            let truth =
+                scene
+                    .world
+                    .object_pose(if let Some(i) = name.strip_prefix("distractor_") {
+                        scene.group("distractors")[i.parse::<usize>().unwrap()]
+                    } else {
+                        scene.object(name)
+                    });
+            let dt = (o.pose().translation.vector - truth.translation.vector).norm();
+            assert!(dt > 0.0 && dt < 5.0 * 0.007 * 3f64.sqrt(), "{name}: {dt}");
+            let centroid = o
+                .centroid()
+                .unwrap_or_else(|| panic!("{name} has no points"));
+            assert!(
+                (centroid.coords - truth.translation.vector).norm()
+                    < o.shape().bounding_radius() + 0.01,
+                "{name}"
+            );
+        }
+        assert!(obs.object("water").is_none());
+    }
+}

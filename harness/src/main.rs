@@ -35,6 +35,42 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Synthesise a task's human demonstration and write it as a demo file (MCAP).
+    Demo {
+        /// Task id.
+        #[arg(long)]
+        task: String,
+        /// Built-in demonstrator id (1, 2, 3) or the path of a TOML profile.
+        #[arg(long, default_value = "1")]
+        demonstrator: String,
+        /// Picks the demo layout (task layout index 1,000,000 + seed) and the tremor phases.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Output file (written atomically).
+        #[arg(long)]
+        out: std::path::PathBuf,
+    },
+}
+
+fn demo(task: &str, demonstrator: &str, seed: u64, out: &std::path::Path) -> ExitCode {
+    match harness::demo::run(task, demonstrator, seed, out) {
+        Ok(s) => {
+            println!(
+                "wrote {}: {} by demonstrator {}, {} frames ({:.1} s), {} objects",
+                out.display(),
+                s.task,
+                s.demonstrator,
+                s.frames,
+                s.duration_s,
+                s.objects
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("objr: {e}");
+            ExitCode::from(if e.is_bad_input() { 2 } else { 1 })
+        }
+    }
 }
 
 fn scene(task: &str, seed: u64, json: bool) -> ExitCode {
@@ -81,6 +117,12 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Scene { task, seed, json } => scene(&task, seed, json),
+        Command::Demo {
+            task,
+            demonstrator,
+            seed,
+            out,
+        } => demo(&task, &demonstrator, seed, &out),
         Command::SelfCheck { json } => match harness::selfcheck::run() {
             Ok(report) => {
                 if json {

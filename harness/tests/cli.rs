@@ -57,3 +57,39 @@ fn scene_json_has_the_contract_fields() {
     assert!(v["sim_s"].as_f64().unwrap() > 5.0);
     assert!(v["wall_s"].as_f64().unwrap() > 0.0);
 }
+
+#[test]
+fn demo_writes_a_readable_file_and_rejects_bad_profiles() {
+    let dir = std::env::temp_dir().join(format!("objr-cli-demo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("pour.mcap");
+    let o = objr(&[
+        "demo",
+        "--task",
+        "pour_water",
+        "--demonstrator",
+        "3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let demo = tasks::demo_file::read(&out).unwrap();
+    assert_eq!(demo.task, "pour_water");
+    assert_eq!(demo.demonstrator.id, "3");
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "name = \"x\"\nhand_scale = 5.0\n").unwrap();
+    let o = objr(&[
+        "demo",
+        "--task",
+        "pour_water",
+        "--demonstrator",
+        bad.to_str().unwrap(),
+        "--out",
+        dir.join("x.mcap").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("bad.toml"), "{err}");
+    assert!(!dir.join("x.mcap").exists(), "nothing written on bad input");
+}

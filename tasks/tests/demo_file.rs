@@ -1,0 +1,202 @@
+//! The demo file format: a written demo reads back identical, and a corpus of malformed files
+//! each gets its own clear error (no panic).
+
+use serde_json::{Value, json};
+use std::path::PathBuf;
+use tasks::demo::{HumanDemo, synthesize};
+use tasks::demo_file::{self, json_messages, write_messages};
+use tasks::demonstrator::Demonstrator;
+
+fn demo() -> HumanDemo {
+    let task = tasks::task::by_id("bimanual_place").unwrap();
+    synthesize(task.as_ref(), &Demonstrator::built_in("2"), 0).unwrap()
+}
+
+fn dir() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("objr-demo-file-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn a_written_demo_reads_back_identical() {
+    let demo = demo();
+    let path = dir().join("round_trip.mcap");
+    demo_file::write(&path, &demo).unwrap();
+    assert!(!path.with_extension("mcap.partial").exists());
+    let back = demo_file::read(&path).unwrap();
+    assert_eq!(back.objects, demo.objects);
+    assert_eq!(back.layout, demo.layout);
+    assert_eq!(back.demonstrator, demo.demonstrator);
+    assert_eq!(back.phases, demo.phases);
+    for (a, b) in back.frames.iter().zip(&demo.frames) {
+        assert_eq!(a.body, b.body, "body at {}", b.t);
+        assert_eq!(a.hands, b.hands, "hands at {}", b.t);
+        assert_eq!(a.wrists, b.wrists, "wrists at {}", b.t);
+        assert_eq!(a.objects, b.objects, "objects at {}", b.t);
+        assert_eq!(a, b, "frame at {}", b.t);
+    }
+    assert_eq!(back, demo);
+    // The viewer channel is there too, with Foxglove's schema name.
+    let bytes = std::fs::read(&path).unwrap();
+    let mut scene = 0;
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        if m.channel.topic == demo_file::SCENE_TOPIC {
+            assert_eq!(
+                m.channel.schema.as_ref().unwrap().name,
+                "foxglove.SceneUpdate"
+            );
+            let v: Value = serde_json::from_slice(&m.data).unwrap();
+            assert!(v["entities"].as_array().unwrap().len() > 2);
+            scene += 1;
+        }
+    }
+    assert_eq!(scene, demo.frames.len());
+}
+
+/// A malformed variant of a good file: its name, how to doctor the messages, and the words
+/// its error must contain.
+type Doctor = fn(&mut Option<Value>, &mut Option<Vec<Value>>);
+
+#[test]
+fn malformed_files_each_get_their_own_error() {
+    let demo = demo();
+    let (info, frames) = json_messages(&demo);
+    let d = dir();
+    let cases: Vec<(&str, Doctor, &[&str])> = vec![
+        ("no_info", |i, _| *i = None, &["/demo/info", "missing"]),
+        ("no_frames", |_, f| *f = None, &["/demo/frame", "missing"]),
+        (
+            "nan_keypoint",
+            |_, f| {
+                // JSON has no NaN: encoders write null (serde_json does) or an invalid literal.
+                f.as_mut().unwrap()[5]["hands"][1][3] = json!([0.1, null, 0.2]);
+            },
+            &["frame 5", "hands"],
+        ),
+        (
+            "twenty_keypoints",
+            |_, f| {
+                f.as_mut().unwrap()[2]["hands"][0]
+                    .as_array_mut()
+                    .unwrap()
+                    .pop();
+            },
+            &["frame 2", "hands[0]", "20 keypoints, expected 21"],
+        ),
+        (
+            "time_backwards",
+            |_, f| {
+                let fr = f.as_mut().unwrap();
+                fr[7]["t"] = fr[5]["t"].clone();
+            },
+            &["frame 7", "field t", "must increase"],
+        ),
+        (
+            "wrong_rate",
+            |i, _| {
+                i.as_mut().unwrap()["rate_hz"] = json!(25.0);
+            },
+            &["frame 1", "field t", "1/rate_hz"],
+        ),
+        (
+            "unknown_object",
+            |_, f| {
+                let o = f.as_mut().unwrap()[3]["objects"].as_object_mut().unwrap();
+                let p = o["apple"].clone();
+                o.insert("banana".into(), p);
+            },
+            &["frame 3", "objects.banana", "unknown object id"],
+        ),
+        (
+            "missing_object",
+            |_, f| {
+                f.as_mut().unwrap()[4]["objects"]
+                    .as_object_mut()
+                    .unwrap()
+                    .remove("lemon");
+            },
+            &["frame 4", "objects.lemon", "missing"],
+        ),
+        (
+            "millimetres",
+            |i, _| {
+                i.as_mut().unwrap()["units"]["length"] = json!("mm");
+            },
+            &["field units", "expected length 'm'"],
+        ),
+        (
+            "bad_quaternion",
+            |_, f| {
+                f.as_mut().unwrap()[9]["wrists"][1]["rotation_xyzw"] = json!([0.0, 0.0, 0.0, 2.0]);
+            },
+            &["frame 9", "wrists[1]", "unit quaternion"],
+        ),
+        (
+            "old_format",
+            |i, _| {
+                i.as_mut().unwrap()["format"] = json!("objretarget-demo/0");
+            },
+            &["field format", "expected 'objretarget-demo/1'"],
+        ),
+        (
+            "missing_field",
+            |_, f| {
+                f.as_mut().unwrap()[0]
+                    .as_object_mut()
+                    .unwrap()
+                    .remove("contacts");
+            },
+            &["frame 0", "contacts"],
+        ),
+        (
+            "bad_profile",
+            |i, _| {
+                i.as_mut().unwrap()["demonstrator"]["profile"]["forearm"] = json!(2.0);
+            },
+            &["field demonstrator", "forearm"],
+        ),
+        (
+            "body_keypoints",
+            |_, f| {
+                f.as_mut().unwrap()[1]["body"]
+                    .as_array_mut()
+                    .unwrap()
+                    .truncate(5);
+            },
+            &["frame 1", "field body", "expected 9"],
+        ),
+    ];
+    assert!(cases.len() >= 10);
+    for (name, doctor, words) in cases {
+        let (mut i, mut f) = (Some(info.clone()), Some(frames.clone()));
+        doctor(&mut i, &mut f);
+        let path = d.join(format!("{name}.mcap"));
+        write_messages(&path, i.as_ref(), f.as_deref(), &[]).unwrap();
+        let e = demo_file::read(&path).expect_err(name).to_string();
+        assert!(e.contains(&format!("{name}.mcap")), "{name}: {e}");
+        for w in words {
+            assert!(e.contains(w), "{name}: '{w}' not in: {e}");
+        }
+    }
+    // Not an MCAP at all, and a truncated one.
+    let junk = d.join("junk.mcap");
+    std::fs::write(&junk, b"this is not an mcap file").unwrap();
+    let e = demo_file::read(&junk).unwrap_err().to_string();
+    assert!(
+        e.contains("junk.mcap") && e.contains("not a readable MCAP"),
+        "{e}"
+    );
+    let good = d.join("good.mcap");
+    demo_file::write(&good, &demo).unwrap();
+    let bytes = std::fs::read(&good).unwrap();
+    let cut = d.join("truncated.mcap");
+    std::fs::write(&cut, &bytes[..bytes.len() / 2]).unwrap();
+    let e = demo_file::read(&cut).unwrap_err().to_string();
+    assert!(e.contains("truncated.mcap") && e.contains("MCAP"), "{e}");
+    let e = demo_file::read(&d.join("absent.mcap"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("absent.mcap"), "{e}");
+}

@@ -274,6 +274,12 @@ pub struct ExecOptions {
     pub health: HealthLimits,
     /// Run the health monitor every this many physics steps.
     pub health_every: usize,
+    /// Actuators move at most at their rated speed (each joint's URDF velocity limit: the
+    /// RM65 joint speeds of RealMan's datasheet, the Inspire RH56 finger speed), as the real
+    /// servos do: a target further than one tick's travel is approached at that speed, and
+    /// the velocity feed-forward is clamped to it. Plans within the ratings play exactly as
+    /// written. Off only to test the raw motor response.
+    pub actuator_speed_limits: bool,
 }
 
 impl Default for ExecOptions {
@@ -283,6 +289,7 @@ impl Default for ExecOptions {
             settle_time: 0.0,
             health: HealthLimits::default(),
             health_every: 1,
+            actuator_speed_limits: true,
         }
     }
 }
@@ -341,11 +348,27 @@ pub fn execute(
     let mut frames = vec![record(world, &plan.targets[0])];
     let mut health = None;
     let mut step_count = 0usize;
+    let speed: Vec<f64> = {
+        let kin = &world.robot().kinematics;
+        (0..kin.ndof())
+            .map(|d| {
+                let v = kin.dof_joint(d).velocity;
+                if opts.actuator_speed_limits && v > 0.0 && v.is_finite() {
+                    v
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .collect()
+    };
+    // What the actuators are commanded: the plan's targets, approached at rated speed from
+    // where the motors were last sent (a plan that continues another carries on smoothly).
+    let mut command = world.commanded().to_vec();
     'outer: for tick in 0..n + settle_ticks {
         let k = tick.min(n - 1);
         let q = &plan.targets[k];
         // Velocity feed-forward: central difference of the targets (zero while settling).
-        let qd: Vec<f64> = if tick >= n - 1 || n < 2 {
+        let mut qd: Vec<f64> = if tick >= n - 1 || n < 2 {
             vec![0.0; q.len()]
         } else {
             let prev = &plan.targets[k.saturating_sub(1)];
@@ -353,7 +376,18 @@ pub fn execute(
             let span = if k == 0 { dt } else { 2.0 * dt };
             next.iter().zip(prev).map(|(a, b)| (a - b) / span).collect()
         };
-        world.set_targets(q, &qd)?;
+        for d in 0..q.len() {
+            let step = speed[d] * dt;
+            let gap = q[d] - command[d];
+            if gap.abs() <= step {
+                command[d] = q[d];
+                qd[d] = qd[d].clamp(-speed[d], speed[d]);
+            } else {
+                command[d] += step * gap.signum();
+                qd[d] = speed[d] * gap.signum();
+            }
+        }
+        world.set_targets(&command, &qd)?;
         for _ in 0..steps {
             world.step();
             step_count += 1;

@@ -161,6 +161,8 @@ pub struct World {
     joint_motor: Vec<Option<usize>>,
     /// Last (target, velocity) sent to each motor (a change wakes a sleeping arm).
     last_command: Vec<Option<(f32, f32)>>,
+    /// The configuration last passed to [`World::set_targets`].
+    commanded: Vec<f64>,
     objects: Vec<ObjectEntry>,
     object_joints: Vec<ObjectJointEntry>,
     time: f64,
@@ -453,6 +455,7 @@ impl World {
             motors: vec![],
             joint_motor: vec![None; robot.kinematics.joints().len()],
             last_command: vec![],
+            commanded: vec![],
             objects: vec![],
             object_joints: vec![],
             time: 0.0,
@@ -971,6 +974,11 @@ impl World {
         }
     }
 
+    /// The configuration the motors were last told to reach (configuration vector).
+    pub fn commanded(&self) -> &[f64] {
+        &self.commanded
+    }
+
     /// Sets joint position targets (configuration vector) and velocity feed-forward.
     /// Mimic joints get `multiplier · target + offset`.
     ///
@@ -988,6 +996,7 @@ impl World {
                 });
             }
         }
+        self.commanded = q.to_vec();
         let kin = &self.robot.kinematics;
         for (mi, m) in self.motors.iter().enumerate() {
             let target = m.multiplier * q[m.dof] + m.offset;

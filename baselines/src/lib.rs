@@ -1,4 +1,13 @@
-//! `baselines`: every retargeting method behind one `Retargeter` trait (ObjRetarget, OKAMI-
-//! style, ORION-style, direct). Empty so far: the methods come after the tasks and the
-//! demonstrations; the crate exists so the crate graph is in place.
+//! `baselines`: every retargeting method the harness compares, behind one [`Retargeter`]
+//! trait ([`retargeter`]), and the building blocks they share ([`human_map`]: hand frames
+//! from keypoints, the human-to-robot arm mapping). Methods so far: [`direct`] (the paper's
+//! Fig. 1(a)(b) conventional pipeline, the floor). ObjRetarget, OKAMI-style and ORION-style
+//! come with their issues.
+pub mod direct;
+pub mod human_map;
+pub mod retargeter;
+
+pub use retargeter::{
+    MethodError, MethodInput, MethodOutput, Reference, Retargeter, all, by_id, ids,
+};
 pub use tasks;

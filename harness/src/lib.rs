@@ -1,6 +1,8 @@
-//! `harness`: what users run. So far the robot self-check ([`selfcheck`]), the task viewer
-//! with the privileged oracle ([`scene`]) and demo files ([`demo`]); trial execution with methods, metrics, the paired
-//! trial runner, reports and recording come with the methods.
+//! `harness`: what users run: the robot self-check ([`selfcheck`]), the task viewer with the
+//! privileged oracle ([`scene`]), demo files ([`demo`]), one trial ([`trial`]) and the trial
+//! runner with its run directory ([`run`]). Metrics, reports and recording come next.
 pub mod demo;
+pub mod run;
 pub mod scene;
 pub mod selfcheck;
+pub mod trial;

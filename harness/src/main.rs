@@ -50,6 +50,127 @@ enum Command {
         #[arg(long)]
         out: std::path::PathBuf,
     },
+    /// Run paired trials of tasks × methods and write DIR/trials.csv, config.toml,
+    /// provenance.json.
+    Run(RunArgs),
+}
+
+#[derive(clap::Args)]
+struct RunArgs {
+    /// Task ids, comma-separated, or `all`.
+    #[arg(long)]
+    task: String,
+    /// Method ids, comma-separated, or `all`.
+    #[arg(long)]
+    method: String,
+    /// Ablation switches, comma-separated (arm-init, hand-init, hand-geometry, arm-plane,
+    /// init-retarget).
+    #[arg(long)]
+    ablate: Option<String>,
+    /// Built-in demonstrator id or the path of a TOML profile.
+    #[arg(long, default_value = "1")]
+    demonstrator: String,
+    /// A demo file to use instead of the synthetic demonstration (one task per file).
+    #[arg(long)]
+    demo: Option<std::path::PathBuf>,
+    /// `default` (noise as documented) or `ideal` (no noise).
+    #[arg(long, default_value = "default")]
+    perception: String,
+    /// Number of trials per task and method.
+    #[arg(long)]
+    trials: u64,
+    /// First trial index (trial indices S … S+N−1; layouts depend on task and index only).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Worker threads (results do not depend on it); default: all cores.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Run the deterministic slice i of n (default: from Slurm / Kubernetes variables).
+    #[arg(long)]
+    shard: Option<String>,
+    /// Skip trials already in DIR.
+    #[arg(long)]
+    resume: bool,
+    /// Output directory.
+    #[arg(long)]
+    out: std::path::PathBuf,
+}
+
+fn run(a: RunArgs) -> ExitCode {
+    use harness::run::*;
+    let resolved = (|| -> Result<RunConfig, RunError> {
+        let tasks = resolve_ids(&a.task, &tasks::task::ids(), "task")?;
+        let methods = resolve_ids(&a.method, &baselines::ids(), "method")?;
+        let ablate = resolve_ablations(a.ablate.as_deref(), &methods)?;
+        let perception = match a.perception.as_str() {
+            "default" => tasks::perception::PerceptionConfig::default(),
+            "ideal" => tasks::perception::PerceptionConfig::ideal(),
+            other => {
+                return Err(RunError::BadInput(format!(
+                    "--perception '{other}': expected default or ideal"
+                )));
+            }
+        };
+        if a.trials == 0 {
+            return Err(RunError::BadInput("--trials 0: expected at least 1".into()));
+        }
+        let shard = match &a.shard {
+            Some(s) => parse_shard(s)?,
+            None => shard_from_env()?.unwrap_or((0, 1)),
+        };
+        let demo = match &a.demo {
+            Some(p) => DemoSource::File {
+                path: p.display().to_string(),
+            },
+            None => DemoSource::Synthetic {
+                demonstrator: a.demonstrator.clone(),
+            },
+        };
+        Ok(RunConfig {
+            tasks,
+            methods,
+            ablate,
+            demo,
+            perception,
+            first_trial: a.seed,
+            trials: a.trials,
+            shard,
+        })
+    })();
+    let config = match resolved {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("objr: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let threads = a
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let opts = RunOptions {
+        out: a.out.clone(),
+        threads,
+        resume: a.resume,
+        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+    };
+    match harness::run::run(&config, &opts) {
+        Ok(s) => {
+            let ok = s.rows.iter().filter(|r| r.0[6] == "true").count();
+            println!(
+                "{}: {} trials ({} run, {} resumed), {} succeeded",
+                a.out.join("trials.csv").display(),
+                s.rows.len(),
+                s.ran,
+                s.skipped,
+                ok
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("objr: {e}");
+            ExitCode::from(if e.is_bad_input() { 2 } else { 1 })
+        }
+    }
 }
 
 fn demo(task: &str, demonstrator: &str, seed: u64, out: &std::path::Path) -> ExitCode {
@@ -123,6 +244,7 @@ fn main() -> ExitCode {
             seed,
             out,
         } => demo(&task, &demonstrator, seed, &out),
+        Command::Run(a) => run(a),
         Command::SelfCheck { json } => match harness::selfcheck::run() {
             Ok(report) => {
                 if json {

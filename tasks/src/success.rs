@@ -24,6 +24,8 @@ pub enum FailureLabel {
     Timeout,
     /// The physics health monitor stopped the episode.
     PhysicsInvalid,
+    /// The method produced no plan (e.g. its inverse kinematics failed); nothing was played.
+    PlanFailed,
 }
 
 impl FailureLabel {
@@ -37,6 +39,7 @@ impl FailureLabel {
             FailureLabel::NotClosed => "not_closed",
             FailureLabel::Timeout => "timeout",
             FailureLabel::PhysicsInvalid => "physics_invalid",
+            FailureLabel::PlanFailed => "plan_failed",
         }
     }
 }
@@ -70,6 +73,11 @@ impl Outcome {
 
     /// The outcome of an episode the health monitor stopped: every stage failed.
     pub fn physics_invalid(stage_names: &[&str]) -> Self {
+        Self::all_failed(stage_names, FailureLabel::PhysicsInvalid)
+    }
+
+    /// Every stage failed with `label` (nothing judged: no plan, or invalid physics).
+    pub fn all_failed(stage_names: &[&str], label: FailureLabel) -> Self {
         Self {
             stages: stage_names
                 .iter()
@@ -79,7 +87,7 @@ impl Outcome {
                 })
                 .collect(),
             success: false,
-            failure: Some(FailureLabel::PhysicsInvalid),
+            failure: Some(label),
         }
     }
 }

@@ -1,0 +1,553 @@
+//! `objr run`: the trial plan (every task × method × variant × demonstrator × trial index), a
+//! deterministic shard of it, the runner (rayon across trials, each trial single-threaded),
+//! and the run directory: `trials.csv` (one row per trial key, plan order, written
+//! atomically), `config.toml` (the resolved configuration), `provenance.json`.
+//!
+//! Interruption-safe: each finished trial is appended to `trials.journal.jsonl` at once;
+//! `--resume` skips the keys already in `trials.csv` or the journal, and the final
+//! `trials.csv` is rewritten atomically from all rows in plan order, so an interrupted run
+//! resumed gives the same file as an uninterrupted one.
+//!
+//! Metric columns not computed yet (slip, geometric consistency, MPJPE, quaternion, Fréchet)
+//! are written empty: the metrics come with the harness issue's next slice.
+
+use crate::trial::{TrialKey, TrialResult, run_trial};
+use serde::{Deserialize, Serialize};
+use std::collections::{BTreeMap, BTreeSet};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use tasks::demo::HumanDemo;
+use tasks::perception::PerceptionConfig;
+
+/// Where the demonstration comes from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DemoSource {
+    /// Synthesised by a demonstrator (built-in id or profile path).
+    Synthetic { demonstrator: String },
+    /// Read from a demo file.
+    File { path: String },
+}
+
+/// The resolved configuration of a run (written to `config.toml`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunConfig {
+    pub tasks: Vec<String>,
+    pub methods: Vec<String>,
+    /// Ablation switches (sorted); empty = the full method.
+    pub ablate: Vec<String>,
+    pub demo: DemoSource,
+    pub perception: PerceptionConfig,
+    /// First trial index and number of trials.
+    pub first_trial: u64,
+    pub trials: u64,
+    /// This process's shard `(i, n)`: keys whose plan index is `i` mod `n`.
+    pub shard: (u64, u64),
+}
+
+/// Bad input or an infrastructure failure.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error("{0}")]
+    BadInput(String),
+    #[error("{0}")]
+    Io(String),
+    #[error(transparent)]
+    Trial(#[from] Box<crate::trial::TrialError>),
+}
+
+impl RunError {
+    pub fn is_bad_input(&self) -> bool {
+        matches!(self, RunError::BadInput(_))
+    }
+}
+
+/// Switches every method in the registry understands in some form (DESIGN §11).
+pub const ABLATIONS: [&str; 5] = [
+    "arm-init",
+    "hand-init",
+    "hand-geometry",
+    "arm-plane",
+    "init-retarget",
+];
+
+/// The column names of `trials.csv`.
+pub const COLUMNS: [&str; 24] = [
+    "task",
+    "method",
+    "variant",
+    "demonstrator",
+    "trial",
+    "seed",
+    "success",
+    "stage_1",
+    "stage_2",
+    "stage_3",
+    "stage_4",
+    "failure",
+    "slip_m",
+    "geom_consistency",
+    "mpjpe_m",
+    "quat_rad",
+    "frechet_m",
+    "sim_s",
+    "stage_names",
+    "plan_error",
+    "health",
+    "plan_wall_s",
+    "sim_wall_s",
+    "total_wall_s",
+];
+
+/// One `trials.csv` row (strings as written).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Row(pub Vec<String>);
+
+impl Row {
+    pub fn key(&self) -> Option<TrialKey> {
+        Some(TrialKey {
+            task: self.0.first()?.clone(),
+            method: self.0.get(1)?.clone(),
+            variant: self.0.get(2)?.clone(),
+            demonstrator: self.0.get(3)?.clone(),
+            trial: self.0.get(4)?.parse().ok()?,
+        })
+    }
+
+    fn from_result(r: &TrialResult) -> Self {
+        let stage = |i: usize| {
+            r.outcome
+                .stages
+                .get(i)
+                .map(|s| s.success.to_string())
+                .unwrap_or_default()
+        };
+        let names: Vec<&str> = r.outcome.stages.iter().map(|s| s.name.as_str()).collect();
+        Row(vec![
+            r.key.task.clone(),
+            r.key.method.clone(),
+            r.key.variant.clone(),
+            r.key.demonstrator.clone(),
+            r.key.trial.to_string(),
+            format!("{:#018x}", r.seed),
+            r.outcome.success.to_string(),
+            stage(0),
+            stage(1),
+            stage(2),
+            stage(3),
+            r.outcome.failure.map(|f| f.as_str()).unwrap_or("").into(),
+            String::new(),
+            String::new(),
+            String::new(),
+            String::new(),
+            String::new(),
+            format!("{:.4}", r.sim_s),
+            names.join(";"),
+            r.plan_error.clone().unwrap_or_default(),
+            match &r.health {
+                Some(h) => format!("{:?} at {:.2} s: {}", h.kind, h.time, h.detail),
+                None => "ok".into(),
+            },
+            format!("{:.3}", r.plan_wall_s),
+            format!("{:.3}", r.sim_wall_s),
+            format!("{:.3}", r.plan_wall_s + r.sim_wall_s),
+        ])
+    }
+
+    /// The row without its timing (`*_wall_s`) columns: what must be identical across runs.
+    pub fn deterministic_part(&self) -> Vec<String> {
+        self.0
+            .iter()
+            .zip(COLUMNS)
+            .filter(|(_, c)| !c.ends_with("_wall_s"))
+            .map(|(v, _)| v.clone())
+            .collect()
+    }
+}
+
+/// The trial plan: every key, in a fixed order.
+pub fn plan(config: &RunConfig, demonstrator: &str) -> Vec<TrialKey> {
+    let mut keys = vec![];
+    for task in &config.tasks {
+        for method in &config.methods {
+            let variant = variant(method, &config.ablate);
+            for trial in config.first_trial..config.first_trial + config.trials {
+                keys.push(TrialKey {
+                    task: task.clone(),
+                    method: method.clone(),
+                    variant: variant.clone(),
+                    demonstrator: demonstrator.into(),
+                    trial,
+                });
+            }
+        }
+    }
+    keys
+}
+
+/// A method's variant: the requested switches it understands, sorted and comma-joined, or
+/// "full".
+pub fn variant(method: &str, ablate: &[String]) -> String {
+    let known = baselines::by_id(method)
+        .map(|m| m.ablations())
+        .unwrap_or(&[]);
+    let mut v: Vec<&str> = ablate
+        .iter()
+        .map(String::as_str)
+        .filter(|a| known.contains(a))
+        .collect();
+    v.sort();
+    if v.is_empty() {
+        "full".into()
+    } else {
+        v.join(",")
+    }
+}
+
+/// Checks `--ablate` switches: each must be a known switch understood by some selected method.
+pub fn resolve_ablations(arg: Option<&str>, methods: &[String]) -> Result<Vec<String>, RunError> {
+    let Some(arg) = arg else { return Ok(vec![]) };
+    let mut out: Vec<String> = vec![];
+    for a in arg.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        if !ABLATIONS.contains(&a) {
+            return Err(RunError::BadInput(format!(
+                "unknown ablation switch '{a}' (expected one of: {})",
+                ABLATIONS.join(", ")
+            )));
+        }
+        let used = methods
+            .iter()
+            .any(|m| baselines::by_id(m).is_some_and(|m| m.ablations().contains(&a)));
+        if !used {
+            return Err(RunError::BadInput(format!(
+                "ablation switch '{a}' applies to none of the selected methods ({})",
+                methods.join(", ")
+            )));
+        }
+        if !out.iter().any(|o| o == a) {
+            out.push(a.into());
+        }
+    }
+    out.sort();
+    Ok(out)
+}
+
+/// Resolves `--task`/`--method` lists (`all` or comma-separated ids).
+pub fn resolve_ids(arg: &str, known: &[&str], what: &str) -> Result<Vec<String>, RunError> {
+    if arg == "all" {
+        return Ok(known.iter().map(|s| s.to_string()).collect());
+    }
+    let mut out = vec![];
+    for id in arg.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        if !known.contains(&id) {
+            return Err(RunError::BadInput(format!(
+                "unknown {what} '{id}' (expected all or one of: {})",
+                known.join(", ")
+            )));
+        }
+        if !out.iter().any(|o| o == id) {
+            out.push(id.to_string());
+        }
+    }
+    if out.is_empty() {
+        return Err(RunError::BadInput(format!("no {what} given")));
+    }
+    Ok(out)
+}
+
+/// Parses `i/n`.
+pub fn parse_shard(s: &str) -> Result<(u64, u64), RunError> {
+    let bad = || RunError::BadInput(format!("--shard '{s}': expected i/n with 0 ≤ i < n"));
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (i, n): (u64, u64) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if n == 0 || i >= n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
+
+/// The shard from the environment when `--shard` is not given: a Slurm array task
+/// (`SLURM_ARRAY_TASK_ID` of `SLURM_ARRAY_TASK_COUNT`) or a Kubernetes indexed job
+/// (`JOB_COMPLETION_INDEX` of `OBJR_SHARDS`, since the job's completion count is not exposed
+/// to the pod).
+pub fn shard_from_env() -> Result<Option<(u64, u64)>, RunError> {
+    let get = |k: &str| std::env::var(k).ok();
+    let pair = match (get("SLURM_ARRAY_TASK_ID"), get("SLURM_ARRAY_TASK_COUNT")) {
+        (Some(i), Some(n)) => Some((i, n)),
+        _ => match (get("JOB_COMPLETION_INDEX"), get("OBJR_SHARDS")) {
+            (Some(i), Some(n)) => Some((i, n)),
+            _ => None,
+        },
+    };
+    pair.map(|(i, n)| parse_shard(&format!("{i}/{n}")))
+        .transpose()
+}
+
+fn io(path: &Path, e: impl std::fmt::Display) -> RunError {
+    RunError::Io(format!("{}: {e}", path.display()))
+}
+
+/// Writes `text` to `path` atomically (a temporary file renamed into place).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
+    let tmp = path.with_extension(format!(
+        "{}.partial",
+        path.extension().and_then(|e| e.to_str()).unwrap_or("")
+    ));
+    std::fs::write(&tmp, bytes).map_err(|e| io(&tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| io(path, e))
+}
+
+/// Reads the rows of an existing `trials.csv` (for `--resume` and `merge`).
+pub fn read_csv(path: &Path) -> Result<Vec<Row>, RunError> {
+    let mut r = csv::Reader::from_path(path).map_err(|e| io(path, e))?;
+    let header: Vec<String> = r
+        .headers()
+        .map_err(|e| io(path, e))?
+        .iter()
+        .map(String::from)
+        .collect();
+    if header != COLUMNS {
+        return Err(RunError::BadInput(format!(
+            "{}: header {:?}, expected {:?}",
+            path.display(),
+            header,
+            COLUMNS
+        )));
+    }
+    let mut rows = vec![];
+    for (i, rec) in r.records().enumerate() {
+        let rec = rec.map_err(|e| io(path, e))?;
+        let row = Row(rec.iter().map(String::from).collect());
+        if row.key().is_none() || row.0.len() != COLUMNS.len() {
+            return Err(RunError::BadInput(format!(
+                "{}: row {}: not a trial row (expected {} columns with a numeric trial)",
+                path.display(),
+                i + 1,
+                COLUMNS.len()
+            )));
+        }
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+/// Writes rows as `trials.csv` (atomically).
+pub fn write_csv(path: &Path, rows: &[Row]) -> Result<(), RunError> {
+    let mut w = csv::Writer::from_writer(vec![]);
+    w.write_record(COLUMNS).map_err(|e| io(path, e))?;
+    for r in rows {
+        w.write_record(&r.0).map_err(|e| io(path, e))?;
+    }
+    let bytes = w.into_inner().map_err(|e| io(path, e))?;
+    write_atomic(path, &bytes)
+}
+
+/// Provenance of a run (`provenance.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Provenance {
+    pub crate_version: String,
+    pub git_commit: String,
+    pub git_dirty: Option<bool>,
+    /// FNV-1a of the Cargo.lock this binary was built with.
+    pub cargo_lock_fnv1a: String,
+    pub rustc: String,
+    pub features: Vec<String>,
+}
+
+pub fn provenance() -> Provenance {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let git = |args: &[&str]| {
+        std::process::Command::new("git")
+            .arg("-C")
+            .arg(dir)
+            .args(args)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    let lock = include_str!("../../Cargo.lock");
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in lock.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    Provenance {
+        crate_version: env!("CARGO_PKG_VERSION").into(),
+        git_commit: git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into()),
+        git_dirty: git(&["status", "--porcelain"]).map(|s| !s.is_empty()),
+        cargo_lock_fnv1a: format!("{h:016x}"),
+        rustc: env!("OBJR_RUSTC").into(),
+        features: vec!["scenes/enhanced-determinism".into()],
+    }
+}
+
+/// Options of a run that do not change its results.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    pub out: PathBuf,
+    pub threads: usize,
+    pub resume: bool,
+    pub progress: bool,
+}
+
+/// What a run did.
+#[derive(Debug, Clone)]
+pub struct RunSummary {
+    pub rows: Vec<Row>,
+    pub ran: usize,
+    pub skipped: usize,
+}
+
+/// Loads or synthesises the demonstration of each task.
+fn demos(config: &RunConfig) -> Result<(String, BTreeMap<String, HumanDemo>), RunError> {
+    let mut out = BTreeMap::new();
+    match &config.demo {
+        DemoSource::File { path } => {
+            let demo = tasks::demo_file::read(Path::new(path))
+                .map_err(|e| RunError::BadInput(e.to_string()))?;
+            if config.tasks.iter().any(|t| *t != demo.task) {
+                return Err(RunError::BadInput(format!(
+                    "--demo {path} is a demonstration of {}, but the run asks for {}",
+                    demo.task,
+                    config.tasks.join(",")
+                )));
+            }
+            let id = demo.demonstrator.id.clone();
+            out.insert(demo.task.clone(), demo);
+            Ok((id, out))
+        }
+        DemoSource::Synthetic { demonstrator } => {
+            let d = tasks::demonstrator::Demonstrator::load(demonstrator)
+                .map_err(|e| RunError::BadInput(e.to_string()))?;
+            for t in &config.tasks {
+                let task = tasks::task::by_id(t).expect("resolved ids");
+                let demo = tasks::demo::synthesize(task.as_ref(), &d, 0)
+                    .map_err(|e| RunError::Io(e.to_string()))?;
+                out.insert(t.clone(), demo);
+            }
+            Ok((d.id, out))
+        }
+    }
+}
+
+/// Runs the configuration's trials (its shard), writing the run directory.
+pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError> {
+    let (demonstrator, demos) = demos(config)?;
+    let keys: Vec<TrialKey> = plan(config, &demonstrator)
+        .into_iter()
+        .enumerate()
+        .filter(|(i, _)| *i as u64 % config.shard.1 == config.shard.0)
+        .map(|(_, k)| k)
+        .collect();
+    std::fs::create_dir_all(&opts.out).map_err(|e| io(&opts.out, e))?;
+    let csv_path = opts.out.join("trials.csv");
+    let journal_path = opts.out.join("trials.journal.jsonl");
+    let mut done: BTreeMap<TrialKey, Row> = BTreeMap::new();
+    if opts.resume {
+        if csv_path.exists() {
+            for r in read_csv(&csv_path)? {
+                done.insert(r.key().expect("checked"), r);
+            }
+        }
+        if journal_path.exists() {
+            let text = std::fs::read_to_string(&journal_path).map_err(|e| io(&journal_path, e))?;
+            // A line cut short by the interruption is ignored (that trial runs again).
+            for line in text.lines() {
+                if let Ok(r) = serde_json::from_str::<Row>(line)
+                    && let Some(k) = r.key()
+                {
+                    done.insert(k, r);
+                }
+            }
+        }
+    } else if journal_path.exists() {
+        std::fs::remove_file(&journal_path).map_err(|e| io(&journal_path, e))?;
+    }
+    let todo: Vec<TrialKey> = keys
+        .iter()
+        .filter(|k| !done.contains_key(k))
+        .cloned()
+        .collect();
+    let config_text = toml::to_string(config).map_err(|e| io(&opts.out, e))?;
+    write_atomic(&opts.out.join("config.toml"), config_text.as_bytes())?;
+    let prov = serde_json::to_string_pretty(&provenance()).map_err(|e| io(&opts.out, e))?;
+    write_atomic(&opts.out.join("provenance.json"), prov.as_bytes())?;
+
+    let robot = Arc::new(scenes::robot::RobotModel::project_default());
+    let journal = Mutex::new(
+        std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&journal_path)
+            .map_err(|e| io(&journal_path, e))?,
+    );
+    let bar = if opts.progress && !todo.is_empty() {
+        let b = indicatif::ProgressBar::new(todo.len() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} trials, {elapsed} ({eta} left)",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        Some(b)
+    } else {
+        None
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.threads.max(1))
+        .build()
+        .map_err(|e| RunError::Io(format!("thread pool: {e}")))?;
+    let results: Vec<Result<Row, RunError>> = pool.install(|| {
+        use rayon::prelude::*;
+        todo.par_iter()
+            .map(|key| {
+                let task = tasks::task::by_id(&key.task).expect("resolved ids");
+                let method = baselines::by_id(&key.method).expect("resolved ids");
+                let r = run_trial(
+                    key,
+                    task.as_ref(),
+                    method.as_ref(),
+                    &demos[&key.task],
+                    &config.perception,
+                    &robot,
+                    &config.ablate,
+                )
+                .map_err(Box::new)?;
+                let row = Row::from_result(&r);
+                let line = serde_json::to_string(&row).map_err(|e| io(&journal_path, e))?;
+                {
+                    let mut j = journal.lock().expect("journal lock");
+                    writeln!(j, "{line}")
+                        .and_then(|_| j.flush())
+                        .map_err(|e| io(&journal_path, e))?;
+                }
+                if let Some(b) = &bar {
+                    b.inc(1);
+                }
+                Ok(row)
+            })
+            .collect()
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let ran = todo.len();
+    for (key, r) in todo.into_iter().zip(results) {
+        done.insert(key, r?);
+    }
+    let rows: Vec<Row> = keys.iter().filter_map(|k| done.get(k).cloned()).collect();
+    write_csv(&csv_path, &rows)?;
+    let _ = std::fs::remove_file(&journal_path);
+    let mut seen = BTreeSet::new();
+    debug_assert!(rows.iter().all(|r| seen.insert(r.key())));
+    Ok(RunSummary {
+        skipped: keys.len() - ran,
+        ran,
+        rows,
+    })
+}

@@ -1,0 +1,138 @@
+//! One trial: build the task world at the trial's layout, let perception observe the
+//! demonstration and the scene, ask the method for a plan, play it with the executor (health
+//! monitor on) and judge the recorded episode.
+
+use baselines::{MethodInput, Retargeter};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+use tasks::demo::HumanDemo;
+use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+use tasks::success::{FailureLabel, Outcome};
+use tasks::task::Task;
+
+/// Identifies a trial: (task, method, variant, demonstrator, trial index). The layout depends
+/// on (task, trial) only and the perception noise on (task, demonstrator, trial), so every
+/// method meets the same layouts and observations.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct TrialKey {
+    pub task: String,
+    pub method: String,
+    /// Ablation switches, sorted and comma-joined ("full" when none).
+    pub variant: String,
+    pub demonstrator: String,
+    pub trial: u64,
+}
+
+impl std::fmt::Display for TrialKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}/{}/{}/{}/{}",
+            self.task, self.method, self.variant, self.demonstrator, self.trial
+        )
+    }
+}
+
+/// What one trial gave.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrialResult {
+    pub key: TrialKey,
+    /// The layout seed (from task and trial).
+    pub seed: u64,
+    pub outcome: Outcome,
+    /// The method's error, when it produced no plan.
+    pub plan_error: Option<String>,
+    /// What the physics health monitor stopped the episode for, if it did.
+    pub health: Option<scenes::executor::HealthIssue>,
+    pub sim_s: f64,
+    pub plan_wall_s: f64,
+    pub sim_wall_s: f64,
+}
+
+/// A trial that could not run at all (an infrastructure error, not a task failure).
+#[derive(Debug, thiserror::Error)]
+pub enum TrialError {
+    #[error("trial {key}: {source}")]
+    Task {
+        key: String,
+        source: Box<tasks::task::TaskError>,
+    },
+    #[error("trial {key}: layout: {source}")]
+    Layout {
+        key: String,
+        source: tasks::layout::LayoutError,
+    },
+    #[error("trial {key}: world: {source}")]
+    World {
+        key: String,
+        source: scenes::world::WorldError,
+    },
+}
+
+/// Runs one trial.
+pub fn run_trial(
+    key: &TrialKey,
+    task: &dyn Task,
+    method: &dyn Retargeter,
+    demo: &HumanDemo,
+    perception: &PerceptionConfig,
+    robot: &Arc<scenes::robot::RobotModel>,
+    ablations: &[String],
+) -> Result<TrialResult, TrialError> {
+    let physics = scenes::config::PhysicsConfig::default();
+    let layout = task
+        .sample_layout(robot, key.trial)
+        .map_err(|source| TrialError::Layout {
+            key: key.to_string(),
+            source,
+        })?;
+    let mut scene = task
+        .build(robot.clone(), physics.clone(), &layout)
+        .map_err(|source| TrialError::World {
+            key: key.to_string(),
+            source,
+        })?;
+    let t0 = std::time::Instant::now();
+    let observed_demo = observe_demo(demo, key.trial, perception);
+    let observed_scene = observe_scene(task, &scene, &key.demonstrator, perception);
+    let planned = method.plan(&MethodInput {
+        demo: &observed_demo,
+        scene: &observed_scene,
+        robot,
+        control_dt: physics.control_dt(),
+        ablations,
+    });
+    let plan_wall_s = t0.elapsed().as_secs_f64();
+    let output = match planned {
+        Ok(o) => o,
+        Err(e) => {
+            return Ok(TrialResult {
+                key: key.clone(),
+                seed: layout.seed,
+                outcome: Outcome::all_failed(task.stage_names(), FailureLabel::PlanFailed),
+                plan_error: Some(e.to_string()),
+                health: None,
+                sim_s: 0.0,
+                plan_wall_s,
+                sim_wall_s: 0.0,
+            });
+        }
+    };
+    let t1 = std::time::Instant::now();
+    let log =
+        tasks::task::play(task, &mut scene, &output.plan).map_err(|source| TrialError::Task {
+            key: key.to_string(),
+            source: Box::new(source),
+        })?;
+    let outcome = task.evaluate(&scene, &log);
+    Ok(TrialResult {
+        key: key.clone(),
+        seed: layout.seed,
+        outcome,
+        plan_error: None,
+        health: log.health.clone(),
+        sim_s: log.sim_time,
+        plan_wall_s,
+        sim_wall_s: t1.elapsed().as_secs_f64(),
+    })
+}

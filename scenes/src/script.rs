@@ -70,6 +70,16 @@ impl<'a> PlanBuilder<'a> {
         &self.q
     }
 
+    /// Time between consecutive targets [s].
+    pub fn control_dt(&self) -> f64 {
+        self.control_dt
+    }
+
+    /// The targets planned so far, one configuration per control tick.
+    pub fn targets(&self) -> &[Vec<f64>] {
+        &self.targets
+    }
+
     /// World pose of a link at the end of the plan so far.
     pub fn link_pose(&self, link: usize) -> Isometry3<f64> {
         self.robot.kinematics.fk(&self.q)[link]

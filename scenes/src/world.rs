@@ -1113,6 +1113,46 @@ impl World {
         out
     }
 
+    /// Contact manifolds deeper than `depth` [m], each compared with a fresh exact contact
+    /// query between the same two shapes at their current poses (development aid: tells a
+    /// deep manifold left by the narrow phase from a real overlap).
+    pub fn deep_contacts(&self, depth: f64) -> Vec<String> {
+        let mut out = vec![];
+        for pair in self.pw.narrow_phase.contact_pairs() {
+            let (Some(c1), Some(c2)) = (
+                self.pw.colliders.get(pair.collider1),
+                self.pw.colliders.get(pair.collider2),
+            ) else {
+                continue;
+            };
+            for m in pair.manifolds() {
+                let deepest = m.points.iter().map(|p| p.dist).fold(0.0f32, f32::min);
+                if (-deepest as f64) <= depth {
+                    continue;
+                }
+                let fresh = rapier3d::parry::query::contact(
+                    c1.position(),
+                    c1.shape(),
+                    c2.position(),
+                    c2.shape(),
+                    0.0,
+                );
+                out.push(format!(
+                    "{:?} ({:?}) – {:?} ({:?}): manifold {:.1} mm over {} points, normal {:?}; exact query: {:?}",
+                    Tag::decode(c1.user_data),
+                    c1.shape().shape_type(),
+                    Tag::decode(c2.user_data),
+                    c2.shape().shape_type(),
+                    -deepest * 1e3,
+                    m.points.len(),
+                    m.data.normal,
+                    fresh.map(|c| c.map(|c| format!("{:.1} mm", -c.dist * 1e3))),
+                ));
+            }
+        }
+        out
+    }
+
     /// Casts a ray from `origin` along `dir` (normalised here); the nearest hit within `max_dist`.
     /// The query uses the broad phase as of the last step: colliders added since then are
     /// not seen until the world has stepped once.

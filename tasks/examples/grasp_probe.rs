@@ -53,6 +53,8 @@ fn main() {
             let w: Vec<f64> = v.split(',').map(|x| x.parse().unwrap()).collect();
             Vector3::new(w[0], w[1], w[2])
         }),
+        reach_window: None,
+        carry_turn: 0.0,
         close_time: 0.8,
         release: preshape,
         style,

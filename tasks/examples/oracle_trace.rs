@@ -1,6 +1,10 @@
 //! Runs the privileged oracle on one trial and prints, every 0.5 s, the plan phase, the pose
 //! of each task object (first object of each role) and which robot links touch it; with
-//! `SNAP=t1,t2` it also writes depth views to /tmp/probe (development aid).
+//! `SNAP=t1,t2` it also writes depth views to /tmp/probe (development aid). `EVERY=s` sets
+//! the print interval, `RECORD=k` records every k control ticks (default 5), `LINKS=1` names
+//! the touching links, `PEN=1` adds their penetration and impulse, `INHAND=1` each object's
+//! offset in the nearer hand, `QD=dof` one joint's commanded and measured value; a health
+//! issue is followed by any contact manifolds deeper than 1 cm next to an exact query.
 //! `oracle_trace TASK TRIAL`
 use scenes::config::PhysicsConfig;
 use scenes::executor::{ExecOptions, RobotPlan, execute};
@@ -50,7 +54,9 @@ fn main() {
         &|w, n| t.true_pose(sroles, slayout, w, n),
         &|n| t.grip(n),
         &ExecOptions {
-            record_every: 5,
+            record_every: std::env::var("RECORD")
+                .map(|v| v.parse().unwrap())
+                .unwrap_or(5),
             settle_time: task::SETTLE_TIME,
             ..Default::default()
         },
@@ -58,6 +64,9 @@ fn main() {
     .unwrap();
     if let Some(h) = &run.log.health {
         println!("HEALTH {h:?}");
+        for c in scene.world.deep_contacts(0.01) {
+            println!("DEEP {c}");
+        }
     }
     let plan = run.plan.clone();
     let frames = run.log.frames.clone();
@@ -84,11 +93,11 @@ fn main() {
         }
     }
     let mut next = 0.0;
-    for f in &frames {
+    for (fi, f) in frames.iter().enumerate() {
         let step: f64 = std::env::var("EVERY")
             .map(|v| v.parse().unwrap())
             .unwrap_or(0.5);
-        if f.time + 1e-9 < next {
+        if f.time + 1e-9 < next && fi + 1 < frames.len() {
             continue;
         }
         next = f.time + step;
@@ -113,16 +122,33 @@ fn main() {
         }
         for (r, i) in &roles {
             let p = f.objects[*i].translation.vector;
-            let touch: Vec<&str> = f
+            let touch: Vec<String> = f
                 .contacts
                 .iter()
                 .filter(|c| c.object == *i)
                 .map(|c| {
-                    names[c.link]
+                    let n = names[c.link]
                         .trim_start_matches("right_")
-                        .trim_start_matches("left_")
+                        .trim_start_matches("left_");
+                    // PEN=1: each touching link's penetration [mm] and normal impulse [mN·s].
+                    if std::env::var_os("PEN").is_some() {
+                        format!(
+                            "{n}:{:.1}mm/{:.1}",
+                            c.penetration * 1e3,
+                            c.normal_impulse * 1e3
+                        )
+                    } else {
+                        n.to_string()
+                    }
                 })
                 .collect();
+            // INHAND=1: the object's frame origin in the nearer hand's hand-base frame [mm].
+            if std::env::var_os("INHAND").is_some() {
+                let side = if p.y < 0.0 { &robot.right } else { &robot.left };
+                let h = f.links[side.hand_base].inverse() * f.objects[*i];
+                let v = h.translation.vector * 1e3;
+                line += &format!(" [in hand {:.0} {:.0} {:.0}]", v.x, v.y, v.z);
+            }
             line += &format!(
                 " | {r} {:.3} {:.3} {:.3} t{:.2} {}",
                 p.x,

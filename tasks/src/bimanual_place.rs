@@ -62,6 +62,8 @@ pub fn grip(fruit: &str) -> Grip {
         g.closed = LEMON_CLOSED;
         g.release = LEMON_PRESHAPE;
         g.close_time = LEMON_CLOSE_TIME;
+        g.reach_window = Some(LEMON_REACH_WINDOW.to_radians());
+        g.carry_turn = LEMON_CARRY_TURN.to_radians();
         g
     }
 }
@@ -77,6 +79,15 @@ const LEMON_CENTRE: [f64; 3] = [0.056, 0.012, 0.16];
 const LEMON_PRESHAPE: [f64; 6] = [1.308, 0.12, 0.0, 0.0, 0.0, 0.0];
 const LEMON_CLOSED: [f64; 6] = [1.308, 0.35, 0.5, 0.45, 0.5, 0.7];
 const LEMON_CLOSE_TIME: f64 = 1.5;
+/// Lemon headings within this many degrees of the right arm's natural reach (fingers forward,
+/// turned 30° outwards) come first, even turned further from the lemon's axis: with the fingers
+/// pointing across the body (headings 0.7–1.3 rad) the lemon dropped or a pad glitched in 4 of
+/// 6 trials, pointing outwards (−0.4 to −0.9 rad) the lemon failed in 1 of 14.
+const LEMON_REACH_WINDOW: f64 = 60.0;
+/// The lemon (round about its long axis, and end-to-end symmetric) may be turned about the
+/// vertical on its carry by up to this many degrees, so that outward headings reach the spots
+/// in front of the body.
+const LEMON_CARRY_TURN: f64 = 90.0;
 
 fn on_spot(spot: &Isometry3<f64>, fruit: &Isometry3<f64>) -> Isometry3<f64> {
     Isometry3::from_parts(spot.translation, fruit.rotation)

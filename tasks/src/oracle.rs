@@ -11,8 +11,10 @@
 //! free-space transfers at a safe height with curled fingers, straight approaches, carries
 //! that keep the hand's orientation (with a little placing slack), pours by the wrist roll,
 //! fist pushes, releases that rise out of containers. Straight segments fall back to joint-
-//! space moves where the per-tick IK cannot follow the line. [`run_script`] plays a task's
-//! steps closed-loop on the true poses.
+//! space moves where the per-tick IK cannot follow the line, and free-space ones also where
+//! it would spin a joint at more than twice its rated speed (a line past the wrist
+//! singularity) or end next to a joint limit. [`run_script`] plays a task's steps
+//! closed-loop on the true poses.
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use scenes::description::Side;
@@ -58,6 +60,42 @@ const JOINT_MARGIN: f64 = 0.3;
 /// Peak joint speed of the oracle's joint-space moves [rad/s] (a third of the RM65's joint
 /// speeds; calm motions keep the fingers from whipping).
 const JOINT_SPEED: f64 = 1.0;
+/// A straight free-space segment ([`Oracle::move_hand_base_free`]) is refused, and the move
+/// made in joint space, where its per-tick IK commands an arm joint faster than this multiple
+/// of the joint's rated (URDF) speed: the line then passes near a singularity (the wrist's,
+/// joint 5 through 0, where joints 4 and 6 spin in opposite senses; bimanual trials 0 and 6
+/// commanded 30–65 rad/s there, and the health monitor stopped them at 17 rad/s). Approaches,
+/// lifts and places keep their lines: with the check on those too, a place fell back to a
+/// joint-space move into another IK branch that swung both fruit up and out (bimanual trials
+/// 5 and 8). Twice the rating, not once: ordinary lines reach 1.4× (tracked well), and
+/// refusing those sent a drawer_close reach through a large joint-space reconfiguration
+/// (trial 15: a finger speed spike).
+const STRAIGHT_SPEED_FACTOR: f64 = 2.0;
+
+/// The fastest arm joint of `sides` over the plan's ticks from `from` on, as a multiple of its
+/// rated speed, with its configuration index.
+fn peak_speed_ratio(
+    robot: &RobotModel,
+    plan: &PlanBuilder,
+    from: usize,
+    sides: &[Side],
+) -> (f64, usize) {
+    let t = plan.targets();
+    let dt = plan.control_dt();
+    let mut peak = (0.0, 0);
+    for k in from.max(1)..t.len() {
+        for s in sides {
+            for &d in &robot.side(*s).arm_dofs {
+                let r = (t[k][d] - t[k - 1][d]).abs() / dt / robot.kinematics.dof_joint(d).velocity;
+                if r > peak.0 {
+                    peak = (r, d);
+                }
+            }
+        }
+    }
+    peak
+}
+
 /// Free-space transfers rise to at least this hand-base height [m] (the wrist then clears the
 /// 105 mm cartons) and move at this peak speed [m/s].
 const TRAVEL_HEIGHT: f64 = 0.20;
@@ -108,6 +146,13 @@ pub struct Grip {
     /// default (side: back along the palm normal; top: from above). The release backs out the
     /// same way.
     pub approach_from: Option<Vector3<f64>>,
+    /// With `palm_axis`: headings more than this [rad] from the arm's natural reach direction
+    /// (see [`headings`]) are tried only after all nearer ones, whatever their turn from the
+    /// axis; `None`: nearest the axis first.
+    pub reach_window: Option<f64>,
+    /// How far a carry may turn the object about the vertical [rad], in 15° steps, where the
+    /// grasp's carries are out of reach without a turn (0: the hand keeps its orientation).
+    pub carry_turn: f64,
     /// Closing time [s].
     pub close_time: f64,
     /// Posture the hand opens to on release.
@@ -131,6 +176,8 @@ impl Grip {
             signed: false,
             axis_tolerance: 0.0,
             approach_from: None,
+            reach_window: None,
+            carry_turn: 0.0,
             close_time: 0.8,
             release: OPEN,
         }
@@ -168,6 +215,8 @@ impl Grip {
                 0.0
             },
             approach_from: Some(OPPOSED_APPROACH),
+            reach_window: None,
+            carry_turn: 0.0,
             close_time: 0.8,
             release: [1.308, 0.05, 0.0, 0.0, 0.0, 0.0],
         }
@@ -256,8 +305,12 @@ pub fn headings(side: Side, object: &Isometry3<f64>, grip: &Grip) -> Vec<f64> {
                 (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI)
                     - std::f64::consts::PI
             };
+            let outside = |c: f64| {
+                grip.reach_window
+                    .is_some_and(|w| wrap(c - natural).abs() > w)
+            };
             v.sort_by(|a, b| {
-                a.0.cmp(&b.0).then(
+                outside(a.1).cmp(&outside(b.1)).then(a.0.cmp(&b.0)).then(
                     wrap(a.1 - natural)
                         .abs()
                         .total_cmp(&wrap(b.1 - natural).abs()),
@@ -435,7 +488,7 @@ pub enum Later {
 /// The first heading from which the grasp and every later pose of the object (the hand
 /// following it rigidly) can be reached the way the oracle moves: above the pre-grasp, down to
 /// it, in to the grasp, up, then each carry target (from above) or pour (upright, then rolled)
-/// in turn.
+/// in turn. Carries keep the hand's orientation (the layouts' reach check).
 pub fn feasible_heading(
     robot: &RobotModel,
     side: Side,
@@ -443,38 +496,127 @@ pub fn feasible_heading(
     grip: &Grip,
     later: &[Later],
 ) -> Option<f64> {
+    headings(side, object, grip)
+        .into_iter()
+        .find(|&psi| grasp_chain_reachable(robot, side, object, grip, later, psi, 0.0))
+}
+
+/// The oracle's candidate headings and carry turns (see [`Held::turn`]), best first: the
+/// headings inside the grip's reach window ([`Grip::reach_window`]) with no turn, then with
+/// ever larger turns up to [`Grip::carry_turn`], then every heading with no turn.
+pub fn grasp_candidates(side: Side, object: &Isometry3<f64>, grip: &Grip) -> Vec<(f64, f64)> {
+    let hs = headings(side, object, grip);
+    let natural = natural_heading(side);
+    let inside = |psi: f64| {
+        grip.reach_window
+            .is_none_or(|w| wrap_angle(psi - natural).abs() <= w)
+    };
+    let step = 15f64.to_radians();
+    let n = (grip.carry_turn / step + 1e-9).floor() as i32;
+    let mut turns = vec![0.0];
+    for k in 1..=n {
+        turns.extend([k as f64 * step, -(k as f64) * step]);
+    }
+    let mut v = vec![];
+    for &turn in &turns {
+        v.extend(hs.iter().filter(|&&p| inside(p)).map(|&p| (p, turn)));
+    }
+    v.extend(hs.iter().filter(|&&p| !inside(p)).map(|&p| (p, 0.0)));
+    v
+}
+
+/// The first of [`grasp_candidates`] whose grasp and later steps pass the reach check of
+/// [`feasible_heading`] (carries turned by the candidate's turn).
+pub fn feasible_grasp(
+    robot: &RobotModel,
+    side: Side,
+    object: &Isometry3<f64>,
+    grip: &Grip,
+    later: &[Later],
+) -> Option<(f64, f64)> {
+    grasp_candidates(side, object, grip)
+        .into_iter()
+        .find(|&(psi, turn)| grasp_chain_reachable(robot, side, object, grip, later, psi, turn))
+}
+
+/// The arm's natural reach direction: forward, turned 30° towards the arm's own side [rad].
+fn natural_heading(side: Side) -> f64 {
+    match side {
+        Side::Right => -30f64.to_radians(),
+        Side::Left => 30f64.to_radians(),
+    }
+}
+
+fn wrap_angle(a: f64) -> f64 {
+    (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+}
+
+/// A carry's hand pose: the hand at grasp `hand` (object then at `object`) moved with the object
+/// to `to`'s position and turned by `turn` about the vertical through the object's frame.
+pub fn carried_hand(
+    hand: &Isometry3<f64>,
+    object: &Isometry3<f64>,
+    to: &Isometry3<f64>,
+    turn: f64,
+) -> Isometry3<f64> {
+    let r = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), turn);
+    Isometry3::from_parts(
+        Translation3::from(
+            to.translation.vector + r * (hand.translation.vector - object.translation.vector),
+        ),
+        r * hand.rotation,
+    )
+}
+
+/// Whether the grasp at heading `psi` and the later steps (carries turned by `turn`) pass
+/// [`chain_reachable`].
+fn grasp_chain_reachable(
+    robot: &RobotModel,
+    side: Side,
+    object: &Isometry3<f64>,
+    grip: &Grip,
+    later: &[Later],
+    psi: f64,
+    turn: f64,
+) -> bool {
+    let g = grasp_pose(side, object, grip, psi);
+    let pre = pregrasp_for(side, grip, &g);
+    let mut chain = vec![above_pregrasp(grip, &pre), pre];
+    chain.extend(continuation(&g, object, later, turn));
+    chain_reachable(robot, side, &chain)
+}
+
+/// The hand poses after a grasp at hand pose `g` (the object at `object`) that the reach checks
+/// follow: the grasp, lifted, then each carry target (from above, turned by `turn`) or pour.
+fn continuation(
+    g: &Isometry3<f64>,
+    object: &Isometry3<f64>,
+    later: &[Later],
+    turn: f64,
+) -> Vec<Isometry3<f64>> {
     let up = |p: &Isometry3<f64>, dz: f64| {
         Isometry3::from_parts(
             Translation3::from(p.translation.vector + Vector3::z() * dz),
             p.rotation,
         )
     };
-    headings(side, object, grip).into_iter().find(|&psi| {
-        let g = grasp_pose(side, object, grip, psi);
-        let pre = pregrasp_for(side, grip, &g);
-        let mut chain = vec![above_pregrasp(grip, &pre), pre, g, up(&g, CHECK_LIFT)];
-        for l in later {
-            match l {
-                Later::At(to) => {
-                    let moved = Isometry3::from_parts(
-                        Translation3::from(
-                            g.translation.vector + to.translation.vector
-                                - object.translation.vector,
-                        ),
-                        g.rotation,
-                    );
-                    chain.push(up(&moved, CHECK_LIFT));
-                    chain.push(moved);
-                }
-                Later::Pour { mouth, over, angle } => {
-                    let (upright, rolled) = pour_hand_poses(&g, object, mouth, over, *angle);
-                    chain.push(upright);
-                    chain.push(rolled);
-                }
+    let g = *g;
+    let mut chain = vec![g, up(&g, CHECK_LIFT)];
+    for l in later {
+        match l {
+            Later::At(to) => {
+                let moved = carried_hand(&g, object, to, turn);
+                chain.push(up(&moved, CHECK_LIFT));
+                chain.push(moved);
+            }
+            Later::Pour { mouth, over, angle } => {
+                let (upright, rolled) = pour_hand_poses(&g, object, mouth, over, *angle);
+                chain.push(upright);
+                chain.push(rolled);
             }
         }
-        chain_reachable(robot, side, &chain)
-    })
+    }
+    chain
 }
 
 /// The hand-base poses of a pour with the hand at `hand` holding the object at `object`:
@@ -515,6 +657,9 @@ pub struct Held {
     pub hand: Isometry3<f64>,
     /// The posture the hand opens to on release.
     pub open: [f64; 6],
+    /// Carries turn the object (and the hand) by this about the vertical [rad] (see
+    /// [`feasible_grasp`]).
+    pub turn: f64,
     /// The grip's approach offset (hand frame, mirrored for the side): the release backs out
     /// along it; `None`: up off the support, then back along the palm normal.
     pub back_out: Option<Vector3<f64>>,
@@ -561,6 +706,60 @@ impl<'a> Oracle<'a> {
         Self { robot, plan }
     }
 
+    /// Refuses a straight free-space line that ends with an arm joint nearer than
+    /// [`JOINT_MARGIN`] to its limit where the joint-space move would end with that room (the
+    /// Cartesian segments that follow need it: bimanual trial 12's reach to the apple ended
+    /// with the left arm's joint 1 0.26 rad from its limit, the carry could not follow its
+    /// line from there, and its joint-space fallback swung the apple 1 m up and out of the
+    /// hand).
+    fn check_room(
+        &self,
+        straight: &PlanBuilder,
+        side: Side,
+        goal: Isometry3<f64>,
+        duration: f64,
+    ) -> Result<(), String> {
+        let room = |q: &[f64]| {
+            let (lo, hi) = self.robot.kinematics.dof_limits();
+            self.robot
+                .side(side)
+                .arm_dofs
+                .iter()
+                .map(|&d| (q[d] - lo[d]).min(hi[d] - q[d]))
+                .fold(f64::INFINITY, f64::min)
+        };
+        let r = room(straight.configuration());
+        if r >= JOINT_MARGIN {
+            return Ok(());
+        }
+        let mut joint = self.plan.clone();
+        let ok = joint
+            .move_palm_joint_space(side, goal, duration, "check")
+            .is_ok();
+        let rj = room(joint.configuration());
+        if ok && rj >= JOINT_MARGIN {
+            Err(format!(
+                "the line ends {r:.2} rad from a joint limit, a joint-space move {rj:.2} rad"
+            ))
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Refuses a planned straight segment (ticks from `from` on) that drives an arm joint
+    /// faster than [`STRAIGHT_SPEED_FACTOR`] × its rated speed.
+    fn check_speed(&self, plan: &PlanBuilder, from: usize, sides: &[Side]) -> Result<(), String> {
+        let (r, d) = peak_speed_ratio(self.robot, plan, from, sides);
+        if r > STRAIGHT_SPEED_FACTOR {
+            Err(format!(
+                "joint '{}' would move at {r:.1} × its rated speed",
+                self.robot.kinematics.dof_joint(d).name
+            ))
+        } else {
+            Ok(())
+        }
+    }
+
     fn palm_goal(&self, side: Side, hand: &Isometry3<f64>) -> Isometry3<f64> {
         *hand * base_t_palm(self.robot, side)
     }
@@ -575,16 +774,53 @@ impl<'a> Oracle<'a> {
     ) -> Result<(), ReachError> {
         let g = self.palm_goal(side, hand);
         let mut straight = self.plan.clone();
-        match straight.move_palm(side, g, duration, segment) {
-            Ok(_) => self.plan = straight,
+        if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
+            let q: Vec<f64> = self
+                .robot
+                .side(side)
+                .arm_dofs
+                .iter()
+                .map(|&d| self.plan.configuration()[d])
+                .collect();
+            eprintln!(
+                "oracle: tick {} {side:?} straight '{segment}' {duration:.2} s from {q:.2?}",
+                self.plan.targets().len()
+            );
+        }
+        let res = straight
+            .move_palm(side, g, duration, segment)
+            .map(|_| ())
+            .map_err(|e| e.to_string());
+        match res {
+            Ok(()) => self.plan = straight,
             Err(e) => {
                 // Near a limit the per-tick IK can lag the line; a joint-space move to the goal
                 // (nearly straight over these short segments) is the fallback.
                 if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
                     eprintln!("oracle: straight '{segment}' failed ({e}); joint space");
                 }
+                let q0: Vec<f64> = self
+                    .robot
+                    .side(side)
+                    .arm_dofs
+                    .iter()
+                    .map(|&d| self.plan.configuration()[d])
+                    .collect();
                 self.plan
                     .move_palm_joint_space(side, g, duration, segment)?;
+                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
+                    let q1: Vec<f64> = self
+                        .robot
+                        .side(side)
+                        .arm_dofs
+                        .iter()
+                        .map(|&d| self.plan.configuration()[d])
+                        .collect();
+                    eprintln!(
+                        "oracle:   joint space {q0:.2?} -> {q1:.2?}, ends at tick {}",
+                        self.plan.targets().len()
+                    );
+                }
             }
         }
         Ok(())
@@ -655,7 +891,8 @@ impl<'a> Oracle<'a> {
     }
 
     /// Moves the hand base of `side` to `hand` in free space: straight if the arm can follow
-    /// the line, else by a joint-space motion.
+    /// the line within its rated joint speeds ([`STRAIGHT_SPEED_FACTOR`]), else by a
+    /// joint-space motion.
     pub fn move_hand_base_free(
         &mut self,
         side: Side,
@@ -666,14 +903,54 @@ impl<'a> Oracle<'a> {
         let g = self.palm_goal(side, hand);
         // A straight line if the arm can follow it, else a joint-space move.
         let mut straight = self.plan.clone();
-        match straight.move_palm(side, g, duration, segment) {
-            Ok(_) => self.plan = straight,
+        if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
+            let q: Vec<f64> = self
+                .robot
+                .side(side)
+                .arm_dofs
+                .iter()
+                .map(|&d| self.plan.configuration()[d])
+                .collect();
+            eprintln!(
+                "oracle: tick {} {side:?} free '{segment}' {duration:.2} s from {q:.2?}",
+                self.plan.targets().len()
+            );
+        }
+        let from = straight.targets().len();
+        let res = straight
+            .move_palm(side, g, duration, segment)
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+            .and_then(|()| self.check_speed(&straight, from, &[side]))
+            .and_then(|()| self.check_room(&straight, side, g, duration));
+        match res {
+            Ok(()) => self.plan = straight,
             Err(e) => {
                 if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
                     eprintln!("oracle: straight '{segment}' failed ({e}); joint space");
                 }
+                let q0: Vec<f64> = self
+                    .robot
+                    .side(side)
+                    .arm_dofs
+                    .iter()
+                    .map(|&d| self.plan.configuration()[d])
+                    .collect();
                 self.plan
                     .move_palm_joint_space(side, g, duration, segment)?;
+                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
+                    let q1: Vec<f64> = self
+                        .robot
+                        .side(side)
+                        .arm_dofs
+                        .iter()
+                        .map(|&d| self.plan.configuration()[d])
+                        .collect();
+                    eprintln!(
+                        "oracle:   joint space {q0:.2?} -> {q1:.2?}, ends at tick {}",
+                        self.plan.targets().len()
+                    );
+                }
             }
         }
         Ok(())
@@ -717,6 +994,7 @@ impl<'a> Oracle<'a> {
             object: *object,
             hand: g,
             open: grip.release,
+            turn: 0.0,
             back_out: grip.approach_from.map(|a| mirror(side, a)),
         })
     }
@@ -780,13 +1058,12 @@ impl<'a> Oracle<'a> {
             };
             let across = nalgebra::Vector2::new(-back.y, back.x);
             let d = back * shift[0] + across * shift[1];
+            let carried = carried_hand(&held.hand, &held.object, to, held.turn);
             let target = Isometry3::from_parts(
                 Translation3::from(
-                    held.hand.translation.vector + to.translation.vector
-                        - held.object.translation.vector
-                        + Vector3::new(d.x, d.y, -PLACE_PRESS),
+                    carried.translation.vector + Vector3::new(d.x, d.y, -PLACE_PRESS),
                 ),
-                held.hand.rotation,
+                carried.rotation,
             );
             let up = Vector3::z() * *lift;
             let lift_to = Isometry3::from_parts(
@@ -795,7 +1072,7 @@ impl<'a> Oracle<'a> {
             );
             let over = Isometry3::from_parts(
                 Translation3::from(target.translation.vector + up),
-                held.hand.rotation,
+                target.rotation,
             );
             let dist = (over.translation.vector - lift_to.translation.vector).norm();
             t_lift = t_lift.max(lift / speed);
@@ -824,8 +1101,12 @@ impl<'a> Oracle<'a> {
         segment: &str,
     ) -> Result<(), ReachError> {
         let mut straight = self.plan.clone();
-        match straight.move_palms(goals, duration, segment) {
-            Ok(_) => self.plan = straight,
+        let res = straight
+            .move_palms(goals, duration, segment)
+            .map(|_| ())
+            .map_err(|e| e.to_string());
+        match res {
+            Ok(()) => self.plan = straight,
             Err(e) => {
                 if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
                     let (lo, hi) = self.robot.kinematics.dof_limits();
@@ -1084,15 +1365,25 @@ pub fn run_script(
                     // The true pose can differ a little from the layout's (the object settled,
                     // or was nudged); if the full chain no longer passes, the grasp alone will do
                     // and the carry finds its own way (straight or joint space).
-                    let psi = feasible_heading(robot, *hand, &p, &g, &targets)
-                        .or_else(|| feasible_heading(robot, *hand, &p, &g, &[]))
+                    let (psi, turn) = feasible_grasp(robot, *hand, &p, &g, &targets)
+                        .or_else(|| feasible_heading(robot, *hand, &p, &g, &[]).map(|h| (h, 0.0)))
                         .ok_or_else(|| OracleError::NoHeading {
                             object: object.clone(),
                             side: *hand,
                             at: p.translation.vector.into(),
                             tilt: crate::success::tilt(&p),
                         })?;
-                    let h = o.grasp(*hand, object, &p, &g, psi)?;
+                    if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
+                        eprintln!(
+                            "oracle: grasp '{object}' at {:.3?} yaw {:.2} with heading {:.2}, carry turn {:.2}",
+                            p.translation.vector,
+                            p.rotation.euler_angles().2,
+                            psi,
+                            turn
+                        );
+                    }
+                    let mut h = o.grasp(*hand, object, &p, &g, psi)?;
+                    h.turn = turn;
                     held.retain(|(n, _)| n != object);
                     held.push((object.clone(), h));
                 }

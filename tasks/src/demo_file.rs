@@ -217,10 +217,14 @@ fn fox_prims(
 ) {
     let color = json!({"r": 0.9, "g": 0.6, "b": 0.2, "a": 0.8});
     let mut push = |kind: &'static str, pose: &Isometry3<f64>, size: [f64; 3]| {
-        out.entry(kind)
-            .or_default()
-            .push(json!({"pose": fox_pose(pose),
-            "size": {"x": size[0], "y": size[1], "z": size[2]}, "color": color.clone()}));
+        let mut prim = json!({"pose": fox_pose(pose),
+            "size": {"x": size[0], "y": size[1], "z": size[2]}, "color": color.clone()});
+        if kind == "cylinders" {
+            // Foxglove cylinders taper by these factors (0 would draw a cone or nothing).
+            prim["bottom_scale"] = json!(1.0);
+            prim["top_scale"] = json!(1.0);
+        }
+        out.entry(kind).or_default().push(prim);
     };
     match shape {
         ObjectShape::Cuboid { half_extents: h } => push("cubes", at, h.map(|v| 2.0 * v)),

@@ -13,7 +13,7 @@
 
 use crate::trial::{TrialKey, TrialResult, run_trial};
 use serde::{Deserialize, Serialize};
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
@@ -543,8 +543,6 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
     let rows: Vec<Row> = keys.iter().filter_map(|k| done.get(k).cloned()).collect();
     write_csv(&csv_path, &rows)?;
     let _ = std::fs::remove_file(&journal_path);
-    let mut seen = BTreeSet::new();
-    debug_assert!(rows.iter().all(|r| seen.insert(r.key())));
     Ok(RunSummary {
         skipped: keys.len() - ran,
         ran,

@@ -198,10 +198,12 @@ pub enum DemoError {
 
 /// The scene objects of a built task scene, as the demo sees them: one object per role
 /// (several bodies of one role, such as the plush toy's balls, become one compound in the
-/// role's frame), each distractor on its own; the water is not tracked.
+/// role's frame), each distractor on its own; the water is not tracked. `surface_points` per
+/// object are sampled (0 for none).
 pub fn scene_objects(
     task: &dyn Task,
     scene: &TaskScene,
+    surface_points: usize,
 ) -> Result<(Vec<DemoObject>, Vec<Isometry3<f64>>), DemoError> {
     let w = &scene.world;
     let mut objects = vec![];
@@ -228,7 +230,7 @@ pub fn scene_objects(
             movable: bodies
                 .iter()
                 .all(|&b| w.object_spec(b).mobility == Mobility::Dynamic),
-            surface: query.surface_points(SURFACE_POINTS),
+            surface: query.surface_points(surface_points),
             shape,
             name,
         });
@@ -1117,7 +1119,7 @@ pub fn synthesize(
             task: task.id().into(),
             source,
         })?;
-    let (objects, poses) = scene_objects(task, &scene)?;
+    let (objects, poses) = scene_objects(task, &scene, SURFACE_POINTS)?;
     let queries: Vec<ShapeQuery> = objects
         .iter()
         .map(|o| ShapeQuery::new(&o.shape).expect("checked in scene_objects"))

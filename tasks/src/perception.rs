@@ -561,7 +561,7 @@ pub fn observe_scene(
     }
     let clouds = image.object_clouds();
     let (objects, poses) =
-        crate::demo::scene_objects(task, scene).expect("a built scene's shapes are valid");
+        crate::demo::scene_objects(task, scene, 0).expect("a built scene's shapes are valid");
     let mut observed = vec![];
     for (obj, pose) in objects.into_iter().zip(poses) {
         let bodies: Vec<usize> = match obj.name.strip_prefix("distractor_") {

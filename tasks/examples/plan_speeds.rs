@@ -1,6 +1,8 @@
 //! Runs the privileged oracle on one trial and prints, per plan phase, each arm's peak
 //! commanded joint speed (and which joint), plus every tick whose commanded arm joint speed
-//! exceeds `FAST` rad/s (default 3) (development aid). `plan_speeds TASK TRIAL`
+//! exceeds `FAST` rad/s (default 3), and per phase every actuator (arm or hand) the plan
+//! commands faster than its rated (URDF) speed, as a multiple of it with the number of such
+//! ticks (development aid). `plan_speeds TASK TRIAL`
 use scenes::config::PhysicsConfig;
 use scenes::executor::ExecOptions;
 use std::sync::Arc;
@@ -72,6 +74,32 @@ fn main() {
                 }
             }
         }
+    }
+    // Every dof (arm and hand, mimic joints included) against its rated speed.
+    let kin = &robot.kinematics;
+    let mut over: Vec<(String, f64, String, usize)> = vec![];
+    for k in 1..plan.targets.len() {
+        let ph = phase_at(k).to_string();
+        for d in 0..kin.ndof() {
+            let rated = kin.dof_joint(d).velocity;
+            if !(rated > 0.0 && rated.is_finite()) {
+                continue;
+            }
+            let r = (plan.targets[k][d] - plan.targets[k - 1][d]).abs() / dt / rated;
+            if r > 1.0 + 1e-9 {
+                let name = &kin.dof_joint(d).name;
+                match over.iter_mut().find(|o| o.0 == ph && &o.2 == name) {
+                    Some(o) => {
+                        o.1 = o.1.max(r);
+                        o.3 += 1
+                    }
+                    None => over.push((ph.clone(), r, name.clone(), 1)),
+                }
+            }
+        }
+    }
+    for (ph, r, j, n) in &over {
+        println!("over rating: {ph:20} {j:28} {r:.2}x ({n} ticks)");
     }
     for (ph, p) in &peak {
         println!(

@@ -13,8 +13,9 @@
 //! fist pushes, releases that rise out of containers. Straight segments fall back to joint-
 //! space moves where the per-tick IK cannot follow the line, and free-space ones also where
 //! it would spin a joint at more than twice its rated speed (a line past the wrist
-//! singularity) or end next to a joint limit. [`run_script`] plays a task's steps
-//! closed-loop on the true poses.
+//! singularity) or end next to a joint limit. Hand posture changes take at least the time the
+//! fingers need at their rated speed (the executor would otherwise play them late).
+//! [`run_script`] plays a task's steps closed-loop on the true poses.
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use scenes::description::Side;
@@ -760,6 +761,25 @@ impl<'a> Oracle<'a> {
         }
     }
 
+    /// Blends the hand of `side` to `posture` in `duration` or, where that would drive an
+    /// actuator faster than its rated speed (the RH56's 2 rad/s), in the time the
+    /// minimum-jerk profile (peak speed 1.875 × distance / duration) needs at that speed. The
+    /// executor moves actuators at most at their ratings, so a faster hand move lags its plan
+    /// (curling to COMPACT in 0.5 s asked for 2.25×, the lemon's 1.31 rad thumb yaw 2.45×).
+    pub fn move_hand(&mut self, side: Side, posture: &[f64; 6], duration: f64) {
+        let q = self.plan.configuration();
+        let kin = &self.robot.kinematics;
+        let needed = self
+            .robot
+            .side(side)
+            .hand_dofs
+            .iter()
+            .zip(posture)
+            .map(|(&d, p)| 1.875 * (p - q[d]).abs() / kin.dof_joint(d).velocity)
+            .fold(duration, f64::max);
+        self.plan.move_hand(side, posture, needed);
+    }
+
     fn palm_goal(&self, side: Side, hand: &Isometry3<f64>) -> Isometry3<f64> {
         *hand * base_t_palm(self.robot, side)
     }
@@ -970,11 +990,11 @@ impl<'a> Oracle<'a> {
         // Travel with the fingers curled (a 21 cm open hand turning near the table knocked
         // tall objects over), open to the preshape above the pre-grasp, then go straight
         // down to it: a joint-space path from far away can sweep low over the table.
-        self.plan.move_hand(side, &COMPACT, 0.5);
+        self.move_hand(side, &COMPACT, 0.5);
         let pre = pregrasp_for(side, grip, &g);
         let above = above_pregrasp(grip, &pre);
         self.transfer(side, &above)?;
-        self.plan.move_hand(side, &grip.preshape, 0.5);
+        self.move_hand(side, &grip.preshape, 0.5);
         self.move_hand_base(side, &pre, 0.8, "pre-grasp")?;
         if grip.approach_from.is_none() {
             self.move_hand_base(
@@ -986,9 +1006,8 @@ impl<'a> Oracle<'a> {
         }
         self.move_hand_base(side, &g, 1.0, "grasp")?;
         self.plan.phase(&format!("grasp {name}"));
-        self.plan
-            .move_hand(side, &grip.closed, grip.close_time)
-            .hold(0.4);
+        self.move_hand(side, &grip.closed, grip.close_time);
+        self.plan.hold(0.4);
         Ok(Held {
             side,
             object: *object,
@@ -1215,7 +1234,7 @@ impl<'a> Oracle<'a> {
         let d = Vector3::new(direction.x, direction.y, 0.0).normalize();
         let [pre, touch, end] = push_poses(side, contact, direction, distance);
         self.plan.phase(&format!("reach {name}"));
-        self.plan.move_hand(side, &FIST, 0.6);
+        self.move_hand(side, &FIST, 0.6);
         self.transfer(side, &pre)?;
         self.move_hand_base(side, &touch, 0.6, "pre-push")?;
         self.plan.phase(&format!("push {name}"));
@@ -1235,7 +1254,8 @@ impl<'a> Oracle<'a> {
         let c = self.robot.side(side);
         let here = self.plan.link_pose(c.hand_base);
         self.plan.phase(&format!("release {name}"));
-        self.plan.move_hand(side, &held.open, 0.6).hold(0.3);
+        self.move_hand(side, &held.open, 0.6);
+        self.plan.hold(0.3);
         if let Some(a) = held.back_out {
             let back = Isometry3::from_parts(
                 Translation3::from(
@@ -1405,7 +1425,7 @@ pub fn run_script(
                         o.release(&h, object)?;
                         held.retain(|(n, _)| n != object);
                     } else {
-                        o.plan.move_hand(*hand, &OPEN, 0.5);
+                        o.move_hand(*hand, &OPEN, 0.5);
                     }
                 }
                 Step::Push {

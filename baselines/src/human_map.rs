@@ -8,11 +8,7 @@ use scenes::human::shoulder_index;
 use scenes::robot::RobotModel;
 use tasks::perception::ObservedDemo;
 
-/// Index of a side in `[left, right]` arrays.
-pub fn side_index(side: Side) -> usize {
-    tasks::demo::hand_index(side)
-}
-pub const SIDES: [Side; 2] = [Side::Left, Side::Right];
+pub use tasks::demo::{SIDES, hand_index as side_index};
 
 /// The hand frame of observed keypoints (the project's convention, shared with the robot's
 /// hand base: origin at the wrist, z to the middle MCP, x the palm normal, y towards the index

@@ -371,11 +371,7 @@ pub fn provenance() -> Provenance {
             .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
     };
     let lock = include_str!("../../Cargo.lock");
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in lock.bytes() {
-        h ^= b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
+    let h = tasks::layout::fnv1a(lock.as_bytes());
     Provenance {
         crate_version: env!("CARGO_PKG_VERSION").into(),
         git_commit: git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into()),

@@ -42,6 +42,7 @@ use scenes::human::{
 };
 use scenes::objects::{Mobility, ObjectShape, PoseSpec};
 use scenes::robot::RobotModel;
+use scenes::script::min_jerk;
 use scenes::world::{ShapeQuery, WorldError};
 use std::sync::Arc;
 
@@ -96,7 +97,8 @@ pub fn hand_index(side: Side) -> usize {
         Side::Right => 1,
     }
 }
-const SIDES: [Side; 2] = [Side::Left, Side::Right];
+/// The sides in `[left, right]` order.
+pub const SIDES: [Side; 2] = [Side::Left, Side::Right];
 
 /// An object of the demo scene.
 #[derive(Debug, Clone, PartialEq)]
@@ -369,12 +371,6 @@ fn up(p: &Isometry3<f64>, dz: f64) -> Isometry3<f64> {
 
 fn shifted(p: &Isometry3<f64>, d: Vector3<f64>) -> Isometry3<f64> {
     Isometry3::from_parts(Translation3::from(p.translation.vector + d), p.rotation)
-}
-
-/// Minimum-jerk time scaling.
-fn min_jerk(s: f64) -> f64 {
-    let s = s.clamp(0.0, 1.0);
-    s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
 }
 
 /// Pre-shaped open hand (thumb abducted to oppose).
@@ -1351,15 +1347,6 @@ fn body_keypoints(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn min_jerk_starts_and_ends_at_rest() {
-        assert_eq!(min_jerk(0.0), 0.0);
-        assert_eq!(min_jerk(1.0), 1.0);
-        assert!((min_jerk(0.5) - 0.5).abs() < 1e-12);
-        let e = 1e-4;
-        assert!(min_jerk(e) / e < 1e-6);
-    }
 
     #[test]
     fn hand_frame_is_right_handed_with_the_requested_axes() {

@@ -8,15 +8,21 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use scenes::camera::Camera;
 
+/// 64-bit FNV-1a hash of `bytes` (stable across platforms and releases, unlike `std`'s hasher).
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= *b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
 /// A stable 64-bit seed from a task id and a trial index (FNV-1a over the id's bytes, mixed
 /// with the index by SplitMix64). Stable across Rust versions and platforms, unlike `std`'s
 /// hashers.
 pub fn trial_seed(task: &str, trial: u64) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in task.as_bytes() {
-        h ^= *b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
+    let h = fnv1a(task.as_bytes());
     let mut z = h ^ trial.wrapping_mul(0x9E37_79B9_7F4A_7C15);
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);

@@ -274,11 +274,7 @@ impl Ou {
 /// The seed of a trial's perception noise: (task, demonstrator, trial) only, so every
 /// method of a paired comparison sees the same observations.
 pub fn perception_seed(task: &str, demonstrator: &str, trial: u64) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in format!("perception/{task}/{demonstrator}").bytes() {
-        h ^= b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
+    let h = crate::layout::fnv1a(format!("perception/{task}/{demonstrator}").as_bytes());
     crate::layout::trial_seed(&format!("{h:016x}"), trial)
 }
 

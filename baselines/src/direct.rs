@@ -54,8 +54,12 @@ impl Retargeter for Direct {
         let mut solutions: Vec<Vec<f64>> = Vec::with_capacity(frames.len());
         let mut reference = Reference::default();
         let mut last_target: [Option<Isometry3<f64>>; 2] = [None, None];
-        for f in frames {
-            reference.times.push(f.t());
+        // The frames are played after the approach (see the module doc).
+        let approach_s = (APPROACH_TIME / input.control_dt).round() * input.control_dt;
+        let t_first = frames[0].t();
+        for (i, f) in frames.iter().enumerate() {
+            reference.times.push(approach_s + f.t() - t_first);
+            reference.demo_frames.push(i);
             for side in SIDES {
                 let h = side_index(side);
                 let c = robot.side(side);

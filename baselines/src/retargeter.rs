@@ -18,15 +18,47 @@ pub struct MethodInput<'a> {
     pub ablations: &'a [String],
 }
 
-/// The reference a method was asked to follow, sampled at the demonstration's frames: the
-/// wrist (hand-base) poses and the arm keypoints (shoulder, elbow, wrist) mapped into the
-/// robot's frame, per side `[left, right]`. The arm metrics (MPJPE, quaternion, Fréchet) compare
-/// the robot against this.
+/// The reference a method was asked to follow, one sample per demonstration frame it used:
+/// the wrist (hand-base) poses and the arm keypoints (shoulder, elbow, wrist) in the robot's
+/// world frame, per side `[left, right]`. The arm metrics (MPJPE, quaternion, Fréchet) compare
+/// the executed robot against this; the hand metric (geometric consistency) compares the
+/// robot's contacts at `times[k]` with the human's at demonstration frame `demo_frames[k]`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Reference {
+    /// Plan time of each sample [s]: time since the plan's first tick at which the robot is
+    /// meant to be at this sample (a method that retimes the demonstration says so here).
     pub times: Vec<f64>,
+    /// The demonstration frame index each sample follows (non-decreasing).
+    pub demo_frames: Vec<usize>,
     pub wrists: [Vec<Isometry3<f64>>; 2],
     pub arm_keypoints: [Vec<[Point3<f64>; 3]>; 2],
+}
+
+impl Reference {
+    /// Checks the lengths agree and times/frames never go backwards (what the metrics assume).
+    pub fn validate(&self) -> Result<(), String> {
+        let n = self.times.len();
+        if self.demo_frames.len() != n
+            || self.wrists.iter().any(|w| w.len() != n)
+            || self.arm_keypoints.iter().any(|a| a.len() != n)
+        {
+            return Err(format!(
+                "reference lengths differ: {n} times, {} demo frames, wrists {}/{}, arm keypoints {}/{}",
+                self.demo_frames.len(),
+                self.wrists[0].len(),
+                self.wrists[1].len(),
+                self.arm_keypoints[0].len(),
+                self.arm_keypoints[1].len()
+            ));
+        }
+        if self.times.iter().any(|t| !t.is_finite())
+            || self.times.windows(2).any(|w| w[1] < w[0])
+            || self.demo_frames.windows(2).any(|w| w[1] < w[0])
+        {
+            return Err("reference times or demo frames go backwards".into());
+        }
+        Ok(())
+    }
 }
 
 /// A method's result.

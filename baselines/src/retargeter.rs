@@ -80,6 +80,11 @@ pub enum MethodError {
     },
     #[error("{method}: the observation has no {what}")]
     Missing { method: &'static str, what: String },
+    #[error("{method}: invalid reference: {detail}")]
+    Reference {
+        method: &'static str,
+        detail: String,
+    },
 }
 
 /// A retargeting method.

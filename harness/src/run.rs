@@ -100,6 +100,12 @@ pub const COLUMNS: [&str; 24] = [
     "total_wall_s",
 ];
 
+/// A metric cell: six significant digits in scientific notation (a stable, exact-enough text
+/// form for comparing runs), empty when there was nothing to measure.
+fn metric(v: Option<f64>) -> String {
+    v.map(|x| format!("{x:.6e}")).unwrap_or_default()
+}
+
 /// One `trials.csv` row (strings as written).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Row(pub Vec<String>);
@@ -137,11 +143,11 @@ impl Row {
             stage(2),
             stage(3),
             r.outcome.failure.map(|f| f.as_str()).unwrap_or("").into(),
-            String::new(),
-            String::new(),
-            String::new(),
-            String::new(),
-            String::new(),
+            metric(r.metrics.slip_m),
+            metric(r.metrics.geom_consistency),
+            metric(r.metrics.mpjpe_m),
+            metric(r.metrics.quat_rad),
+            metric(r.metrics.frechet_m),
             format!("{:.4}", r.sim_s),
             names.join(";"),
             r.plan_error.clone().unwrap_or_default(),

@@ -44,6 +44,8 @@ pub struct TrialResult {
     pub plan_error: Option<String>,
     /// What the physics health monitor stopped the episode for, if it did.
     pub health: Option<scenes::executor::HealthIssue>,
+    /// Slip, geometric consistency and the arm metrics ([`crate::metrics`]).
+    pub metrics: crate::metrics::Metrics,
     pub sim_s: f64,
     pub plan_wall_s: f64,
     pub sim_wall_s: f64,
@@ -103,6 +105,13 @@ pub fn run_trial(
         ablations,
     });
     let plan_wall_s = t0.elapsed().as_secs_f64();
+    let planned = planned.and_then(|o| match o.reference.validate() {
+        Ok(()) => Ok(o),
+        Err(detail) => Err(baselines::MethodError::Reference {
+            method: method.id(),
+            detail,
+        }),
+    });
     let output = match planned {
         Ok(o) => o,
         Err(e) => {
@@ -112,6 +121,7 @@ pub fn run_trial(
                 outcome: Outcome::all_failed(task.stage_names(), FailureLabel::PlanFailed),
                 plan_error: Some(e.to_string()),
                 health: None,
+                metrics: Default::default(),
                 sim_s: 0.0,
                 plan_wall_s,
                 sim_wall_s: 0.0,
@@ -125,12 +135,20 @@ pub fn run_trial(
             source: Box::new(source),
         })?;
     let outcome = task.evaluate(&scene, &log);
+    let metrics = crate::metrics::evaluate(&crate::metrics::MetricInput {
+        log: &log,
+        world: &scene.world,
+        roles: &scene.roles,
+        demo,
+        reference: &output.reference,
+    });
     Ok(TrialResult {
         key: key.clone(),
         seed: layout.seed,
         outcome,
         plan_error: None,
         health: log.health.clone(),
+        metrics,
         sim_s: log.sim_time,
         plan_wall_s,
         sim_wall_s: t1.elapsed().as_secs_f64(),

@@ -309,6 +309,19 @@ impl ShapeQuery {
             .distance_to_point(&pose32(world_t_object), v32(&point.coords), true) as f64
     }
 
+    /// The point of the shape's surface (placed at `world_t_object`) nearest to `point`, in
+    /// the world frame (for a point inside, the nearest surface point, not the point itself).
+    pub fn nearest_point(
+        &self,
+        world_t_object: &Isometry3<f64>,
+        point: &Point3<f64>,
+    ) -> Point3<f64> {
+        let proj = self
+            .shape
+            .project_point(&pose32(world_t_object), v32(&point.coords), false);
+        Point3::from(v64(proj.point))
+    }
+
     /// Distance along the ray from `origin` in direction `dir` (normalised here) to the
     /// shape's surface, if it is hit within `max_dist` [m] (a ray starting inside hits at 0).
     pub fn cast_ray(
@@ -1358,6 +1371,26 @@ mod tests {
 #[cfg(test)]
 mod shape_query_tests {
     use super::*;
+
+    #[test]
+    fn nearest_point_of_a_posed_box() {
+        let q = ShapeQuery::new(&ObjectShape::Cuboid {
+            half_extents: [0.02, 0.03, 0.05],
+        })
+        .unwrap();
+        let pose = Isometry3::new(Vector3::new(0.3, -0.1, 0.2), Vector3::z() * 0.5);
+        // 4 cm outside the +x face (in the box frame), and 5 mm inside it.
+        for (local, expect) in [
+            (Point3::new(0.06, 0.01, 0.02), Point3::new(0.02, 0.01, 0.02)),
+            (
+                Point3::new(0.015, 0.01, 0.02),
+                Point3::new(0.02, 0.01, 0.02),
+            ),
+        ] {
+            let got = q.nearest_point(&pose, &(pose * local));
+            assert!((got - pose * expect).norm() < 1e-6, "{got:?}");
+        }
+    }
 
     #[test]
     fn surface_points_lie_on_the_surface() {

@@ -53,6 +53,121 @@ enum Command {
     /// Run paired trials of tasks × methods and write DIR/trials.csv, config.toml,
     /// provenance.json.
     Run(RunArgs),
+    /// Run every trial behind the paper's Tables I–III and Fig. 5 and write them (with
+    /// trials.csv) into DIR.
+    Paper {
+        /// Trials per cell.
+        #[arg(long, default_value_t = 20)]
+        trials: u64,
+        /// First trial index.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Fig. 5's tasks, comma-separated.
+        #[arg(long, default_value = "fruit_place,pour_water,drawer_close")]
+        fig5_tasks: String,
+        /// Worker threads (results do not depend on it); default: all cores.
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Skip trials already in DIR.
+        #[arg(long)]
+        resume: bool,
+        /// Output directory.
+        #[arg(long, default_value = "results/paper")]
+        out: std::path::PathBuf,
+    },
+    /// Write Tables I–III, Fig. 5 and the paired tests from DIR/trials.csv.
+    Report {
+        /// A run directory (with trials.csv).
+        dir: std::path::PathBuf,
+        /// Where to write the tables (default: DIR).
+        #[arg(long)]
+        out: Option<std::path::PathBuf>,
+        /// The demonstrator of Tables I–III.
+        #[arg(long, default_value = "1")]
+        demonstrator: String,
+        /// Fig. 5's tasks, comma-separated.
+        #[arg(long, default_value = "fruit_place,pour_water,drawer_close")]
+        fig5_tasks: String,
+    },
+}
+
+fn threads(t: Option<usize>) -> usize {
+    t.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
+fn fail(e: harness::run::RunError) -> ExitCode {
+    eprintln!("objr: {e}");
+    ExitCode::from(if e.is_bad_input() { 2 } else { 1 })
+}
+
+fn split_list(s: &str) -> Vec<String> {
+    s.split(',')
+        .map(str::trim)
+        .filter(|x| !x.is_empty())
+        .map(String::from)
+        .collect()
+}
+
+fn paper(
+    trials: u64,
+    seed: u64,
+    fig5_tasks: &str,
+    threads_arg: Option<usize>,
+    resume: bool,
+    out: &std::path::Path,
+) -> ExitCode {
+    if trials == 0 {
+        return fail(harness::run::RunError::BadInput(
+            "--trials 0: expected at least 1".into(),
+        ));
+    }
+    let config = harness::paper::PaperConfig::new(trials, seed, split_list(fig5_tasks));
+    let opts = harness::run::RunOptions {
+        out: out.to_path_buf(),
+        threads: threads(threads_arg),
+        resume,
+        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+    };
+    let t0 = std::time::Instant::now();
+    match harness::paper::run(&config, &opts) {
+        Ok(s) => {
+            println!(
+                "{}: {} trials ({} run, {} resumed) in {:.0} s; tables and figure in {}",
+                out.join("trials.csv").display(),
+                s.rows.len(),
+                s.ran,
+                s.skipped,
+                t0.elapsed().as_secs_f64(),
+                out.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
+    }
+}
+
+fn report(
+    dir: &std::path::Path,
+    out: Option<&std::path::Path>,
+    demonstrator: &str,
+    fig5: &str,
+) -> ExitCode {
+    let opts = harness::report::ReportOptions {
+        demonstrator: demonstrator.into(),
+        fig5_tasks: split_list(fig5),
+    };
+    match harness::report::report(dir, out.unwrap_or(dir), &opts) {
+        Ok(r) => {
+            println!("{}", r.markdown);
+            eprintln!(
+                "wrote {} files to {}",
+                r.files.len(),
+                out.unwrap_or(dir).display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
+    }
 }
 
 #[derive(clap::Args)]
@@ -245,6 +360,20 @@ fn main() -> ExitCode {
             out,
         } => demo(&task, &demonstrator, seed, &out),
         Command::Run(a) => run(a),
+        Command::Paper {
+            trials,
+            seed,
+            fig5_tasks,
+            threads,
+            resume,
+            out,
+        } => paper(trials, seed, &fig5_tasks, threads, resume, &out),
+        Command::Report {
+            dir,
+            out,
+            demonstrator,
+            fig5_tasks,
+        } => report(&dir, out.as_deref(), &demonstrator, &fig5_tasks),
         Command::SelfCheck { json } => match harness::selfcheck::run() {
             Ok(report) => {
                 if json {

@@ -8,8 +8,8 @@
 //! `trials.csv` is rewritten atomically from all rows in plan order, so an interrupted run
 //! resumed gives the same file as an uninterrupted one.
 //!
-//! Metric columns not computed yet (slip, geometric consistency, MPJPE, quaternion, Fréchet)
-//! are written empty: the metrics come with the harness issue's next slice.
+//! The metric columns come from [`crate::metrics`] (empty where there was nothing to measure).
+//! [`execute`] runs any list of keys (a run's plan, or `objr paper`'s several cells).
 
 use crate::trial::{TrialKey, TrialResult, run_trial};
 use serde::{Deserialize, Serialize};
@@ -405,9 +405,26 @@ pub struct RunSummary {
     pub skipped: usize,
 }
 
-/// Loads or synthesises the demonstration of each task.
-fn demos(config: &RunConfig) -> Result<(String, BTreeMap<String, HumanDemo>), RunError> {
+/// The demonstrations of a plan, by (task, demonstrator id).
+pub type Demos = BTreeMap<(String, String), HumanDemo>;
+
+/// Synthesises `demonstrator`'s demonstration of each task (demo seed 0).
+pub fn synthetic_demos(tasks: &[String], demonstrator: &str) -> Result<(String, Demos), RunError> {
+    let d = tasks::demonstrator::Demonstrator::load(demonstrator)
+        .map_err(|e| RunError::BadInput(e.to_string()))?;
     let mut out = BTreeMap::new();
+    for t in tasks {
+        let task = tasks::task::by_id(t)
+            .ok_or_else(|| RunError::BadInput(format!("unknown task '{t}'")))?;
+        let demo = tasks::demo::synthesize(task.as_ref(), &d, 0)
+            .map_err(|e| RunError::Io(e.to_string()))?;
+        out.insert((t.clone(), d.id.clone()), demo);
+    }
+    Ok((d.id, out))
+}
+
+/// Loads or synthesises the demonstration of each task of a run.
+fn demos(config: &RunConfig) -> Result<(String, Demos), RunError> {
     match &config.demo {
         DemoSource::File { path } => {
             let demo = tasks::demo_file::read(Path::new(path))
@@ -420,20 +437,20 @@ fn demos(config: &RunConfig) -> Result<(String, BTreeMap<String, HumanDemo>), Ru
                 )));
             }
             let id = demo.demonstrator.id.clone();
-            out.insert(demo.task.clone(), demo);
+            let mut out = BTreeMap::new();
+            out.insert((demo.task.clone(), id.clone()), demo);
             Ok((id, out))
         }
-        DemoSource::Synthetic { demonstrator } => {
-            let d = tasks::demonstrator::Demonstrator::load(demonstrator)
-                .map_err(|e| RunError::BadInput(e.to_string()))?;
-            for t in &config.tasks {
-                let task = tasks::task::by_id(t).expect("resolved ids");
-                let demo = tasks::demo::synthesize(task.as_ref(), &d, 0)
-                    .map_err(|e| RunError::Io(e.to_string()))?;
-                out.insert(t.clone(), demo);
-            }
-            Ok((d.id, out))
-        }
+        DemoSource::Synthetic { demonstrator } => synthetic_demos(&config.tasks, demonstrator),
+    }
+}
+
+/// The ablation switches of a key's variant ("full" = none).
+pub fn variant_switches(variant: &str) -> Vec<String> {
+    if variant == "full" {
+        vec![]
+    } else {
+        variant.split(',').map(String::from).collect()
     }
 }
 
@@ -446,6 +463,32 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
         .filter(|(i, _)| *i as u64 % config.shard.1 == config.shard.0)
         .map(|(_, k)| k)
         .collect();
+    let config_text = toml::to_string(config).map_err(|e| io(&opts.out, e))?;
+    execute(&keys, &demos, &config.perception, &config_text, opts)
+}
+
+/// Runs `keys` (skipping those already done with `--resume`), writing `trials.csv` (rows in
+/// key order), `config.toml` (`config_text`) and `provenance.json` into `opts.out`.
+pub fn execute(
+    keys: &[TrialKey],
+    demos: &Demos,
+    perception: &PerceptionConfig,
+    config_text: &str,
+    opts: &RunOptions,
+) -> Result<RunSummary, RunError> {
+    for k in keys {
+        if tasks::task::by_id(&k.task).is_none() || baselines::by_id(&k.method).is_none() {
+            return Err(RunError::BadInput(format!(
+                "trial {k}: unknown task or method"
+            )));
+        }
+        if !demos.contains_key(&(k.task.clone(), k.demonstrator.clone())) {
+            return Err(RunError::BadInput(format!(
+                "trial {k}: no demonstration of {} by demonstrator {}",
+                k.task, k.demonstrator
+            )));
+        }
+    }
     std::fs::create_dir_all(&opts.out).map_err(|e| io(&opts.out, e))?;
     let csv_path = opts.out.join("trials.csv");
     let journal_path = opts.out.join("trials.journal.jsonl");
@@ -475,7 +518,6 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
         .filter(|k| !done.contains_key(k))
         .cloned()
         .collect();
-    let config_text = toml::to_string(config).map_err(|e| io(&opts.out, e))?;
     write_atomic(&opts.out.join("config.toml"), config_text.as_bytes())?;
     let prov = serde_json::to_string_pretty(&provenance()).map_err(|e| io(&opts.out, e))?;
     write_atomic(&opts.out.join("provenance.json"), prov.as_bytes())?;
@@ -510,14 +552,17 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
             .map(|key| {
                 let task = tasks::task::by_id(&key.task).expect("resolved ids");
                 let method = baselines::by_id(&key.method).expect("resolved ids");
+                let demo = demos
+                    .get(&(key.task.clone(), key.demonstrator.clone()))
+                    .expect("a demonstration for every key");
                 let r = run_trial(
                     key,
                     task.as_ref(),
                     method.as_ref(),
-                    &demos[&key.task],
-                    &config.perception,
+                    demo,
+                    perception,
                     &robot,
-                    &config.ablate,
+                    &variant_switches(&key.variant),
                 )
                 .map_err(Box::new)?;
                 let row = Row::from_result(&r);

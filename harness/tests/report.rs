@@ -1,0 +1,163 @@
+//! `objr report` on a hand-made trials.csv with known counts: the tables hold the counts,
+//! the Wilson intervals and the paper's values; the figure files are real SVG/PNG; bad cells
+//! are refused naming the row and column.
+
+use harness::report::{ReportOptions, report};
+use harness::run::{COLUMNS, Row, write_csv};
+use std::path::PathBuf;
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("objr-report-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn row(
+    task: &str,
+    method: &str,
+    variant: &str,
+    dem: &str,
+    trial: u64,
+    ok: bool,
+    slip: &str,
+) -> Row {
+    let mut v = vec![String::new(); COLUMNS.len()];
+    let mut set = |c: &str, x: &str| {
+        let i = COLUMNS.iter().position(|k| *k == c).unwrap();
+        v[i] = x.to_string();
+    };
+    set("task", task);
+    set("method", method);
+    set("variant", variant);
+    set("demonstrator", dem);
+    set("trial", &trial.to_string());
+    set("seed", "0x0");
+    set("success", if ok { "true" } else { "false" });
+    set("failure", if ok { "" } else { "missed_grasp" });
+    set("slip_m", slip);
+    set("health", "ok");
+    Row(v)
+}
+
+/// okami succeeds on trials < 10 of every task, objretarget on trials < 15, both 20 trials
+/// of fruit_place and pour_water; objretarget's `hand-init` variant on trials < 5 with a slip
+/// of 0.03 m (0.01 m for the full method); demonstrator 2 on fruit_place: trials < 18.
+fn rows() -> Vec<Row> {
+    let mut out = vec![];
+    for task in ["fruit_place", "pour_water"] {
+        for t in 0..20 {
+            out.push(row(task, "okami", "full", "1", t, t < 10, ""));
+            out.push(row(task, "objretarget", "full", "1", t, t < 15, "1e-2"));
+            out.push(row(task, "objretarget", "hand-init", "1", t, t < 5, "3e-2"));
+        }
+    }
+    for t in 0..20 {
+        out.push(row(
+            "fruit_place",
+            "objretarget",
+            "full",
+            "2",
+            t,
+            t < 18,
+            "1e-2",
+        ));
+    }
+    out
+}
+
+#[test]
+fn tables_hold_counts_intervals_and_paper_values() {
+    let d = dir("tables");
+    write_csv(&d.join("trials.csv"), &rows()).unwrap();
+    let r = report(&d, &d, &ReportOptions::default()).unwrap();
+    for f in [
+        "table1.md",
+        "table1.tex",
+        "table1.csv",
+        "table2.md",
+        "table2.tex",
+        "table2.csv",
+        "table3.md",
+        "table3.tex",
+        "table3.csv",
+        "fig5.svg",
+        "fig5.png",
+        "fig5.csv",
+        "mcnemar.md",
+        "mcnemar.csv",
+        "report.md",
+    ] {
+        assert!(r.files.iter().any(|x| x == f), "{f} not written");
+        assert!(d.join(f).metadata().unwrap().len() > 0, "{f} empty");
+    }
+    let t1 = std::fs::read_to_string(d.join("table1.md")).unwrap();
+    // fruit_place: okami 10/20 (paper 14), objretarget 15/20 (paper 16); Wilson of 10/20 is
+    // [29.9, 70.1] %, of 15/20 [53.1, 88.8] %.
+    let fruit = t1.lines().find(|l| l.starts_with("| fruit_place")).unwrap();
+    assert_eq!(
+        fruit,
+        "| fruit_place | 10/20 (50.0) [30–70] | 14/20 | 15/20 (75.0) [53–89] | 16/20 |"
+    );
+    let avg = t1.lines().find(|l| l.starts_with("| Average")).unwrap();
+    assert!(
+        avg.contains("20/40 (50.0)") && avg.contains("30/40 (75.0)"),
+        "{avg}"
+    );
+    let csv = std::fs::read_to_string(d.join("table1.csv")).unwrap();
+    assert!(
+        csv.contains("fruit_place,okami,10,20,0.2993,0.7007,14"),
+        "{csv}"
+    );
+
+    let t2 = std::fs::read_to_string(d.join("table2.md")).unwrap();
+    let wo_init = t2.lines().find(|l| l.contains("(hand-init)")).unwrap();
+    assert!(
+        wo_init.contains("0.030 (n=40) | 0.025") && wo_init.contains("10/40 (25.0)"),
+        "{wo_init}"
+    );
+    let full = t2.lines().find(|l| l.starts_with("| Ours")).unwrap();
+    assert!(full.contains("0.010 (n=40) | 0.012"), "{full}");
+
+    // Paired test objretarget vs okami: trials 10..15 of both tasks are objretarget-only
+    // (10 discordant pairs, none the other way): p = 2 / 2^10.
+    let mc = std::fs::read_to_string(d.join("mcnemar.csv")).unwrap();
+    let line = mc
+        .lines()
+        .find(|l| l.starts_with("okami,objretarget"))
+        .unwrap();
+    assert!(
+        line.starts_with("okami,objretarget,40,0,10,0.001953,"),
+        "{line}"
+    );
+    assert!(line.contains("fruit_place/1/10"), "{line}");
+
+    let fig = std::fs::read_to_string(d.join("fig5.csv")).unwrap();
+    assert!(fig.contains("fruit_place,2,18,20"), "{fig}");
+    assert!(fig.contains("fruit_place,1,15,20"), "{fig}");
+    let svg = std::fs::read_to_string(d.join("fig5.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("demonstrator 2"));
+    let png = std::fs::read(d.join("fig5.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    assert!(!d.join("fig5.partial.png").exists());
+}
+
+#[test]
+fn a_bad_cell_is_refused_with_its_row_and_column() {
+    let d = dir("bad");
+    let mut r = rows();
+    let slip = COLUMNS.iter().position(|c| *c == "slip_m").unwrap();
+    r[4].0[slip] = "lots".into();
+    write_csv(&d.join("trials.csv"), &r).unwrap();
+    let e = report(&d, &d, &ReportOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("row 5") && e.contains("slip_m") && e.contains("'lots'"),
+        "{e}"
+    );
+    assert!(
+        !d.join("table1.md").exists(),
+        "nothing written on bad input"
+    );
+}

@@ -1,8 +1,11 @@
 //! `harness`: what users run: the robot self-check ([`selfcheck`]), the task viewer with the
 //! privileged oracle ([`scene`]), demo files ([`demo`]), one trial ([`trial`]) and the trial
 //! runner with its run directory ([`run`]), the trial metrics ([`metrics`]), the paper's tables
-//! and figure ([`report`]) and the one-command paper run ([`paper`]). Recording comes next.
+//! and figure ([`report`]) and the one-command paper run ([`paper`]), shard merging
+//! ([`merge`]) and the CI regression gate ([`check`]). Recording comes next.
+pub mod check;
 pub mod demo;
+pub mod merge;
 pub mod metrics;
 pub mod paper;
 pub mod report;

@@ -71,9 +71,32 @@ enum Command {
         /// Skip trials already in DIR.
         #[arg(long)]
         resume: bool,
+        /// Run the deterministic slice i of n (default: from Slurm / Kubernetes variables);
+        /// `objr merge` then writes the tables.
+        #[arg(long)]
+        shard: Option<String>,
         /// Output directory.
         #[arg(long, default_value = "results/paper")]
         out: std::path::PathBuf,
+    },
+    /// Combine shard directories into one (checks completeness and matching provenance).
+    Merge {
+        /// The shards' run directories.
+        #[arg(required = true)]
+        dirs: Vec<std::path::PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: std::path::PathBuf,
+    },
+    /// Compare a run with the committed reference: exact per-trial match and statistical
+    /// floors (exit 1 on a regression).
+    Check {
+        /// The reference directory (trials.csv, optional floors.toml).
+        #[arg(long)]
+        reference: std::path::PathBuf,
+        /// The run directory to check.
+        #[arg(long)]
+        run: std::path::PathBuf,
     },
     /// Write Tables I–III, Fig. 5 and the paired tests from DIR/trials.csv.
     Report {
@@ -89,6 +112,62 @@ enum Command {
         #[arg(long, default_value = "fruit_place,pour_water,drawer_close")]
         fig5_tasks: String,
     },
+}
+
+fn merge(dirs: &[std::path::PathBuf], out: &std::path::Path) -> ExitCode {
+    match harness::merge::merge(dirs, out) {
+        Ok(s) => {
+            println!(
+                "{}: {} trials from {} directories ({} duplicate rows identical and dropped)",
+                out.join("trials.csv").display(),
+                s.rows,
+                dirs.len(),
+                s.duplicates
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
+    }
+}
+
+fn check(reference: &std::path::Path, run: &std::path::Path) -> ExitCode {
+    let r = match harness::check::check(reference, run) {
+        Ok(r) => r,
+        Err(e) => return fail(e),
+    };
+    println!(
+        "exact: {} reference trials compared, {} differ, {} missing from the run",
+        r.compared,
+        r.mismatches.len(),
+        r.missing.len()
+    );
+    for m in r.mismatches.iter().take(20) {
+        println!("  differs: {m}");
+    }
+    for m in r.missing.iter().take(20) {
+        println!("  missing: {m}");
+    }
+    for f in &r.floors {
+        println!(
+            "floor {}/{}: {}/{} successes, required {} (baseline {}/{}) {}",
+            f.floor.method,
+            f.floor.variant,
+            f.successes,
+            f.trials,
+            f.required
+                .map_or("– (not run)".to_string(), |x| x.to_string()),
+            f.floor.baseline_successes,
+            f.floor.baseline_trials,
+            if f.passed() { "ok" } else { "BELOW FLOOR" }
+        );
+    }
+    if r.passed() {
+        println!("check passed");
+        ExitCode::SUCCESS
+    } else {
+        println!("check FAILED");
+        ExitCode::from(1)
+    }
 }
 
 fn threads(t: Option<usize>) -> usize {
@@ -114,6 +193,7 @@ fn paper(
     fig5_tasks: &str,
     threads_arg: Option<usize>,
     resume: bool,
+    shard: Option<&str>,
     out: &std::path::Path,
 ) -> ExitCode {
     if trials == 0 {
@@ -121,7 +201,15 @@ fn paper(
             "--trials 0: expected at least 1".into(),
         ));
     }
-    let config = harness::paper::PaperConfig::new(trials, seed, split_list(fig5_tasks));
+    let mut config = harness::paper::PaperConfig::new(trials, seed, split_list(fig5_tasks));
+    config.shard = match shard.map(harness::run::parse_shard).transpose() {
+        Ok(Some(s)) => s,
+        Ok(None) => match harness::run::shard_from_env() {
+            Ok(s) => s.unwrap_or((0, 1)),
+            Err(e) => return fail(e),
+        },
+        Err(e) => return fail(e),
+    };
     let opts = harness::run::RunOptions {
         out: out.to_path_buf(),
         threads: threads(threads_arg),
@@ -366,8 +454,19 @@ fn main() -> ExitCode {
             fig5_tasks,
             threads,
             resume,
+            shard,
             out,
-        } => paper(trials, seed, &fig5_tasks, threads, resume, &out),
+        } => paper(
+            trials,
+            seed,
+            &fig5_tasks,
+            threads,
+            resume,
+            shard.as_deref(),
+            &out,
+        ),
+        Command::Merge { dirs, out } => merge(&dirs, &out),
+        Command::Check { reference, run } => check(&reference, &run),
         Command::Report {
             dir,
             out,

@@ -37,6 +37,9 @@ pub struct PaperConfig {
     pub methods: Vec<String>,
     pub fig5_tasks: Vec<String>,
     pub perception: tasks::perception::PerceptionConfig,
+    /// This process's shard `(i, n)` of the plan (keys whose plan index is `i` mod `n`); the
+    /// report is written only by an unsharded run or by `objr merge`.
+    pub shard: (u64, u64),
 }
 
 impl PaperConfig {
@@ -53,6 +56,7 @@ impl PaperConfig {
                 .collect(),
             fig5_tasks,
             perception: Default::default(),
+            shard: (0, 1),
         }
     }
 }
@@ -115,9 +119,17 @@ pub fn run(config: &PaperConfig, opts: &RunOptions) -> Result<RunSummary, RunErr
             demos.extend(synthetic_demos(&config.fig5_tasks, d)?.1);
         }
     }
-    let keys = plan(config);
+    let keys: Vec<TrialKey> = plan(config)
+        .into_iter()
+        .enumerate()
+        .filter(|(i, _)| *i as u64 % config.shard.1 == config.shard.0)
+        .map(|(_, k)| k)
+        .collect();
     let text = toml::to_string(config).map_err(|e| RunError::Io(format!("config: {e}")))?;
     let summary = execute(&keys, &demos, &config.perception, &text, opts)?;
+    if config.shard.1 > 1 {
+        return Ok(summary);
+    }
     report(
         &opts.out,
         &opts.out,

@@ -1,7 +1,10 @@
 //! The trial runner: results do not depend on the thread count, a resumed run equals an
-//! uninterrupted one, shards add up to the whole run, bad input is refused.
+//! uninterrupted one, shards add up to the whole run and merge into it, `check` catches a
+//! doctored reference, bad input is refused.
 
-use harness::run::{DemoSource, Row, RunConfig, RunOptions, read_csv, run};
+use harness::check::check;
+use harness::merge::merge;
+use harness::run::{DemoSource, Row, RunConfig, RunOptions, read_csv, run, write_csv};
 use std::path::PathBuf;
 use tasks::perception::PerceptionConfig;
 
@@ -72,19 +75,120 @@ fn thread_count_resume_and_shards_do_not_change_results() {
     assert_eq!((r.ran, r.skipped), (2, 1));
     assert_eq!(stable(&r.rows), stable(&a.rows), "resumed");
 
-    // Two shards together are the whole run, each a deterministic slice.
+    // Two shards together are the whole run, each a deterministic slice; `merge` writes
+    // the unsharded run's trials.csv and config.
     let mut rows = vec![];
-    for i in 0..2 {
+    let shard_dirs: Vec<PathBuf> = (0..2).map(|i| dir(&format!("shard{i}"))).collect();
+    for (i, d) in shard_dirs.iter().enumerate() {
         let mut ci = c.clone();
-        ci.shard = (i, 2);
-        rows.extend(
-            run(&ci, &opts(&dir(&format!("shard{i}")), 1, false))
-                .unwrap()
-                .rows,
-        );
+        ci.shard = (i as u64, 2);
+        rows.extend(run(&ci, &opts(d, 1, false)).unwrap().rows);
     }
     rows.sort_by_key(|r| r.key());
     assert_eq!(stable(&rows), stable(&a.rows), "shards");
+    let merged = dir("merged");
+    let m = merge(&shard_dirs, &merged).unwrap();
+    assert_eq!((m.rows, m.duplicates), (3, 0));
+    assert_eq!(
+        stable(&read_csv(&merged.join("trials.csv")).unwrap()),
+        stable(&a.rows),
+        "merged"
+    );
+    assert_eq!(
+        std::fs::read_to_string(merged.join("config.toml")).unwrap(),
+        std::fs::read_to_string(one.join("config.toml")).unwrap()
+    );
+    // A shard run twice (a replaced pod) is fine; a missing shard, a shard that reports a
+    // trial differently, or another build's shard is refused.
+    let again = vec![
+        shard_dirs[0].clone(),
+        shard_dirs[1].clone(),
+        shard_dirs[0].clone(),
+    ];
+    assert_eq!(merge(&again, &dir("again")).unwrap().duplicates, 2);
+    let e = merge(&shard_dirs[..1], &dir("half"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("expected all of 0/2"), "{e}");
+    let doctored = dir("doctored");
+    std::fs::create_dir_all(&doctored).unwrap();
+    for f in ["config.toml", "provenance.json"] {
+        std::fs::copy(shard_dirs[0].join(f), doctored.join(f)).unwrap();
+    }
+    let mut rs = read_csv(&shard_dirs[0].join("trials.csv")).unwrap();
+    rs[0].0[6] = if rs[0].0[6] == "true" {
+        "false"
+    } else {
+        "true"
+    }
+    .into();
+    write_csv(&doctored.join("trials.csv"), &rs).unwrap();
+    let e = merge(
+        &[
+            shard_dirs[0].clone(),
+            shard_dirs[1].clone(),
+            doctored.clone(),
+        ],
+        &dir("bad-merge"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("differs between"), "{e}");
+    let p = std::fs::read_to_string(doctored.join("provenance.json")).unwrap();
+    std::fs::write(
+        doctored.join("provenance.json"),
+        p.replace("\"rustc\": \"", "\"rustc\": \"other "),
+    )
+    .unwrap();
+    write_csv(
+        &doctored.join("trials.csv"),
+        &read_csv(&shard_dirs[0].join("trials.csv")).unwrap(),
+    )
+    .unwrap();
+    let e = merge(&[doctored.clone(), shard_dirs[1].clone()], &dir("bad-prov"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("provenance"), "{e}");
+
+    // `check`: the 2-thread run matches the 1-thread run exactly; a doctored reference (one
+    // outcome flipped, one trial the run lacks) fails with both named.
+    let ok = check(&one, &two).unwrap();
+    assert!(ok.passed() && ok.compared == 3, "{ok:?}");
+    let reference = dir("reference");
+    std::fs::create_dir_all(&reference).unwrap();
+    let mut rs = read_csv(&one.join("trials.csv")).unwrap();
+    rs[1].0[6] = if rs[1].0[6] == "true" {
+        "false"
+    } else {
+        "true"
+    }
+    .into();
+    let mut extra = rs[2].clone();
+    extra.0[4] = "99".into();
+    rs.push(extra);
+    write_csv(&reference.join("trials.csv"), &rs).unwrap();
+    let bad = check(&reference, &two).unwrap();
+    assert!(!bad.passed());
+    assert_eq!(bad.mismatches.len(), 1, "{:?}", bad.mismatches);
+    assert!(
+        bad.mismatches[0].contains("success"),
+        "{:?}",
+        bad.mismatches
+    );
+    assert_eq!(bad.missing.len(), 1);
+    assert!(bad.missing[0].ends_with("/99"), "{:?}", bad.missing);
+    // Floors: direct's baseline recorded as 3/3 at alpha 0.01 needs 3/3 of 3 trials.
+    std::fs::copy(one.join("trials.csv"), reference.join("trials.csv")).unwrap();
+    let successes = a.rows.iter().filter(|r| r.0[6] == "true").count();
+    std::fs::write(
+        reference.join("floors.toml"),
+        "alpha = 0.01\n[[floor]]\nmethod = \"direct\"\nvariant = \"full\"\nbaseline_successes = 3\nbaseline_trials = 3\n",
+    )
+    .unwrap();
+    let f = check(&reference, &two).unwrap();
+    assert_eq!(f.floors.len(), 1);
+    assert_eq!(f.floors[0].required, Some(3));
+    assert_eq!(f.passed(), successes == 3);
 }
 
 #[test]

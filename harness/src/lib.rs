@@ -2,12 +2,16 @@
 //! privileged oracle ([`scene`]), demo files ([`demo`]), one trial ([`trial`]) and the trial
 //! runner with its run directory ([`run`]), the trial metrics ([`metrics`]), the paper's tables
 //! and figure ([`report`]) and the one-command paper run ([`paper`]), shard merging
-//! ([`merge`]) and the CI regression gate ([`check`]). Recording comes next.
+//! ([`merge`]) and the CI regression gate ([`check`]). Trials are
+//! recorded as Foxglove MCAP by [`record`] and replayed by key
+//! ([`replay`]).
 pub mod check;
 pub mod demo;
 pub mod merge;
 pub mod metrics;
 pub mod paper;
+pub mod record;
+pub mod replay;
 pub mod report;
 pub mod run;
 pub mod scene;

@@ -98,6 +98,18 @@ enum Command {
         #[arg(long)]
         run: std::path::PathBuf,
     },
+    /// Re-run one trial bit for bit and write its Foxglove MCAP recording.
+    Replay {
+        /// Trial key task/method/variant/demonstrator/trial (e.g. fruit_place/direct/full/1/0).
+        key: String,
+        /// Output MCAP file.
+        #[arg(long)]
+        mcap: std::path::PathBuf,
+        /// The run directory the trial came from: its configuration is used and the row is
+        /// compared with its trials.csv (exit 1 if it differs).
+        #[arg(long)]
+        run: Option<std::path::PathBuf>,
+    },
     /// Write Tables I–III, Fig. 5 and the paired tests from DIR/trials.csv.
     Report {
         /// A run directory (with trials.csv).
@@ -170,6 +182,40 @@ fn check(reference: &std::path::Path, run: &std::path::Path) -> ExitCode {
     }
 }
 
+fn replay(key: &str, mcap: &std::path::Path, run: Option<&std::path::Path>) -> ExitCode {
+    match harness::replay::replay(key, mcap, run) {
+        Ok(r) => {
+            let col = |c: &str| {
+                harness::run::COLUMNS
+                    .iter()
+                    .position(|x| *x == c)
+                    .map_or("", |i| r.row.0[i].as_str())
+            };
+            println!(
+                "{key}: success {} {}; wrote {}",
+                col("success"),
+                col("failure"),
+                mcap.display()
+            );
+            match r.differences {
+                None => ExitCode::SUCCESS,
+                Some(d) if d.is_empty() => {
+                    println!("reproduces its trials.csv row exactly");
+                    ExitCode::SUCCESS
+                }
+                Some(d) => {
+                    for x in &d {
+                        println!("  differs: {x}");
+                    }
+                    println!("does NOT reproduce its trials.csv row");
+                    ExitCode::from(1)
+                }
+            }
+        }
+        Err(e) => fail(e),
+    }
+}
+
 fn threads(t: Option<usize>) -> usize {
     t.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
@@ -215,6 +261,7 @@ fn paper(
         threads: threads(threads_arg),
         resume,
         progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        record: false,
     };
     let t0 = std::time::Instant::now();
     match harness::paper::run(&config, &opts) {
@@ -294,6 +341,9 @@ struct RunArgs {
     /// Skip trials already in DIR.
     #[arg(long)]
     resume: bool,
+    /// Also write one Foxglove MCAP recording per trial into DIR/mcap/.
+    #[arg(long)]
+    record: bool,
     /// Output directory.
     #[arg(long)]
     out: std::path::PathBuf,
@@ -355,6 +405,7 @@ fn run(a: RunArgs) -> ExitCode {
         threads,
         resume: a.resume,
         progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        record: a.record,
     };
     match harness::run::run(&config, &opts) {
         Ok(s) => {
@@ -466,6 +517,7 @@ fn main() -> ExitCode {
             &out,
         ),
         Command::Merge { dirs, out } => merge(&dirs, &out),
+        Command::Replay { key, mcap, run } => replay(&key, &mcap, run.as_deref()),
         Command::Check { reference, run } => check(&reference, &run),
         Command::Report {
             dir,

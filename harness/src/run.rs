@@ -11,7 +11,7 @@
 //! The metric columns come from [`crate::metrics`] (empty where there was nothing to measure).
 //! [`execute`] runs any list of keys (a run's plan, or `objr paper`'s several cells).
 
-use crate::trial::{TrialKey, TrialResult, run_trial};
+use crate::trial::{TrialKey, TrialResult, run_trial_episode};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -121,7 +121,8 @@ impl Row {
         })
     }
 
-    fn from_result(r: &TrialResult) -> Self {
+    /// The row of a trial result.
+    pub fn from_result(r: &TrialResult) -> Self {
         let stage = |i: usize| {
             r.outcome
                 .stages
@@ -395,6 +396,8 @@ pub struct RunOptions {
     pub threads: usize,
     pub resume: bool,
     pub progress: bool,
+    /// Write one MCAP recording per trial into `out/mcap/` ([`crate::record`]).
+    pub record: bool,
 }
 
 /// What a run did.
@@ -523,6 +526,11 @@ pub fn execute(
     write_atomic(&opts.out.join("provenance.json"), prov.as_bytes())?;
 
     let robot = Arc::new(scenes::robot::RobotModel::project_default());
+    let mcap_dir = opts.out.join("mcap");
+    if opts.record {
+        std::fs::create_dir_all(&mcap_dir).map_err(|e| io(&mcap_dir, e))?;
+    }
+    let prov_record = provenance();
     let journal = Mutex::new(
         std::fs::OpenOptions::new()
             .create(true)
@@ -555,7 +563,7 @@ pub fn execute(
                 let demo = demos
                     .get(&(key.task.clone(), key.demonstrator.clone()))
                     .expect("a demonstration for every key");
-                let r = run_trial(
+                let (r, episode) = run_trial_episode(
                     key,
                     task.as_ref(),
                     method.as_ref(),
@@ -566,6 +574,13 @@ pub fn execute(
                 )
                 .map_err(Box::new)?;
                 let row = Row::from_result(&r);
+                if opts.record
+                    && let Some(ep) = &episode
+                {
+                    let path = mcap_dir.join(crate::record::file_name(key));
+                    crate::record::write(&path, key, &row, ep, &prov_record)
+                        .map_err(|e| io(&path, e))?;
+                }
                 let line = serde_json::to_string(&row).map_err(|e| io(&journal_path, e))?;
                 {
                     let mut j = journal.lock().expect("journal lock");

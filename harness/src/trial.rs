@@ -71,6 +71,14 @@ pub enum TrialError {
     },
 }
 
+/// What a played trial leaves for recording: the episode log, the world after it (with the
+/// task's roles) and the reference the method was asked to follow.
+pub struct Episode {
+    pub log: scenes::executor::EpisodeLog,
+    pub scene: tasks::task::TaskScene,
+    pub reference: baselines::Reference,
+}
+
 /// Runs one trial.
 pub fn run_trial(
     key: &TrialKey,
@@ -81,6 +89,19 @@ pub fn run_trial(
     robot: &Arc<scenes::robot::RobotModel>,
     ablations: &[String],
 ) -> Result<TrialResult, TrialError> {
+    run_trial_episode(key, task, method, demo, perception, robot, ablations).map(|r| r.0)
+}
+
+/// Runs one trial and also returns its episode (`None` when the method produced no plan).
+pub fn run_trial_episode(
+    key: &TrialKey,
+    task: &dyn Task,
+    method: &dyn Retargeter,
+    demo: &HumanDemo,
+    perception: &PerceptionConfig,
+    robot: &Arc<scenes::robot::RobotModel>,
+    ablations: &[String],
+) -> Result<(TrialResult, Option<Episode>), TrialError> {
     let physics = scenes::config::PhysicsConfig::default();
     let layout = task
         .sample_layout(robot, key.trial)
@@ -115,17 +136,20 @@ pub fn run_trial(
     let output = match planned {
         Ok(o) => o,
         Err(e) => {
-            return Ok(TrialResult {
-                key: key.clone(),
-                seed: layout.seed,
-                outcome: Outcome::all_failed(task.stage_names(), FailureLabel::PlanFailed),
-                plan_error: Some(e.to_string()),
-                health: None,
-                metrics: Default::default(),
-                sim_s: 0.0,
-                plan_wall_s,
-                sim_wall_s: 0.0,
-            });
+            return Ok((
+                TrialResult {
+                    key: key.clone(),
+                    seed: layout.seed,
+                    outcome: Outcome::all_failed(task.stage_names(), FailureLabel::PlanFailed),
+                    plan_error: Some(e.to_string()),
+                    health: None,
+                    metrics: Default::default(),
+                    sim_s: 0.0,
+                    plan_wall_s,
+                    sim_wall_s: 0.0,
+                },
+                None,
+            ));
         }
     };
     let t1 = std::time::Instant::now();
@@ -142,7 +166,7 @@ pub fn run_trial(
         demo,
         reference: &output.reference,
     });
-    Ok(TrialResult {
+    let result = TrialResult {
         key: key.clone(),
         seed: layout.seed,
         outcome,
@@ -152,5 +176,13 @@ pub fn run_trial(
         sim_s: log.sim_time,
         plan_wall_s,
         sim_wall_s: t1.elapsed().as_secs_f64(),
-    })
+    };
+    Ok((
+        result,
+        Some(Episode {
+            log,
+            scene,
+            reference: output.reference,
+        }),
+    ))
 }

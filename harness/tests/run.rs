@@ -35,6 +35,7 @@ fn opts(out: &std::path::Path, threads: usize, resume: bool) -> RunOptions {
         threads,
         resume,
         progress: false,
+        record: false,
     }
 }
 

@@ -21,6 +21,7 @@
 
 use crate::demo::{DemoFrame, DemoObject, DemoPhase, HumanDemo, PhaseKind};
 use crate::demonstrator::Demonstrator;
+use crate::foxglove as fox;
 use crate::task::Layout;
 use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion};
 use scenes::description::Side;
@@ -168,104 +169,6 @@ fn frame_schema() -> Value {
     })
 }
 
-/// The subset of Foxglove's `foxglove.SceneUpdate` schema the viewer channel uses.
-fn scene_schema() -> Value {
-    let vec3 = json!({"type": "object", "properties": {
-        "x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}}});
-    let pose = json!({"type": "object", "properties": {"position": vec3, "orientation":
-        {"type": "object", "properties": {"x": {"type": "number"}, "y": {"type": "number"},
-            "z": {"type": "number"}, "w": {"type": "number"}}}}});
-    let color = json!({"type": "object", "properties": {"r": {"type": "number"},
-        "g": {"type": "number"}, "b": {"type": "number"}, "a": {"type": "number"}}});
-    let prim =
-        json!({"type": "object", "properties": {"pose": pose, "size": vec3, "color": color}});
-    let time = json!({"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}});
-    json!({
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "title": "foxglove.SceneUpdate",
-        "type": "object",
-        "properties": {
-            "deletions": {"type": "array"},
-            "entities": {"type": "array", "items": {"type": "object", "properties": {
-                "timestamp": time, "frame_id": {"type": "string"}, "id": {"type": "string"},
-                "lifetime": time, "frame_locked": {"type": "boolean"},
-                "metadata": {"type": "array"}, "arrows": {"type": "array"},
-                "cubes": {"type": "array", "items": prim},
-                "spheres": {"type": "array", "items": prim},
-                "cylinders": {"type": "array", "items": prim},
-                "lines": {"type": "array", "items": {"type": "object", "properties": {
-                    "type": {"type": "integer"}, "pose": pose, "thickness": {"type": "number"},
-                    "scale_invariant": {"type": "boolean"}, "points": {"type": "array", "items": vec3},
-                    "color": color, "colors": {"type": "array"}, "indices": {"type": "array"}}}},
-                "triangles": {"type": "array"}, "texts": {"type": "array"},
-                "models": {"type": "array"}}}}
-        }
-    })
-}
-
-fn fox_pose(p: &Isometry3<f64>) -> Value {
-    let t = p.translation.vector;
-    let q = p.rotation.quaternion();
-    json!({"position": {"x": t.x, "y": t.y, "z": t.z},
-           "orientation": {"x": q.i, "y": q.j, "z": q.k, "w": q.w}})
-}
-
-fn fox_prims(
-    shape: &ObjectShape,
-    at: &Isometry3<f64>,
-    out: &mut BTreeMap<&'static str, Vec<Value>>,
-) {
-    let color = json!({"r": 0.9, "g": 0.6, "b": 0.2, "a": 0.8});
-    let mut push = |kind: &'static str, pose: &Isometry3<f64>, size: [f64; 3]| {
-        let mut prim = json!({"pose": fox_pose(pose),
-            "size": {"x": size[0], "y": size[1], "z": size[2]}, "color": color.clone()});
-        if kind == "cylinders" {
-            // Foxglove cylinders taper by these factors (0 would draw a cone or nothing).
-            prim["bottom_scale"] = json!(1.0);
-            prim["top_scale"] = json!(1.0);
-        }
-        out.entry(kind).or_default().push(prim);
-    };
-    match shape {
-        ObjectShape::Cuboid { half_extents: h } => push("cubes", at, h.map(|v| 2.0 * v)),
-        ObjectShape::Sphere { radius: r } => push("spheres", at, [2.0 * r; 3]),
-        ObjectShape::Cylinder {
-            radius: r,
-            half_height: h,
-        }
-        | ObjectShape::Capsule {
-            radius: r,
-            half_height: h,
-        } => push("cylinders", at, [2.0 * r, 2.0 * r, 2.0 * h]),
-        ObjectShape::ConvexHull { points } => {
-            // Drawn as the ellipsoid filling its bounding box (the fruit are ellipsoid hulls).
-            let mut lo = [f64::INFINITY; 3];
-            let mut hi = [f64::NEG_INFINITY; 3];
-            for p in points {
-                for k in 0..3 {
-                    lo[k] = lo[k].min(p[k]);
-                    hi[k] = hi[k].max(p[k]);
-                }
-            }
-            let c = Translation3::new(
-                0.5 * (lo[0] + hi[0]),
-                0.5 * (lo[1] + hi[1]),
-                0.5 * (lo[2] + hi[2]),
-            );
-            push(
-                "spheres",
-                &(at * c),
-                [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]],
-            );
-        }
-        ObjectShape::Compound { parts } => {
-            for (p, s) in parts {
-                fox_prims(s, &(at * p.to_isometry()), out);
-            }
-        }
-    }
-}
-
 fn scene_update(demo: &HumanDemo, f: &DemoFrame) -> Value {
     let ns = (f.t * 1e9).round() as u64;
     let stamp = json!({"sec": ns / 1_000_000_000, "nsec": ns % 1_000_000_000});
@@ -273,7 +176,7 @@ fn scene_update(demo: &HumanDemo, f: &DemoFrame) -> Value {
     let mut entities = vec![];
     let mut spheres = vec![];
     let mut points = vec![];
-    let identity = fox_pose(&Isometry3::identity());
+    let identity = fox::pose(&Isometry3::identity());
     for (h, kp) in f.hands.iter().enumerate() {
         let color = if h == 0 {
             json!({"r": 0.2, "g": 0.5, "b": 1.0, "a": 1.0})
@@ -286,7 +189,7 @@ fn scene_update(demo: &HumanDemo, f: &DemoFrame) -> Value {
                 .position(|&t| t == k)
                 .is_some_and(|d| f.contacts[h][d]);
             let s = if touching { 0.014 } else { 0.008 };
-            spheres.push(json!({"pose": fox_pose(&Isometry3::from_parts(
+            spheres.push(json!({"pose": fox::pose(&Isometry3::from_parts(
                 Translation3::from(p.coords), UnitQuaternion::identity())),
                 "size": {"x": s, "y": s, "z": s}, "color": color.clone()}));
         }
@@ -296,7 +199,7 @@ fn scene_update(demo: &HumanDemo, f: &DemoFrame) -> Value {
         }
     }
     for p in &f.body {
-        spheres.push(json!({"pose": fox_pose(&Isometry3::from_parts(
+        spheres.push(json!({"pose": fox::pose(&Isometry3::from_parts(
             Translation3::from(p.coords), UnitQuaternion::identity())),
             "size": {"x": 0.03, "y": 0.03, "z": 0.03}, "color": {"r": 0.3, "g": 0.9, "b": 0.4, "a": 1.0}}));
     }
@@ -317,7 +220,12 @@ fn scene_update(demo: &HumanDemo, f: &DemoFrame) -> Value {
     );
     for (o, obj) in demo.objects.iter().enumerate() {
         let mut prims = BTreeMap::new();
-        fox_prims(&obj.shape, &f.objects[o], &mut prims);
+        fox::shape_primitives(
+            &obj.shape,
+            &f.objects[o],
+            &fox::color(0.9, 0.6, 0.2, 0.8),
+            &mut prims,
+        );
         let get = |k: &str| prims.get(k).cloned().unwrap_or_default();
         entities.push(json!({"timestamp": stamp, "frame_id": "world",
             "id": format!("object/{}", obj.name), "lifetime": {"sec": 0, "nsec": 0},
@@ -409,67 +317,35 @@ pub fn write_messages(
     frames: Option<&[Value]>,
     scene: &[Value],
 ) -> Result<(), DemoFileError> {
-    let tmp = path.with_extension("mcap.partial");
-    let file = std::fs::File::create(&tmp).map_err(|e| mcap_err(path, e))?;
-    let mut w = mcap::WriteOptions::new()
-        .compression(Some(mcap::Compression::Lz4))
-        .create(std::io::BufWriter::new(file))
-        .map_err(|e| mcap_err(path, e))?;
-    let channel = |w: &mut mcap::Writer<_>, topic: &str, schema: &Value| {
-        let name = schema["title"].as_str().unwrap_or(topic).to_string();
-        let sid = w.add_schema(&name, "jsonschema", schema.to_string().as_bytes())?;
-        w.add_channel(sid, topic, "json", &BTreeMap::new())
-    };
-    let put = |w: &mut mcap::Writer<_>, ch: u16, seq: u32, t: f64, v: &Value| {
-        let ns = (t.max(0.0) * 1e9).round() as u64;
-        w.write_to_known_channel(
-            &mcap::records::MessageHeader {
-                channel_id: ch,
-                sequence: seq,
-                log_time: ns,
-                publish_time: ns,
-            },
-            v.to_string().as_bytes(),
-        )
-    };
-    let result = (|| -> Result<(), mcap::McapError> {
+    let result = (|| -> Result<(), String> {
+        let mut w = fox::JsonMcap::create(path)?;
         if let Some(info) = info {
-            let ch = channel(&mut w, INFO_TOPIC, &info_schema())?;
-            put(&mut w, ch, 0, 0.0, info)?;
+            w.put(INFO_TOPIC, &info_schema(), 0.0, info)?;
         }
         if let Some(frames) = frames {
-            let ch = channel(&mut w, FRAME_TOPIC, &frame_schema())?;
-            for (i, f) in frames.iter().enumerate() {
-                put(&mut w, ch, i as u32, f["t"].as_f64().unwrap_or(0.0), f)?;
+            for f in frames {
+                w.put(
+                    FRAME_TOPIC,
+                    &frame_schema(),
+                    f["t"].as_f64().unwrap_or(0.0),
+                    f,
+                )?;
             }
         }
-        if !scene.is_empty() {
-            let ch = channel(&mut w, SCENE_TOPIC, &scene_schema())?;
-            for (i, s) in scene.iter().enumerate() {
-                let t = frames
-                    .and_then(|f| f.get(i))
-                    .and_then(|f| f["t"].as_f64())
-                    .unwrap_or(0.0);
-                put(&mut w, ch, i as u32, t, s)?;
-            }
+        let schema = fox::scene_update_schema();
+        for (i, sc) in scene.iter().enumerate() {
+            let t = frames
+                .and_then(|f| f.get(i))
+                .and_then(|f| f["t"].as_f64())
+                .unwrap_or(0.0);
+            w.put(SCENE_TOPIC, &schema, t, sc)?;
         }
         let mut meta = BTreeMap::new();
         meta.insert("format".to_string(), FORMAT.to_string());
-        w.write_metadata(&mcap::records::Metadata {
-            name: "objretarget_demo".into(),
-            metadata: meta,
-        })?;
-        w.finish()?;
-        Ok(())
+        w.metadata("objretarget_demo", meta)?;
+        w.finish()
     })();
-    drop(w);
-    match result {
-        Ok(()) => std::fs::rename(&tmp, path).map_err(|e| mcap_err(path, e)),
-        Err(e) => {
-            let _ = std::fs::remove_file(&tmp);
-            Err(mcap_err(path, e))
-        }
-    }
+    result.map_err(|e| mcap_err(path, e))
 }
 
 /// Writes a demonstration (atomically: a partial file is renamed into place when complete).

@@ -1,6 +1,7 @@
 //! `tasks`: the six tabletop tasks ([`task::Task`], one file each), their seeded layouts
 //! ([`layout`]), staged-success predicates and failure labels ([`success`]) and the privileged
-//! oracle that proves each solvable ([`oracle`]); synthetic human demonstrations ([`demo`], files: [`demo_file`]) by
+//! oracle that proves each solvable ([`oracle`]); synthetic human demonstrations ([`demo`], files: [`demo_file`], Foxglove MCAP helpers:
+//! [`foxglove`]) by
 //! demonstrator profiles ([`demonstrator`]), and the perception model that is all a method
 //! sees of them and of a trial ([`perception`]).
 pub mod bimanual_place;
@@ -8,6 +9,7 @@ pub mod demo;
 pub mod demo_file;
 pub mod demonstrator;
 pub mod drawer_close;
+pub mod foxglove;
 pub mod fruit_place;
 pub mod layout;
 pub mod oracle;

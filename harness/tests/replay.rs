@@ -1,0 +1,91 @@
+//! Replay by trial key: a replayed trial reproduces its `trials.csv` row and writes the same
+//! MCAP bytes as `run --record`; the file passes the mcap crate's reader and has every
+//! channel; bad keys are refused.
+
+use harness::replay::{parse_key, replay};
+use harness::run::{DemoSource, RunConfig, RunOptions, run};
+use std::collections::BTreeMap;
+
+#[test]
+fn a_replayed_trial_reproduces_its_row_and_recording() {
+    let out = std::env::temp_dir().join(format!("objr-replay-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let config = RunConfig {
+        tasks: vec!["drawer_close".into()],
+        methods: vec!["direct".into()],
+        ablate: vec![],
+        demo: DemoSource::Synthetic {
+            demonstrator: "1".into(),
+        },
+        perception: Default::default(),
+        first_trial: 3,
+        trials: 1,
+        shard: (0, 1),
+    };
+    let opts = RunOptions {
+        out: out.clone(),
+        threads: 1,
+        resume: false,
+        progress: false,
+        record: true,
+    };
+    run(&config, &opts).unwrap();
+    let key = "drawer_close/direct/full/1/3";
+    let recorded = out.join("mcap").join("drawer_close_direct_full_1_3.mcap");
+    let replayed = out.join("replayed.mcap");
+    let r = replay(key, &replayed, Some(&out)).unwrap();
+    assert_eq!(
+        r.differences,
+        Some(vec![]),
+        "the replay differs from its row"
+    );
+    let a = std::fs::read(&recorded).unwrap();
+    let b = std::fs::read(&replayed).unwrap();
+    assert!(a == b, "replay MCAP differs from the recorded one");
+
+    let mut topics: BTreeMap<String, usize> = BTreeMap::new();
+    for m in mcap::MessageStream::new(&b).unwrap() {
+        let m = m.unwrap();
+        assert_eq!(m.channel.message_encoding, "json");
+        let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
+        assert!(v.is_object());
+        *topics.entry(m.channel.topic.clone()).or_default() += 1;
+        if m.channel.topic == "/tf" {
+            let schema = m.channel.schema.as_ref().unwrap();
+            assert_eq!(schema.name, "foxglove.FrameTransforms");
+            assert!(v["transforms"].as_array().unwrap().len() > 20);
+        }
+    }
+    for t in [
+        "/scene",
+        "/tf",
+        "/contacts",
+        "/reference",
+        "/metrics",
+        "/trial",
+    ] {
+        assert!(
+            topics.get(t).copied().unwrap_or(0) > 0,
+            "{t} missing: {topics:?}"
+        );
+    }
+    assert_eq!(topics["/scene"], 1);
+    assert_eq!(topics["/trial"], 1);
+    let summary = mcap::Summary::read(&b).unwrap().unwrap();
+    assert!(!summary.channels.is_empty());
+}
+
+#[test]
+fn bad_keys_are_refused() {
+    for k in [
+        "fruit_place/direct/full/1",
+        "juggling/direct/full/1/0",
+        "fruit_place/telepathy/full/1/0",
+        "fruit_place/direct/arm-init/1/0",
+        "fruit_place/direct/full/1/x",
+    ] {
+        let e = parse_key(k).unwrap_err().to_string();
+        assert!(e.contains(k), "{e}");
+    }
+    assert_eq!(parse_key("fruit_place/direct/full/2/7").unwrap().trial, 7);
+}

@@ -1,0 +1,63 @@
+//! The CI regression suite (tier A of `objr check`): the committed `results/reference/` run
+//! (every task × every registered method, trials 0 and 1, demonstrator 1, default
+//! perception) is run again here and must match trial for trial, every column but the
+//! timings. A failure means behaviour changed: find out why, or, if the change is intended,
+//! regenerate the reference with the command in README "CI regression":
+//!
+//! `cargo run --release -- run --task all --method all --trials 2 --seed 0 --out results/reference`
+
+use harness::check::check;
+use harness::run::{DemoSource, RunConfig, RunOptions, resolve_ids, run};
+use std::path::Path;
+
+/// The suite: what the regeneration command above runs.
+fn suite() -> RunConfig {
+    let tasks = resolve_ids("all", &tasks::task::ids(), "task").unwrap();
+    let methods = resolve_ids("all", &baselines::ids(), "method").unwrap();
+    RunConfig {
+        tasks,
+        methods,
+        ablate: vec![],
+        demo: DemoSource::Synthetic {
+            demonstrator: "1".into(),
+        },
+        perception: Default::default(),
+        first_trial: 0,
+        trials: 2,
+        shard: (0, 1),
+    }
+}
+
+#[test]
+fn the_reference_suite_reproduces_exactly() {
+    let reference = Path::new(env!("CARGO_MANIFEST_DIR")).join("../results/reference");
+    let out = std::env::temp_dir().join(format!("objr-reference-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let summary = run(
+        &suite(),
+        &RunOptions {
+            out: out.clone(),
+            threads,
+            resume: false,
+            progress: false,
+            record: false,
+        },
+    )
+    .unwrap();
+    let r = check(&reference, &out).unwrap();
+    assert!(
+        r.mismatches.is_empty() && r.missing.is_empty(),
+        "behaviour changed against results/reference ({} compared):\n{}\nmissing: {:?}\n\
+         If intended, regenerate the reference (README, CI regression).",
+        r.compared,
+        r.mismatches.join("\n"),
+        r.missing
+    );
+    // The suite covers the reference and nothing is left unchecked.
+    assert_eq!(
+        r.compared,
+        summary.rows.len(),
+        "the reference lacks some suite trials"
+    );
+}

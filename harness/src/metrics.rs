@@ -7,8 +7,8 @@
 //! Conventions (also in the README, "Metrics"):
 //! - The arm metrics compare the *executed* robot (the episode log) with the [`Reference`] the
 //!   method was asked to follow, sampled at the reference's plan times: plan time τ is episode
-//!   time `frames[0].time + τ`, the recorded frame nearest to it is used (the log records at
-//!   250 Hz). Samples after the episode's end (a run the health monitor stopped) are dropped.
+//!   time `frames[0].time + τ`, the recorded frame nearest to it is used (task episodes are
+//!   logged at 20 Hz: every `tasks::task::RECORD_EVERY` = 5 control ticks of 10 ms). Samples after the episode's end (a run the health monitor stopped) are dropped.
 //! - Only the arms the human used (any demonstration phase other than idle) count.
 //! - Slip and geometric consistency are computed from the simulated state only (contacts,
 //!   link and object poses); the human side of geometric consistency is the true
@@ -26,9 +26,10 @@ use scenes::world::{ShapeQuery, World};
 use std::collections::BTreeMap;
 use tasks::demo::{HumanDemo, PhaseKind, SIDES, hand_index};
 
-/// Rate at which the object's path in the hand frame is sampled for slip [Hz]: the
-/// demonstration rate. Summing displacements at the 250 Hz log rate would add up contact
-/// micro-vibration (tens of µm per frame) into centimetres of "slip" the object never made.
+/// Highest rate at which the object's path in the hand frame is sampled for slip [Hz]: the
+/// demonstration rate. Summing displacements at a much finer rate would add up contact
+/// micro-vibration into "slip" the object never made. (Task episodes are logged at 20 Hz, so
+/// there every logged frame is used.)
 pub const SLIP_SAMPLE_RATE: f64 = 30.0;
 
 /// The geodesic angle between two orientations [rad], in [0, π]: the rotation angle of

@@ -6,8 +6,9 @@
 //! Channels:
 //! - `/scene` (`foxglove.SceneUpdate`, once): every robot link's collision primitives and
 //!   every object's shape, frame-locked to their frames;
-//! - `/tf` (`foxglove.FrameTransforms`, [`RECORD_RATE`]): world → each robot link (by link
-//!   name) and world → `object/<name>`;
+//! - `/tf` (`foxglove.FrameTransforms`, every logged frame up to [`RECORD_RATE`]; task
+//!   episodes are logged at 20 Hz): world → each robot link (by link name) and world →
+//!   `object/<name>`;
 //! - `/contacts` (`foxglove.SceneUpdate`): robot–object contact points (red; larger when
 //!   deeper);
 //! - `/reference` (`foxglove.SceneUpdate`, per reference sample): the reference arm
@@ -28,7 +29,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use tasks::foxglove as fox;
 
-/// Rate of the transform, contact and metrics channels [Hz].
+/// Highest rate of the transform, contact and metrics channels [Hz].
 pub const RECORD_RATE: f64 = 30.0;
 
 fn trial_frame_schema() -> Value {

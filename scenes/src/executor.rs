@@ -106,9 +106,16 @@ pub struct HealthLimits {
     /// on a table does. (A plain spin limit flagged 5 mm water balls knocked about in a
     /// falling bottle: 73 rad/s is only 0.37 m/s at their surface.)
     pub max_surface_speed: f64,
-    /// A joint faster than this multiple of its URDF velocity limit is a blow-up: the motors
-    /// alone reach at most ~2.7× (a finger target jumping its whole range), so 4× means an
-    /// outside blow.
+    /// A joint faster than this multiple of its URDF velocity limit is a blow-up. The motors
+    /// alone reach at most ~2.7× (a finger target jumping its whole range); physical knocks
+    /// reach more but were measured below 10×: a 3–10 kg block dropped 25–50 cm onto the open
+    /// hand drives a finger past 7× but never past 10× (`cargo run --release -p scenes
+    /// --example knock_probe`),
+    /// and every one of `direct`'s trials flagged at the former 4× (fingers struck against
+    /// objects and the table at 8–20 rad/s, wrist joint 6 at 4.3×) stayed ≤ 10× and ran to the
+    /// end with no other health issue (`cargo run --release -p harness --example health_probe
+    /// -- all direct 0 2 4 10 30 1e9`). 25× keeps a 2.5× margin above every knock measured;
+    /// solver failures also show up as non-finite states, deep penetration or object energy.
     pub joint_velocity_factor: f64,
 }
 
@@ -118,7 +125,7 @@ impl Default for HealthLimits {
             max_penetration: 0.02,
             max_object_speed: 5.0,
             max_surface_speed: 5.0,
-            joint_velocity_factor: 4.0,
+            joint_velocity_factor: 25.0,
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use nalgebra::{Isometry3, Vector3};
 use scenes::config::PhysicsConfig;
-use scenes::executor::{ExecOptions, HealthKind, RobotPlan, execute};
+use scenes::executor::{ExecOptions, HealthKind, HealthLimits, RobotPlan, execute};
 use scenes::objects::ObjectSpec;
 use scenes::scenario::{Grasp, GraspScenario, drop_box, run_grasp};
 use scenes::world::World;
@@ -186,10 +186,9 @@ fn health_monitor_flags_an_energy_spike() {
     assert_eq!(log.health.expect("flagged").kind, HealthKind::EnergySpike);
 }
 
-#[test]
-fn health_monitor_flags_a_joint_velocity_spike() {
-    // A 3 kg block dropped 25 cm onto the open right hand whacks the fingers far beyond any
-    // speed their actuators can produce.
+/// A 3 kg block dropped 25 cm onto the open right hand: the fingers are knocked far faster
+/// than their actuators can move them.
+fn anvil_on_the_hand(limits: HealthLimits) -> scenes::executor::EpisodeLog {
     let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
     let robot = w.robot().clone();
     let tip = w.link_pose(robot.right.fingertips[2]).translation.vector;
@@ -202,9 +201,36 @@ fn health_monitor_flags_a_joint_velocity_spike() {
     ))
     .unwrap();
     let plan = idle_plan(&w, 0.5);
-    let log = execute(&mut w, &plan, &ExecOptions::default()).unwrap();
+    execute(
+        &mut w,
+        &plan,
+        &ExecOptions {
+            health: limits,
+            ..ExecOptions::default()
+        },
+    )
+    .unwrap()
+}
+
+#[test]
+fn health_monitor_flags_a_joint_velocity_spike() {
+    // With the factor at 2× the knock (it passes 4.5× the finger rating) is flagged as a
+    // joint-speed spike: the criterion works.
+    let log = anvil_on_the_hand(HealthLimits {
+        joint_velocity_factor: 2.0,
+        ..HealthLimits::default()
+    });
     let h = log.health.expect("flagged");
     assert_eq!(h.kind, HealthKind::JointVelocitySpike, "{h:?}");
+}
+
+#[test]
+fn a_physical_knock_is_not_a_blow_up() {
+    // The default monitor lets the same knock through (a physical event the solver handles:
+    // no other health criterion trips either), so a method whose hand is struck is judged
+    // by its task outcome, not labelled physics-invalid.
+    let log = anvil_on_the_hand(HealthLimits::default());
+    assert!(log.health.is_none(), "{:?}", log.health);
 }
 
 #[test]

@@ -8,6 +8,7 @@
 pub mod chain;
 pub mod direct;
 pub mod human_map;
+pub mod objretarget;
 pub mod retargeter;
 pub mod solver;
 pub mod vector_hand;

@@ -96,7 +96,10 @@ pub trait Retargeter: Send + Sync {
 
 /// Every registered method (add yours here).
 pub fn all() -> Vec<Box<dyn Retargeter>> {
-    vec![Box::new(crate::direct::Direct)]
+    vec![
+        Box::new(crate::direct::Direct),
+        Box::new(crate::objretarget::ObjRetarget::default()),
+    ]
 }
 
 pub fn ids() -> Vec<&'static str> {

@@ -1,0 +1,266 @@
+//! Object-pose adaptation of the reference wrist path (paper §III-A/B: the refinement "by
+//! incorporating object pose information", issue item 2).
+//!
+//! The demonstration's palm path is re-expressed, frame by frame, in the frames of the objects
+//! the hand is near, at the poses those objects have in the trial:
+//! - each object `o` has a demo pose `D_o(k)` (tracked) and a predicted trial pose `P_o(k)`:
+//!   its observed trial pose until a hand carries it, then the adapted palm pose times the
+//!   demonstrated palm-to-object offset (so an object placed in the demo is where the robot
+//!   will have placed it);
+//! - a candidate anchor is the rigid map `Δ_o(k) = P_o(k)·D_o(k)⁻¹`; a free hand's candidates
+//!   are all task objects with distance d = palm-centre-to-surface; a carrying hand's are the
+//!   carried object's frame at its grasp (d = how far the object has moved since) and the
+//!   other objects (d = the carried object's distance to their surface), so a carry starts in
+//!   the frame of the object picked up and ends in the frame of the place it is put;
+//! - the adapted palm pose is the Shepard-weighted blend (`config::ANCHOR_POWER`,
+//!   `ANCHOR_SOFTENING`) of `Δ_o(k)·H(k)` over the candidates (translations averaged,
+//!   quaternions averaged and renormalised), H(k) the human palm pose: free-space segments
+//!   thereby blend smoothly between the objects they leave and approach. One more candidate
+//!   is the shoulder-mapped demonstration (`human_map::ArmMap`) with a fixed distance
+//!   `config::FREE_SPACE_DISTANCE`: far from every object (the rest pose, the start of a
+//!   reach) the hand follows the demonstration in the robot's own frame.
+//!
+//! The robot's hand base is then placed so that the robot's palm centre takes the adapted
+//! human palm pose (the hands share the frame convention; the robot hand is larger, so the
+//! palm rather than the wrist is what matches the object). A side with no contact events in
+//! the demonstration is not adapted: its reference is the shoulder-mapped demonstration.
+//! Distractors (`distractor_*`) differ between layouts and are never anchors.
+
+use super::config::{ANCHOR_POWER, ANCHOR_SOFTENING, CARRY_MOTION, FREE_SPACE_DISTANCE};
+use crate::human_map::{ArmMap, SIDES, hand_frame, side_index};
+use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use scenes::description::Side;
+use scenes::robot::RobotModel;
+use scenes::world::ShapeQuery;
+use tasks::perception::{ObservedDemo, ObservedScene};
+
+/// The demonstration as the rest of the method uses it, per side `[left, right]`.
+#[derive(Debug, Clone)]
+pub struct Adapted {
+    /// 21 keypoints per frame, dropped detections filled with the nearest earlier (or, before
+    /// the first detection, the first) one.
+    pub keypoints: [Vec<Vec<Point3<f64>>>; 2],
+    /// Human palm pose per frame: hand-frame rotation at the palm centre (demo world).
+    pub human_palm: [Vec<Isometry3<f64>>; 2],
+    /// Adapted reference of the robot's hand base per frame (trial world): x_w^ref.
+    pub base_ref: [Vec<Isometry3<f64>>; 2],
+    /// Shoulder-mapped demonstration wrist (hand-frame) pose per frame, the initialization's
+    /// target.
+    pub mapped_wrist: [Vec<Isometry3<f64>>; 2],
+    /// Per frame: the contact event's object (demo index) and the map Δ carrying its demo
+    /// frame to its (predicted) trial pose, when the side is in a contact event.
+    pub contact: [Vec<Option<(usize, Isometry3<f64>)>>; 2],
+    /// Hand–object interaction distance per frame [m] (held over dropped frames).
+    pub interaction: [Vec<f64>; 2],
+    /// Whether the side has any contact event (then its reference is adapted).
+    pub active: [bool; 2],
+}
+
+/// Why the demonstration cannot be adapted.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AdaptError(pub String);
+
+/// Palm centre of 21 keypoints (the project's convention: mean of the wrist and the four
+/// finger MCPs).
+pub fn palm_centre(kp: &[Point3<f64>]) -> Point3<f64> {
+    Point3::from(
+        [0, 5, 9, 13, 17]
+            .iter()
+            .fold(Vector3::zeros(), |a, &i| a + kp[i].coords)
+            / 5.0,
+    )
+}
+
+fn blend(cands: &[(Isometry3<f64>, f64)]) -> Isometry3<f64> {
+    let total: f64 = cands.iter().map(|c| c.1).sum();
+    let mut t = Vector3::zeros();
+    let mut q = Quaternion::new(0.0, 0.0, 0.0, 0.0);
+    let first = cands[0].0.rotation;
+    for (pose, w) in cands {
+        let w = w / total;
+        t += pose.translation.vector * w;
+        let mut r = *pose.rotation.quaternion();
+        if r.dot(first.quaternion()) < 0.0 {
+            r = -r;
+        }
+        q += r * w;
+    }
+    Isometry3::from_parts(Translation3::from(t), UnitQuaternion::from_quaternion(q))
+}
+
+fn shepard(d: f64) -> f64 {
+    1.0 / (d.max(0.0) + ANCHOR_SOFTENING).powi(ANCHOR_POWER)
+}
+
+/// Adapts the demonstration to the trial's observed scene.
+pub fn adapt(
+    demo: &ObservedDemo,
+    scene: &ObservedScene,
+    robot: &RobotModel,
+    map: &ArmMap,
+) -> Result<Adapted, AdaptError> {
+    let frames = demo.frames();
+    let n = frames.len();
+    let home = robot.home_configuration();
+    let mut out = Adapted {
+        keypoints: [vec![], vec![]],
+        human_palm: [vec![], vec![]],
+        base_ref: [vec![], vec![]],
+        mapped_wrist: [vec![], vec![]],
+        contact: [vec![None; n], vec![None; n]],
+        interaction: [vec![], vec![]],
+        active: [false; 2],
+    };
+    let mut palm_t_base = [Isometry3::identity(); 2];
+    for side in SIDES {
+        let h = side_index(side);
+        let c = robot.side(side);
+        palm_t_base[h] =
+            robot.link_pose(&home, c.palm_center).inverse() * robot.link_pose(&home, c.hand_base);
+        let first = frames
+            .iter()
+            .find_map(|f| f.hand(side))
+            .ok_or_else(|| AdaptError(format!("the {side:?} hand is never detected")))?;
+        let mut last = first.to_vec();
+        let mut last_d = f64::INFINITY;
+        for f in frames {
+            if let Some(kp) = f.hand(side) {
+                last = kp.to_vec();
+                last_d = f.interaction(side);
+            }
+            out.keypoints[h].push(last.clone());
+            out.interaction[h].push(last_d);
+        }
+        for kp in &out.keypoints[h] {
+            let fr = hand_frame(kp, side)
+                .ok_or_else(|| AdaptError(format!("degenerate {side:?} hand keypoints")))?;
+            out.human_palm[h].push(Isometry3::from_parts(
+                Translation3::from(palm_centre(kp).coords),
+                fr.rotation,
+            ));
+            out.mapped_wrist[h].push(Isometry3::from_parts(
+                Translation3::from(map.point(side, &Point3::from(fr.translation.vector)).coords),
+                fr.rotation,
+            ));
+        }
+    }
+    // Anchor objects: the demo's task objects that the trial scene also has.
+    let objects: Vec<(usize, Isometry3<f64>, ShapeQuery)> = demo
+        .objects()
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| !o.name().starts_with("distractor"))
+        .filter_map(|(i, o)| {
+            let trial = scene.object(o.name())?;
+            Some((i, *trial.pose(), ShapeQuery::new(o.shape())?))
+        })
+        .collect();
+    let slot = |demo_index: usize| objects.iter().position(|o| o.0 == demo_index);
+    // Contact events per side with their object slot and whether the object is carried.
+    struct Ev {
+        side: usize,
+        slot: Option<usize>,
+        obj: Option<usize>,
+        start: usize,
+        end: usize,
+        carried: bool,
+    }
+    let events: Vec<Ev> = demo
+        .contacts()
+        .iter()
+        .map(|e| {
+            let obj = demo.object_index(&e.object);
+            let carried = obj.is_some_and(|o| {
+                let p0 = frames[e.start].objects()[o].translation.vector;
+                (e.start..=e.end.min(n - 1))
+                    .any(|k| (frames[k].objects()[o].translation.vector - p0).norm() > CARRY_MOTION)
+            });
+            Ev {
+                side: side_index(e.hand),
+                slot: obj.and_then(slot),
+                obj,
+                start: e.start,
+                end: e.end.min(n - 1),
+                carried,
+            }
+        })
+        .collect();
+    for h in 0..2 {
+        out.active[h] = events.iter().any(|e| e.side == h);
+    }
+    let mut predicted: Vec<Isometry3<f64>> = objects.iter().map(|o| o.1).collect();
+    let mut grasp_anchor: [Option<(usize, Isometry3<f64>, Vector3<f64>)>; 2] = [None, None];
+    for k in 0..n {
+        let demo_pose = |s: usize| frames[k].objects()[objects[s].0];
+        let delta = |s: usize, pred: &[Isometry3<f64>]| pred[s] * demo_pose(s).inverse();
+        let mut palms = [Isometry3::identity(); 2];
+        let mut carrying: [Option<usize>; 2] = [None, None];
+        for side in SIDES {
+            let h = side_index(side);
+            let hp = out.human_palm[h][k];
+            if !out.active[h] {
+                out.base_ref[h].push(out.mapped_wrist[h][k]);
+                continue;
+            }
+            let ev = events
+                .iter()
+                .find(|e| e.side == h && e.start <= k && k <= e.end && e.carried);
+            let carried = ev.and_then(|e| e.slot);
+            match (carried, grasp_anchor[h]) {
+                (Some(s), Some((gs, _, _))) if gs == s => {}
+                (Some(s), _) => {
+                    grasp_anchor[h] =
+                        Some((s, delta(s, &predicted), demo_pose(s).translation.vector))
+                }
+                (None, _) => grasp_anchor[h] = None,
+            }
+            // The shoulder-mapped demonstration is a candidate too, at a fixed distance: far
+            // from every object the hand follows the demonstration in the robot's frame.
+            let kp = &out.keypoints[h][k];
+            let mapped = Isometry3::from_parts(
+                Translation3::from(map.point(side, &palm_centre(kp)).coords),
+                hp.rotation,
+            );
+            let mut cands: Vec<(Isometry3<f64>, f64)> =
+                vec![(mapped, shepard(FREE_SPACE_DISTANCE))];
+            if let (Some(s), Some((_, g, p0))) = (carried, grasp_anchor[h]) {
+                let pc = demo_pose(s).translation.vector;
+                cands.push((g * hp, shepard((pc - p0).norm())));
+                for (o, obj) in objects.iter().enumerate() {
+                    if o != s {
+                        let d = obj.2.distance(&demo_pose(o), &Point3::from(pc));
+                        cands.push((delta(o, &predicted) * hp, shepard(d)));
+                    }
+                }
+                carrying[h] = Some(s);
+            } else {
+                let pc = Point3::from(hp.translation.vector);
+                for (o, obj) in objects.iter().enumerate() {
+                    let d = obj.2.distance(&demo_pose(o), &pc);
+                    cands.push((delta(o, &predicted) * hp, shepard(d)));
+                }
+            }
+            palms[h] = blend(&cands);
+            out.base_ref[h].push(palms[h] * palm_t_base[h]);
+        }
+        // Carried objects follow the adapted palms.
+        for h in 0..2 {
+            if let Some(s) = carrying[h] {
+                predicted[s] = palms[h] * out.human_palm[h][k].inverse() * demo_pose(s);
+            }
+        }
+        for e in &events {
+            if e.start <= k && k <= e.end {
+                if let (Some(s), Some(o)) = (e.slot, e.obj) {
+                    out.contact[e.side][k] = Some((o, delta(s, &predicted)));
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The side of an index (the inverse of [`side_index`]).
+pub fn side_of(h: usize) -> Side {
+    SIDES[h]
+}

@@ -1,0 +1,194 @@
+//! ObjRetarget's parameters and ablation switches, every weight a named constant with its
+//! source: the paper's value where it gives one (it gives none of the λs or w_f; δ is the
+//! perception model's, see `tasks::perception`), otherwise our reasoning, stated here.
+
+use crate::solver::LmOptions;
+use crate::vector_hand::VectorHandConfig;
+
+/// Ablation switch ids (the CLI's `--ablate`), as the issue defines them.
+pub const ABLATIONS: [&str; 5] = [
+    "arm-init",
+    "hand-init",
+    "hand-geometry",
+    "arm-plane",
+    "init-retarget",
+];
+
+/// λ_ori of L_ref [m²/rad²]: an orientation error of 0.2 rad weighs like 4 cm of position
+/// (the project's IK weighting, `direct::ROTATION_WEIGHT` squared). Not given by the paper.
+pub const LAMBDA_ORI: f64 = 0.04;
+/// λ_tip of L_ref (per fingertip, five tips): fingertip consistency at a fifth of the wrist's
+/// position weight each, so together the tips weigh like the wrist. Not given by the paper.
+pub const LAMBDA_TIP: f64 = 0.2;
+/// Warm-start pull of the per-frame initialization towards the previous frame [m²/rad²]
+/// (the weight `scenes::ik` uses for its rest posture, 1e-3 rad⁻¹ per residual, squared is
+/// 1e-6; we use a slightly stronger 1e-4 so consecutive frames stay on one IK branch).
+pub const LAMBDA_WARM: f64 = 1e-4;
+/// λ_R of L_task [m²/rad²]: as λ_ori.
+pub const LAMBDA_R: f64 = 0.04;
+/// λ_p of the arm-plane term: a fully flipped plane (1 − n·n_ref = 2) at full weight costs
+/// 2e-3, like 4.5 cm of wrist error; a 90° deviation like 3 cm. The prior should win only
+/// where the task leaves freedom (the 6-DoF arm tracking a 6-D pose has little). Not given by
+/// the paper.
+pub const LAMBDA_P: f64 = 1e-3;
+/// λ_s of the smoothness term [m²/rad²] per frame at the demonstration's 30 Hz: with a
+/// 0.5 m lever the term is a low-pass with corner 0.5/(Δt·√λ_s)/2π ≈ 7.5 Hz, above the
+/// 1–3 Hz of human reaching, so it removes frame-to-frame jitter without lagging the motion.
+pub const LAMBDA_S: f64 = 0.1;
+/// Arm-plane weight law w(t) = w_v · w_c (ours; the paper says only "high in large, fast
+/// motion, low in fine contact manipulation"): w_v = v⊥²/(v⊥² + V0²) with v⊥ the reference
+/// wrist speed perpendicular to the shoulder–wrist line (the quantity that makes n_ref
+/// defined), V0 = 0.1 m/s (a slow reach); w_c = min(1, d/D0) with d the hand–object
+/// interaction distance of the frame, D0 = 0.1 m (about a hand length away).
+pub const PLANE_SPEED_V0: f64 = 0.1;
+/// See [`PLANE_SPEED_V0`].
+pub const PLANE_CONTACT_D0: f64 = 0.1;
+/// Half-window [frames] of the central difference that estimates the reference wrist velocity
+/// (±3 frames = ±0.1 s at 30 Hz, so perception jitter does not swing n_ref).
+pub const VELOCITY_HALF_WINDOW: usize = 3;
+/// λ of L(T_f) = L_edge + λ L_pose: both are squared lengths [m²], weighted equally. Not given
+/// by the paper.
+pub const LAMBDA_POSE: f64 = 1.0;
+/// w_f per finger (thumb … pinky): equal. Not given by the paper.
+pub const FINGER_WEIGHTS: [f64; 5] = [1.0; 5];
+/// Pull of the polytope solve towards the previous frame's hand command [m²/rad²]:
+/// dex-retargeting's `normal_delta` 4e-3 (the same temporal regularization as the vector
+/// retargeting), which also holds actuators no tetrahedron constrains.
+pub const LAMBDA_HAND_PREVIOUS: f64 = 4e-3;
+/// Object-pose adaptation: candidate anchors are blended with Shepard weights
+/// 1/(d + ANCHOR_SOFTENING)^ANCHOR_POWER on their distance d (inverse-distance weighting,
+/// Shepard 1968; the power 2 is the usual choice, the 1 cm softening keeps contact finite).
+pub const ANCHOR_POWER: i32 = 2;
+/// See [`ANCHOR_POWER`] [m].
+pub const ANCHOR_SOFTENING: f64 = 0.01;
+/// The distance [m] the shoulder-mapped demonstration counts as in the anchor blend: objects
+/// nearer than this dominate, farther ones give way to the demonstration (15 cm, about a hand
+/// length and a half: where a reach starts to aim at its object).
+pub const FREE_SPACE_DISTANCE: f64 = 0.15;
+/// An object counts as carried during a contact event when its tracked demo pose moves more
+/// than this [m] over the event (three times the tracker's 7 mm noise would be 2 cm; moved
+/// objects move decimetres, so 3 cm separates them).
+pub const CARRY_MOTION: f64 = 0.03;
+/// Time to move from home to the first frame's configuration [s] (at least; longer when a
+/// joint would exceed its rated speed).
+pub const APPROACH_TIME: f64 = 1.5;
+/// Fraction of each joint's rated speed the plan may use (the rest is the servo's margin).
+pub const SPEED_MARGIN: f64 = 0.9;
+
+/// Everything ObjRetarget can be told; `Default` is the full method.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjRetargetConfig {
+    /// Arm refinement starts from the initialization trajectory (off: from the home
+    /// configuration, "neutral", at every frame).
+    pub arm_init: bool,
+    /// Vector retargeting outside contact and as the polytope solve's start (off: the open
+    /// hand).
+    pub hand_init: bool,
+    /// The polytope-cluster solve in contact (off: the initial hand retargeting throughout).
+    pub hand_geometry: bool,
+    /// The arm-plane term (off: λ_p = 0).
+    pub arm_plane: bool,
+    pub lambda_ori: f64,
+    pub lambda_tip: f64,
+    pub lambda_warm: f64,
+    pub lambda_r: f64,
+    pub lambda_p: f64,
+    pub lambda_s: f64,
+    pub lambda_pose: f64,
+    pub finger_weights: [f64; 5],
+    pub lambda_hand_previous: f64,
+    pub vector_hand: VectorHandConfig,
+    pub frame_options: LmOptions,
+    pub trajectory_options: LmOptions,
+    pub hand_options: LmOptions,
+}
+
+impl Default for ObjRetargetConfig {
+    fn default() -> Self {
+        Self {
+            arm_init: true,
+            hand_init: true,
+            hand_geometry: true,
+            arm_plane: true,
+            lambda_ori: LAMBDA_ORI,
+            lambda_tip: LAMBDA_TIP,
+            lambda_warm: LAMBDA_WARM,
+            lambda_r: LAMBDA_R,
+            lambda_p: LAMBDA_P,
+            lambda_s: LAMBDA_S,
+            lambda_pose: LAMBDA_POSE,
+            finger_weights: FINGER_WEIGHTS,
+            lambda_hand_previous: LAMBDA_HAND_PREVIOUS,
+            vector_hand: VectorHandConfig::default(),
+            frame_options: LmOptions {
+                max_iterations: 50,
+                gradient_tolerance: 1e-10,
+                relative_cost_tolerance: 1e-8,
+                step_tolerance: 1e-8,
+                initial_damping: 1e-3,
+            },
+            trajectory_options: LmOptions {
+                max_iterations: 30,
+                gradient_tolerance: 1e-10,
+                relative_cost_tolerance: 1e-6,
+                step_tolerance: 1e-7,
+                initial_damping: 1e-3,
+            },
+            hand_options: LmOptions {
+                max_iterations: 30,
+                gradient_tolerance: 1e-10,
+                relative_cost_tolerance: 1e-7,
+                step_tolerance: 1e-7,
+                initial_damping: 1e-3,
+            },
+        }
+    }
+}
+
+impl ObjRetargetConfig {
+    /// The full method with the given ablation switches turned off; unknown ids are an error
+    /// naming them.
+    pub fn with_ablations(ablations: &[String]) -> Result<Self, String> {
+        let mut c = Self::default();
+        for a in ablations {
+            match a.as_str() {
+                "arm-init" => c.arm_init = false,
+                "hand-init" => c.hand_init = false,
+                "hand-geometry" => c.hand_geometry = false,
+                "arm-plane" => c.arm_plane = false,
+                "init-retarget" => {
+                    c.arm_init = false;
+                    c.hand_init = false;
+                }
+                other => {
+                    return Err(format!(
+                        "unknown ablation '{other}' (expected one of {})",
+                        ABLATIONS.join(", ")
+                    ));
+                }
+            }
+        }
+        Ok(c)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn switches_map_as_the_issue_defines() {
+        let s = |v: &[&str]| {
+            ObjRetargetConfig::with_ablations(&v.iter().map(|x| x.to_string()).collect::<Vec<_>>())
+        };
+        let full = s(&[]).unwrap();
+        assert!(full.arm_init && full.hand_init && full.hand_geometry && full.arm_plane);
+        let both = s(&["init-retarget"]).unwrap();
+        assert!(!both.arm_init && !both.hand_init && both.hand_geometry && both.arm_plane);
+        let t2 = s(&["hand-init", "hand-geometry"]).unwrap();
+        assert!(t2.arm_init && !t2.hand_init && !t2.hand_geometry && t2.arm_plane);
+        assert!(!s(&["arm-plane"]).unwrap().arm_plane);
+        assert!(!s(&["arm-init"]).unwrap().arm_init);
+        assert!(s(&["nope"]).unwrap_err().contains("'nope'"));
+    }
+}

@@ -1,0 +1,478 @@
+//! `objretarget`: the paper's method (ObjRetarget, §III, eq. 1–15) as a [`Retargeter`], every
+//! module switchable for the ablation tables.
+//!
+//! Pipeline, per arm and hand, on the demonstration's frames (30 Hz):
+//! 1. [`adapt`]: object-pose adaptation. The demonstrated palm path is re-expressed in the
+//!    frames of the objects approached or carried, at the trial's observed poses, blending
+//!    between objects in free space: the reference x_w^ref(t) of the robot's hand base.
+//! 2. Hand initial retargeting ([`crate::vector_hand`], dex-retargeting's vector method):
+//!    wrist → fingertip and thumb → fingertip vectors, scale 1.15, Huber β = 2 cm, previous
+//!    frame pull, joint limits, warm-started.
+//! 3. [`arm`] initialization retargeting, per frame: `L_pos + λ_ori L_ori + λ_tip L_tip` against
+//!    the shoulder-mapped demonstration (`human_map::ArmMap`: each human shoulder onto the
+//!    robot's, offsets scaled by the arm-length ratio), fingertips with the hand at step 2's
+//!    command, warm-started, limits. **Adaptation:** the paper trains an encoder/decoder
+//!    network for this; an unconstrained decoder's optimum is the per-frame optimum, which we
+//!    compute directly with the shared bounded LM (no training data exists here).
+//! 4. [`arm`] trajectory refinement of all frames of each arm: `Σ_t [L_task + λ_p w(t) L_plane
+//!    + λ_s ‖Δq‖²]`, joint limits as a box, solved by the banded projected Gauss–Newton/LM of
+//!    [`crate::solver`] from step 3's trajectory. **Choices the paper leaves open:** n_ref is
+//!    evaluated on the reference path (so the problem stays banded); w(t) is
+//!    `config::PLANE_SPEED_V0`'s law (speed term × contact-distance term).
+//! 5. [`polytope`] hand in contact: finger-wise contacts from the demo object's point cloud,
+//!    tetrahedra (palm centre, fingertip, adjacent fingertip, contact centroid), `Σ_f w_f
+//!    (L_edge + λ L_pose)` over the 6 actuators within limits, with the robot palm where the
+//!    refined arm puts it and the human vertices carried to the trial object. **Choice:** the
+//!    local frames of L_pose are per tetrahedron (see `polytope`).
+//! 6. Scheduler: one clock for both arms and hands. Arms follow step 4. Each hand follows
+//!    step 2 outside contact and step 5 inside each contact event of the demo (the perception
+//!    model's events: interaction distance below δ), switching back after release, for every
+//!    event. The robot first moves from home to the first frame in joint space (min-jerk, at
+//!    least `config::APPROACH_TIME`, longer if a joint would exceed its rated speed), then plays
+//!    the frames, uniformly slowed if an arm joint would exceed `SPEED_MARGIN` of its rated
+//!    speed (the [`Reference`] times say so); hand commands are slew-limited at that fraction
+//!    of their rated speed.
+//!
+//! Ablations ([`config::ABLATIONS`]): `arm-init` (refinement starts from the home
+//! configuration at every frame), `hand-init` (the open hand outside contact and as the
+//! polytope solve's start), `hand-geometry` (step 2 throughout), `arm-plane` (λ_p = 0),
+//! `init-retarget` (= `arm-init` + `hand-init`). Switches of other methods are ignored.
+//!
+//! The reference returned for the metrics: the adapted hand-base path x_w^ref (wrists) and
+//! the shoulder-mapped human shoulder, elbow and wrist (arm keypoints), at the plan times of
+//! their frames.
+
+pub mod adapt;
+pub mod arm;
+pub mod config;
+pub mod polytope;
+
+use crate::human_map::{ArmMap, SIDES, side_index};
+use crate::retargeter::{MethodError, MethodInput, MethodOutput, Reference, Retargeter};
+use crate::solver::{LmReport, Smoothing, minimize_dense, minimize_trajectory};
+use crate::vector_hand::{HandKinematics, VectorHand};
+use arm::{ArmKinematics, InitProblem, RefineProblem, plane_weights};
+use config::{ABLATIONS, APPROACH_TIME, ObjRetargetConfig, SPEED_MARGIN};
+use nalgebra::{Isometry3, Point3};
+use polytope::{ADJACENT, PolytopeProblem, Tetrahedron, detect_contacts};
+use scenes::executor::{Phase, RobotPlan};
+use scenes::human::{FINGERTIPS, shoulder_index};
+use scenes::ik::{IkOptions, IkTarget, solve};
+
+const ID: &str = "objretarget";
+/// Seeds tried for the first frame's IK branches (as `scenes::ik::solve_multistart`'s
+/// deterministic walk).
+const INIT_RESTARTS: usize = 12;
+/// At most this many start configurations (home first, then distinct IK branches of the
+/// mapped and adapted wrist at four key frames).
+const MAX_STARTS: usize = 8;
+
+/// The ObjRetarget method. `config: None` = the full method with the run's ablation switches.
+#[derive(Debug, Clone, Default)]
+pub struct ObjRetarget {
+    pub config: Option<ObjRetargetConfig>,
+}
+
+/// What the method computed, per frame of the demonstration (before timing).
+#[derive(Debug, Clone)]
+pub struct Retargeted {
+    /// Full robot configuration per frame.
+    pub frames: Vec<Vec<f64>>,
+    /// Demo times of the frames [s].
+    pub times: Vec<f64>,
+    /// Object-adapted reference hand-base poses per side.
+    pub base_ref: [Vec<Isometry3<f64>>; 2],
+    /// Shoulder-mapped human shoulder, elbow, wrist per side and frame.
+    pub arm_keypoints: [Vec<[Point3<f64>; 3]>; 2],
+    /// Arm initialization trajectory per side (6 joints per frame).
+    pub init: [Vec<Vec<f64>>; 2],
+    /// The refinement solve per side.
+    pub refinement: [LmReport; 2],
+    /// Frames whose hand command came from the polytope solve, per side.
+    pub polytope_frames: [Vec<usize>; 2],
+}
+
+fn missing(what: &str) -> MethodError {
+    MethodError::Missing {
+        method: ID,
+        what: what.into(),
+    }
+}
+
+/// Runs steps 1–5 of the module doc.
+pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retargeted, MethodError> {
+    let robot = input.robot;
+    let demo = input.demo;
+    let frames = demo.frames();
+    if frames.len() < 2 {
+        return Err(missing("frames (at least two)"));
+    }
+    let n = frames.len();
+    let map = ArmMap::new(demo, robot).ok_or_else(|| missing("arm keypoints"))?;
+    let adapted = adapt::adapt(demo, input.scene, robot, &map).map_err(|e| missing(&e.0))?;
+    let home = robot.home_configuration();
+    let dt = 1.0 / demo.rate();
+    let vh = VectorHand::new(robot, cfg.vector_hand.clone());
+    let mut out_frames = vec![home.clone(); n];
+    let mut init_all: [Vec<Vec<f64>>; 2] = [vec![], vec![]];
+    let mut reports: Vec<LmReport> = vec![];
+    let mut poly_frames: [Vec<usize>; 2] = [vec![], vec![]];
+    let mut arm_keypoints: [Vec<[Point3<f64>; 3]>; 2] = [vec![], vec![]];
+    for side in SIDES {
+        let h = side_index(side);
+        let c = robot.side(side);
+        let hand: &HandKinematics = vh.hand(side);
+        let kps = &adapted.keypoints[h];
+        // Step 2: initial hand commands.
+        let mut init_hand: Vec<Vec<f64>> = Vec::with_capacity(n);
+        let mut prev = hand.open();
+        for kp in kps {
+            let cmd = if cfg.hand_init {
+                vh.solve(robot, side, kp, &prev)
+                    .map(|s| s.actuators)
+                    .unwrap_or_else(|| prev.clone())
+            } else {
+                hand.open()
+            };
+            prev = cmd.clone();
+            init_hand.push(cmd);
+        }
+        // Step 3: arm initialization.
+        let arm = ArmKinematics::new(robot, side);
+        let template_at = |k: usize| {
+            let mut q = home.clone();
+            for (i, &d) in c.hand_dofs.iter().enumerate() {
+                q[d] = init_hand[k][i];
+            }
+            q
+        };
+        let home_arm: Vec<f64> = c.arm_dofs.iter().map(|&d| home[d]).collect();
+        let templates: Vec<Vec<f64>> = (0..n).map(template_at).collect();
+        let tips: Vec<[Point3<f64>; 5]> = kps
+            .iter()
+            .map(|kp| std::array::from_fn(|f| map.point(side, &kp[FINGERTIPS[f]])))
+            .collect();
+        // The whole initialization from one start configuration; returns it and Σ_k L_ref.
+        let run_init = |start: &[f64]| -> (Vec<Vec<f64>>, f64) {
+            let mut out: Vec<Vec<f64>> = Vec::with_capacity(n);
+            let mut prev_arm = start.to_vec();
+            let mut total = 0.0;
+            for k in 0..n {
+                let mut p = InitProblem {
+                    robot,
+                    arm: &arm,
+                    template: &templates[k],
+                    wrist: adapted.mapped_wrist[h][k],
+                    tips: tips[k],
+                    lambda_ori: cfg.lambda_ori,
+                    lambda_tip: cfg.lambda_tip,
+                    lambda_warm: if k == 0 { 0.0 } else { cfg.lambda_warm },
+                    previous: &prev_arm,
+                };
+                let rep = minimize_dense(
+                    &mut p,
+                    &prev_arm,
+                    &arm.lower,
+                    &arm.upper,
+                    &cfg.frame_options,
+                );
+                total += rep.cost;
+                prev_arm = rep.x.clone();
+                out.push(rep.x);
+            }
+            (out, total)
+        };
+        // Start configurations: home and the distinct IK branches of the first frame (the
+        // deterministic seeds of `scenes::ik::solve_multistart`); the initialization keeps
+        // the one whose whole trajectory has the lowest L_ref (a warm-started local solve
+        // cannot change branch, and the branch nearest home may run into a joint limit).
+        let mut starts = vec![home_arm.clone()];
+        let (lo, hi) = robot.kinematics.dof_limits();
+        let key_frames = [0, n / 4, n / 2, 3 * n / 4];
+        'search: for &kf in &key_frames {
+            for goal in [adapted.mapped_wrist[h][kf], adapted.base_ref[h][kf]] {
+                let target = IkTarget {
+                    link: c.hand_base,
+                    link_t_frame: Isometry3::identity(),
+                    world_t_frame: goal,
+                    rotation_weight: crate::direct::ROTATION_WEIGHT,
+                };
+                for k in 1..INIT_RESTARTS {
+                    let mut seed = templates[kf].clone();
+                    for (i, &d) in c.arm_dofs.iter().enumerate() {
+                        let u = ((k * 7 + i * 13 + k * k * 3) % 23) as f64 / 22.0;
+                        let (l, hh) = (lo[d].max(-3.1), hi[d].min(3.1));
+                        seed[d] = l + (hh - l) * u;
+                    }
+                    let s = solve(
+                        &robot.kinematics,
+                        &c.arm_dofs,
+                        &seed,
+                        &seed,
+                        &target,
+                        &IkOptions::default(),
+                    );
+                    if !s.converged {
+                        continue;
+                    }
+                    let q: Vec<f64> = c.arm_dofs.iter().map(|&d| s.q[d]).collect();
+                    let distinct = starts.iter().all(|o| {
+                        o.iter()
+                            .zip(&q)
+                            .map(|(a, b)| (a - b).abs())
+                            .fold(0.0, f64::max)
+                            > 0.3
+                    });
+                    if distinct {
+                        starts.push(q);
+                        if starts.len() >= MAX_STARTS {
+                            break 'search;
+                        }
+                    }
+                }
+            }
+        }
+        // Step 4: refinement, from each start's initialization (or, with `arm-init` off,
+        // from home at every frame); the lowest refined cost wins.
+        let shoulder = Point3::from(robot.link_position(&home, c.shoulder));
+        let plane = plane_weights(&adapted.base_ref[h], &shoulder, &adapted.interaction[h], dt);
+        let refine = RefineProblem {
+            robot,
+            arm: &arm,
+            template: &home,
+            reference: &adapted.base_ref[h],
+            plane: &plane,
+            lambda_r: cfg.lambda_r,
+            lambda_p: if cfg.arm_plane { cfg.lambda_p } else { 0.0 },
+        };
+        let smoothing = Smoothing {
+            velocity: cfg.lambda_s,
+            acceleration: 0.0,
+            dof_weights: vec![],
+        };
+        if std::env::var("OBJR_DEBUG").is_ok() {
+            eprintln!("{side:?}: {} starts", starts.len());
+        }
+        let mut best: Option<(Vec<Vec<f64>>, LmReport)> = None;
+        let candidates: Vec<Vec<Vec<f64>>> = if cfg.arm_init {
+            starts.iter().map(|st| run_init(st).0).collect()
+        } else {
+            vec![vec![home_arm.clone(); n]]
+        };
+        for init in candidates {
+            let x0: Vec<f64> = init.iter().flatten().copied().collect();
+            let rep = minimize_trajectory(
+                &refine,
+                &smoothing,
+                &x0,
+                &arm.lower,
+                &arm.upper,
+                &cfg.trajectory_options,
+            );
+            if best.as_ref().is_none_or(|b| rep.cost < b.1.cost) {
+                best = Some((init, rep));
+            }
+        }
+        let (init, rep) = best.expect("one candidate at least");
+        for k in 0..n {
+            for (i, &d) in c.arm_dofs.iter().enumerate() {
+                out_frames[k][d] = rep.x[6 * k + i];
+            }
+        }
+        // Step 5 + scheduler: hand commands.
+        let s = shoulder_index(side);
+        let mut last_poly: Option<(usize, Vec<f64>)> = None;
+        for k in 0..n {
+            let body = frames[k].body();
+            arm_keypoints[h].push([
+                map.point(side, &body[s]),
+                map.point(side, &body[s + 1]),
+                map.point(side, &body[s + 2]),
+            ]);
+            let mut cmd = init_hand[k].clone();
+            if cfg.hand_geometry
+                && let Some((o, delta)) = adapted.contact[h][k]
+            {
+                let obj = &demo.objects()[o];
+                let carry = frames[k].objects()[o] * obj.pose().inverse();
+                let cloud: Vec<Point3<f64>> = obj.cloud().iter().map(|p| carry * p).collect();
+                let kp = &kps[k];
+                let contacts = detect_contacts(kp, &cloud, demo.contact_threshold());
+                let arm_q: Vec<f64> = rep.x[6 * k..6 * k + 6].to_vec();
+                let base = arm.base_pose(&arm.poses(robot, &home, &arm_q));
+                let to_base = base.inverse() * delta;
+                let p0 = to_base * adapt::palm_centre(kp);
+                let tetrahedra: Vec<Tetrahedron> = contacts
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(f, c)| {
+                        c.map(|c| Tetrahedron {
+                            finger: f,
+                            human: [
+                                p0,
+                                to_base * kp[FINGERTIPS[f]],
+                                to_base * kp[FINGERTIPS[ADJACENT[f]]],
+                                to_base * c,
+                            ],
+                        })
+                    })
+                    .collect();
+                if !tetrahedra.is_empty() {
+                    let start = match &last_poly {
+                        Some((j, q)) if *j + 1 == k => q.clone(),
+                        _ => init_hand[k].clone(),
+                    };
+                    let mut p = PolytopeProblem {
+                        robot,
+                        hand,
+                        tetrahedra: &tetrahedra,
+                        finger_weights: cfg.finger_weights,
+                        lambda_pose: cfg.lambda_pose,
+                        lambda_previous: cfg.lambda_hand_previous,
+                        previous: &start,
+                    };
+                    let sol =
+                        minimize_dense(&mut p, &start, &hand.lower, &hand.upper, &cfg.hand_options);
+                    cmd = sol.x;
+                    last_poly = Some((k, cmd.clone()));
+                    poly_frames[h].push(k);
+                }
+            }
+            for (i, &d) in c.hand_dofs.iter().enumerate() {
+                out_frames[k][d] = cmd[i];
+            }
+        }
+        init_all[h] = init;
+        reports.push(rep);
+    }
+    let [left, right]: [LmReport; 2] = reports.try_into().expect("two sides");
+    Ok(Retargeted {
+        frames: out_frames,
+        times: frames.iter().map(|f| f.t()).collect(),
+        base_ref: adapted.base_ref,
+        arm_keypoints,
+        init: init_all,
+        refinement: [left, right],
+        polytope_frames: poly_frames,
+    })
+}
+
+/// Step 6: the plan on one clock (see the module doc) and the reference at plan times.
+pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
+    let robot = input.robot;
+    let dt = input.control_dt;
+    let kin = &robot.kinematics;
+    let home = robot.home_configuration();
+    let arm_dofs: Vec<usize> = SIDES
+        .iter()
+        .flat_map(|&s| robot.side(s).arm_dofs.clone())
+        .collect();
+    let hand_dofs: Vec<usize> = SIDES
+        .iter()
+        .flat_map(|&s| robot.side(s).hand_dofs.clone())
+        .collect();
+    let rated = |d: usize| kin.dof_joint(d).velocity * SPEED_MARGIN;
+    // Uniform slow-down so every arm joint stays within its rated speed.
+    let mut scale: f64 = 1.0;
+    for w in r.frames.windows(2).zip(r.times.windows(2)) {
+        let ((a, b), t) = ((&w.0[0], &w.0[1]), w.1);
+        let step = (t[1] - t[0]).max(1e-9);
+        for &d in &arm_dofs {
+            scale = scale.max((b[d] - a[d]).abs() / (step * rated(d)));
+        }
+    }
+    // Approach: min-jerk peaks at 1.875 × the mean speed.
+    let mut approach = APPROACH_TIME;
+    for &d in arm_dofs.iter().chain(&hand_dofs) {
+        approach = approach.max(1.875 * (r.frames[0][d] - home[d]).abs() / rated(d));
+    }
+    let approach_ticks = (approach / dt).ceil() as usize;
+    let mut targets: Vec<Vec<f64>> = Vec::new();
+    for k in 1..=approach_ticks {
+        let s = scenes::script::min_jerk(k as f64 / approach_ticks as f64);
+        targets.push(
+            home.iter()
+                .zip(&r.frames[0])
+                .map(|(a, b)| a + (b - a) * s)
+                .collect(),
+        );
+    }
+    let t0 = r.times[0];
+    let t_end = r.times[r.times.len() - 1];
+    let follow_ticks = ((t_end - t0) * scale / dt).floor() as usize;
+    let mut j = 0;
+    let n = r.frames.len();
+    for k in 0..=follow_ticks {
+        let t = t0 + k as f64 * dt / scale;
+        while j + 2 < n && r.times[j + 1] <= t {
+            j += 1;
+        }
+        let (ta, tb) = (r.times[j], r.times[j + 1]);
+        let u = ((t - ta) / (tb - ta).max(1e-12)).clamp(0.0, 1.0);
+        let (a, b) = (&r.frames[j], &r.frames[j + 1]);
+        let mut q: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + (y - x) * u).collect();
+        // Hand slew limit.
+        if let Some(last) = targets.last() {
+            for &d in &hand_dofs {
+                let m = rated(d) * dt;
+                q[d] = last[d] + (q[d] - last[d]).clamp(-m, m);
+            }
+        }
+        targets.push(q);
+    }
+    let approach_s = approach_ticks as f64 * dt;
+    let reference = Reference {
+        times: r
+            .times
+            .iter()
+            .map(|t| approach_s + (t - t0) * scale)
+            .collect(),
+        demo_frames: (0..n).collect(),
+        wrists: r.base_ref.clone(),
+        arm_keypoints: r.arm_keypoints.clone(),
+    };
+    MethodOutput {
+        plan: RobotPlan {
+            control_dt: dt,
+            targets,
+            phases: vec![
+                Phase {
+                    name: "approach".into(),
+                    start_tick: 0,
+                },
+                Phase {
+                    name: "follow".into(),
+                    start_tick: approach_ticks,
+                },
+            ],
+        },
+        reference,
+    }
+}
+
+impl Retargeter for ObjRetarget {
+    fn id(&self) -> &'static str {
+        ID
+    }
+
+    fn ablations(&self) -> &'static [&'static str] {
+        &ABLATIONS
+    }
+
+    fn plan(&self, input: &MethodInput) -> Result<MethodOutput, MethodError> {
+        let cfg = match &self.config {
+            Some(c) => c.clone(),
+            None => {
+                let mine: Vec<String> = input
+                    .ablations
+                    .iter()
+                    .filter(|a| ABLATIONS.contains(&a.as_str()))
+                    .cloned()
+                    .collect();
+                ObjRetargetConfig::with_ablations(&mine).map_err(|e| missing(&e))?
+            }
+        };
+        let r = retarget(input, &cfg)?;
+        Ok(schedule(input, &r))
+    }
+}

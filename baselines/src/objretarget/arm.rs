@@ -334,3 +334,282 @@ impl TrajectoryProblem for RefineProblem<'_> {
         0.5 * r.norm_squared()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::{LmOptions, Smoothing, minimize_trajectory};
+    use nalgebra::UnitQuaternion;
+    use scenes::ik::{IkOptions, IkTarget, solve};
+
+    #[test]
+    fn plane_normal_and_loss_hand_computed() {
+        let pts = [
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(1.0, 1.0, 0.0),
+        ];
+        let (n, _) = plane_normal(&pts, None).unwrap();
+        assert!((n - Vector3::z()).norm() < 1e-15);
+        // 1 − n·n_ref: 0 aligned, 1 at 90°, 2 flipped.
+        for (nr, want) in [
+            (Vector3::z(), 0.0),
+            (Vector3::x(), 1.0),
+            (-Vector3::z(), 2.0),
+        ] {
+            assert!(((1.0 - n.dot(&nr)) - want).abs() < 1e-15);
+            // ½‖n − n_ref‖² is the same number (the residual form the solver uses).
+            assert!((0.5 * (n - nr).norm_squared() - want).abs() < 1e-15);
+        }
+        let straight = [pts[0], pts[1], Point3::new(2.0, 0.0, 0.0)];
+        assert!(plane_normal(&straight, None).is_none());
+    }
+
+    #[test]
+    fn inverse_right_jacobian_matches_finite_differences_of_the_log() {
+        let r = UnitQuaternion::from_scaled_axis(Vector3::new(0.9, -1.3, 0.4));
+        let phi = r.scaled_axis();
+        let j = right_jacobian_inverse(&phi);
+        for k in 0..3 {
+            let mut w = Vector3::zeros();
+            w[k] = 1e-6;
+            let fd = ((r * UnitQuaternion::from_scaled_axis(w)).scaled_axis()
+                - (r * UnitQuaternion::from_scaled_axis(-w)).scaled_axis())
+                / 2e-6;
+            assert!((fd - j.column(k)).norm() < 1e-7, "{k}");
+        }
+    }
+
+    #[test]
+    fn weight_law_is_high_in_fast_free_motion_and_low_near_contact_or_at_rest() {
+        let dt = 1.0 / 30.0;
+        let shoulder = Point3::new(0.0, 0.0, 0.3);
+        // Sideways at 0.5 m/s, 0.4 m in front of the shoulder.
+        let path: Vec<Isometry3<f64>> = (0..30)
+            .map(|k| Isometry3::translation(0.4, -0.2 + 0.5 * k as f64 * dt, 0.3))
+            .collect();
+        let far = vec![f64::INFINITY; 30];
+        let w = plane_weights(&path, &shoulder, &far, dt);
+        let (nr, wt) = w[15];
+        assert!(wt > 0.95, "{wt}");
+        assert!((nr - Vector3::z()).norm() < 1e-12, "{nr}");
+        let touching = vec![0.005; 30];
+        assert!(plane_weights(&path, &shoulder, &touching, dt)[15].1 < 0.05);
+        let rest = vec![Isometry3::translation(0.4, 0.0, 0.3); 30];
+        assert_eq!(plane_weights(&rest, &shoulder, &far, dt)[15].1, 0.0);
+    }
+
+    fn fd_check(
+        f: &mut dyn FnMut(&[f64], Option<&mut DMatrix<f64>>) -> (f64, DVector<f64>),
+        x: &[f64],
+    ) {
+        let n = x.len();
+        let (_, r) = f(x, None);
+        let mut j = DMatrix::zeros(r.len(), n);
+        let (_, r) = f(x, Some(&mut j));
+        let g = j.tr_mul(&r);
+        for k in 0..n {
+            let e = 1e-6;
+            let mut xp = x.to_vec();
+            xp[k] += e;
+            let mut xm = x.to_vec();
+            xm[k] -= e;
+            let fd = (f(&xp, None).0 - f(&xm, None).0) / (2.0 * e);
+            assert!(
+                (fd - g[k]).abs() < 1e-6 * (1.0 + fd.abs()),
+                "dof {k}: fd {fd} vs analytic {}",
+                g[k]
+            );
+        }
+    }
+
+    #[test]
+    fn init_and_refinement_gradients_match_finite_differences() {
+        let robot = RobotModel::project_default();
+        let side = Side::Right;
+        let arm = ArmKinematics::new(&robot, side);
+        let home = robot.home_configuration();
+        let x: Vec<f64> = arm
+            .dofs
+            .iter()
+            .enumerate()
+            .map(|(i, &d)| home[d] + 0.1 * i as f64 - 0.2)
+            .collect();
+        let target = Isometry3::new(Vector3::new(0.4, -0.2, 0.25), Vector3::new(0.3, 2.0, -0.4));
+        let tips: [Point3<f64>; 5] =
+            std::array::from_fn(|f| Point3::new(0.5, -0.2 + 0.02 * f as f64, 0.2));
+        let prev: Vec<f64> = arm.dofs.iter().map(|&d| home[d]).collect();
+        let mut f = |q: &[f64], j: Option<&mut DMatrix<f64>>| {
+            let mut p = InitProblem {
+                robot: &robot,
+                arm: &arm,
+                template: &home,
+                wrist: target,
+                tips,
+                lambda_ori: 0.04,
+                lambda_tip: 0.2,
+                lambda_warm: 1e-2,
+                previous: &prev,
+            };
+            let mut r = DVector::zeros(p.residual_len());
+            let c = p.evaluate(q, &mut r, j);
+            (c, r)
+        };
+        fd_check(&mut f, &x);
+        let reference = [target];
+        let plane = [(Vector3::new(0.2, 0.3, 0.9).normalize(), 0.8)];
+        let mut g = |q: &[f64], j: Option<&mut DMatrix<f64>>| {
+            let p = RefineProblem {
+                robot: &robot,
+                arm: &arm,
+                template: &home,
+                reference: &reference,
+                plane: &plane,
+                lambda_r: 0.04,
+                lambda_p: 0.5,
+            };
+            let mut r = DVector::zeros(9);
+            let c = p.evaluate_frame(0, q, &mut r, j);
+            let (pos, rot, pl) = p.terms(0, q);
+            assert!((c - (pos + 0.04 * rot + 0.5 * pl)).abs() < 1e-12);
+            (c, r)
+        };
+        fd_check(&mut g, &x);
+    }
+
+    /// A straight sideways wrist path tracked in position only (the arm has three spare
+    /// degrees of freedom), initialised with the elbow flipped to the other side of the
+    /// shoulder–wrist line halfway along (a branch jump of the per-frame solutions). Plain
+    /// tracking keeps the flip; the arm-plane term turns the flipped frames back (counted as
+    /// frames whose arm-plane normal points against n_ref).
+    #[test]
+    fn the_arm_plane_term_reduces_elbow_flips() {
+        let robot = RobotModel::project_default();
+        let side = Side::Right;
+        let c = robot.side(side);
+        let arm = ArmKinematics::new(&robot, side);
+        let home = robot.home_configuration();
+        let dt = 1.0 / 30.0;
+        let n = 40;
+        let start = robot.link_pose(&home, c.hand_base);
+        let reference: Vec<Isometry3<f64>> = (0..n)
+            .map(|k| {
+                let mut p = start;
+                p.translation.vector += Vector3::new(0.05, 0.15, 0.1) * (k as f64 / n as f64);
+                p
+            })
+            .collect();
+        let shoulder = Point3::from(robot.link_position(&home, c.shoulder));
+        let plane = plane_weights(&reference, &shoulder, &vec![f64::INFINITY; n], dt);
+        // Position-only IK along the path from home, and from a flipped elbow.
+        let track = |seed: &[f64], k: usize| {
+            let t = IkTarget {
+                link: c.hand_base,
+                link_t_frame: Isometry3::identity(),
+                world_t_frame: reference[k],
+                rotation_weight: 0.0,
+            };
+            solve(
+                &robot.kinematics,
+                &c.arm_dofs,
+                seed,
+                seed,
+                &t,
+                &IkOptions::default(),
+            )
+            .q
+        };
+        let normal_sign = |q: &[f64], k: usize| {
+            let mut full = home.clone();
+            for (i, &d) in c.arm_dofs.iter().enumerate() {
+                full[d] = q[i];
+            }
+            let p = arm.poses(&robot, &home, q);
+            let _ = full;
+            plane_normal(&arm.arm_points(&p), None)
+                .map(|(nn, _)| nn.dot(&plane[k].0))
+                .unwrap_or(0.0)
+        };
+        let arm_q = |q: &[f64]| c.arm_dofs.iter().map(|&d| q[d]).collect::<Vec<f64>>();
+        let mut a = home.clone();
+        let first: Vec<Vec<f64>> = (0..n)
+            .map(|k| {
+                a = track(&a, k);
+                arm_q(&a)
+            })
+            .collect();
+        // A flipped elbow at the midpoint: the deterministic seed walk, first converged
+        // solution whose plane normal has the other sign.
+        let mid = n / 2;
+        let s0 = normal_sign(&first[mid], mid).signum();
+        let (lo, hi) = robot.kinematics.dof_limits();
+        let mut flipped = None;
+        for k in 1..200 {
+            let mut seed = home.clone();
+            for (i, &d) in c.arm_dofs.iter().enumerate() {
+                let u = ((k * 7 + i * 13 + k * k * 3) % 23) as f64 / 22.0;
+                seed[d] = lo[d].max(-3.1) + (hi[d].min(3.1) - lo[d].max(-3.1)) * u;
+            }
+            let q = track(&seed, mid);
+            let err =
+                (robot.link_position(&q, c.hand_base) - reference[mid].translation.vector).norm();
+            if err < 1e-4 && normal_sign(&arm_q(&q), mid).signum() != s0 {
+                assert!(s0 > 0.0, "the home branch bends along n_ref");
+                flipped = Some(q);
+                break;
+            }
+        }
+        let mut b = flipped.expect("a flipped-elbow solution exists");
+        let mut init = first.clone();
+        for k in mid..n {
+            b = track(&b, k);
+            init[k] = arm_q(&b);
+        }
+        let flips = |x: &[f64]| {
+            let against = (0..n)
+                .filter(|&k| normal_sign(&x[6 * k..6 * k + 6], k) < 0.0)
+                .count();
+            against
+        };
+        let x0: Vec<f64> = init.iter().flatten().copied().collect();
+        let before = flips(&x0);
+        assert!(before >= n / 2 - 1, "{before}");
+        let smoothing = Smoothing {
+            velocity: 0.1,
+            acceleration: 0.0,
+            dof_weights: vec![],
+        };
+        let opts = LmOptions {
+            max_iterations: 100,
+            ..LmOptions::default()
+        };
+        let run = |lambda_p: f64| {
+            let p = RefineProblem {
+                robot: &robot,
+                arm: &arm,
+                template: &home,
+                reference: &reference,
+                plane: &plane,
+                lambda_r: 0.0,
+                lambda_p,
+            };
+            let rep = minimize_trajectory(&p, &smoothing, &x0, &arm.lower, &arm.upper, &opts);
+            for (i, v) in rep.x.iter().enumerate() {
+                assert!(*v >= arm.lower[i % 6] && *v <= arm.upper[i % 6]);
+            }
+            flips(&rep.x)
+        };
+        let plain = run(0.0);
+        let with_plane = run(super::super::config::LAMBDA_P);
+        let strong = run(0.1);
+        // Measured: 20 frames bent against n_ref in the initialization; plain tracking 31
+        // (smoothing drags the junction), the default λ_p 30, λ_p = 0.1 8. A fully flipped
+        // elbow sits near the loss's unstable stationary point (n = −n_ref, zero gradient), so
+        // the default weight turns it back only slowly.
+        assert!(
+            with_plane < plain,
+            "frames bent against n_ref: plain {plain}, λ_p {with_plane}"
+        );
+        assert!(2 * strong < plain, "plain {plain}, λ_p = 0.1: {strong}");
+    }
+}

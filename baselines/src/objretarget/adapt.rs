@@ -49,12 +49,18 @@ pub struct Adapted {
     pub mapped_wrist: [Vec<Isometry3<f64>>; 2],
     /// Per frame: the contact event's object (demo index) and the map Δ carrying its demo
     /// frame to its (predicted) trial pose, when the side is in a contact event.
-    pub contact: [Vec<Option<(usize, Isometry3<f64>)>>; 2],
+    pub contact: [Vec<Option<ContactMap>>; 2],
     /// Hand–object interaction distance per frame [m] (held over dropped frames).
     pub interaction: [Vec<f64>; 2],
     /// Whether the side has any contact event (then its reference is adapted).
     pub active: [bool; 2],
 }
+
+/// A contact event's object (demo index) and the map from its demo frame to its trial pose.
+pub type ContactMap = (usize, Isometry3<f64>);
+
+/// The carried object's slot, its demo→trial map at the grasp and its demo position then.
+type GraspAnchor = (usize, Isometry3<f64>, Vector3<f64>);
 
 /// Why the demonstration cannot be adapted.
 #[derive(Debug, Clone, PartialEq)]
@@ -189,9 +195,9 @@ pub fn adapt(
         out.active[h] = events.iter().any(|e| e.side == h);
     }
     let mut predicted: Vec<Isometry3<f64>> = objects.iter().map(|o| o.1).collect();
-    let mut grasp_anchor: [Option<(usize, Isometry3<f64>, Vector3<f64>)>; 2] = [None, None];
-    for k in 0..n {
-        let demo_pose = |s: usize| frames[k].objects()[objects[s].0];
+    let mut grasp_anchor: [Option<GraspAnchor>; 2] = [None, None];
+    for (k, frame) in frames.iter().enumerate() {
+        let demo_pose = |s: usize| frame.objects()[objects[s].0];
         let delta = |s: usize, pred: &[Isometry3<f64>]| pred[s] * demo_pose(s).inverse();
         let mut palms = [Isometry3::identity(); 2];
         let mut carrying: [Option<usize>; 2] = [None, None];
@@ -250,10 +256,11 @@ pub fn adapt(
             }
         }
         for e in &events {
-            if e.start <= k && k <= e.end {
-                if let (Some(s), Some(o)) = (e.slot, e.obj) {
-                    out.contact[e.side][k] = Some((o, delta(s, &predicted)));
-                }
+            if e.start <= k
+                && k <= e.end
+                && let (Some(s), Some(o)) = (e.slot, e.obj)
+            {
+                out.contact[e.side][k] = Some((o, delta(s, &predicted)));
             }
         }
     }

@@ -399,10 +399,9 @@ mod tests {
         assert_eq!(plane_weights(&rest, &shoulder, &far, dt)[15].1, 0.0);
     }
 
-    fn fd_check(
-        f: &mut dyn FnMut(&[f64], Option<&mut DMatrix<f64>>) -> (f64, DVector<f64>),
-        x: &[f64],
-    ) {
+    type Evaluate<'a> = dyn FnMut(&[f64], Option<&mut DMatrix<f64>>) -> (f64, DVector<f64>) + 'a;
+
+    fn fd_check(f: &mut Evaluate, x: &[f64]) {
         let n = x.len();
         let (_, r) = f(x, None);
         let mut j = DMatrix::zeros(r.len(), n);
@@ -561,15 +560,14 @@ mod tests {
         }
         let mut b = flipped.expect("a flipped-elbow solution exists");
         let mut init = first.clone();
-        for k in mid..n {
+        for (k, slot) in init.iter_mut().enumerate().skip(mid) {
             b = track(&b, k);
-            init[k] = arm_q(&b);
+            *slot = arm_q(&b);
         }
         let flips = |x: &[f64]| {
-            let against = (0..n)
+            (0..n)
                 .filter(|&k| normal_sign(&x[6 * k..6 * k + 6], k) < 0.0)
-                .count();
-            against
+                .count()
         };
         let x0: Vec<f64> = init.iter().flatten().copied().collect();
         let before = flips(&x0);

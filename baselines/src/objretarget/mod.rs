@@ -274,9 +274,9 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             }
         }
         let (init, rep) = best.expect("one candidate at least");
-        for k in 0..n {
+        for (k, q) in out_frames.iter_mut().enumerate() {
             for (i, &d) in c.arm_dofs.iter().enumerate() {
-                out_frames[k][d] = rep.x[6 * k + i];
+                q[d] = rep.x[6 * k + i];
             }
         }
         // Step 5 + scheduler: hand commands.

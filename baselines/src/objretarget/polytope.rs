@@ -396,9 +396,9 @@ mod tests {
                 &LmOptions::default(),
             );
             assert!(rep.cost < 1e-10, "{side:?}: {rep:?}");
-            for k in 0..6 {
+            for (k, want) in truth.iter().enumerate() {
                 assert!(rep.x[k] >= hand.lower[k] && rep.x[k] <= hand.upper[k]);
-                assert!((rep.x[k] - truth[k]).abs() < 1e-3, "{side:?}: {:?}", rep.x);
+                assert!((rep.x[k] - want).abs() < 1e-3, "{side:?}: {:?}", rep.x);
             }
             // A demonstrated geometry the hand cannot make (contacts 5 cm inside the palm)
             // is solved within the limits all the same.

@@ -69,6 +69,15 @@ pub const FREE_SPACE_DISTANCE: f64 = 0.15;
 /// than this [m] over the event (three times the tracker's 7 mm noise would be 2 cm; moved
 /// objects move decimetres, so 3 cm separates them).
 pub const CARRY_MOTION: f64 = 0.03;
+/// Height [m] above the table plane below which the reference lifts the hand (palm centre
+/// and fingertips at the step-2 hand command): 1 cm, the order of the physics' contact
+/// skin and the finger pads' thickness, so a resting hand hovers instead of pressing.
+pub const TABLE_CLEARANCE: f64 = 0.01;
+/// Grip: fraction of a contacting finger's rated effort (URDF) its command asks for once the
+/// object stops it, through the finger servo's stiffness (`scenes::config::PhysicsConfig`:
+/// the robot's hand controller gain, not an observation of the trial). Half the rating: a
+/// firm hold that leaves the servo headroom.
+pub const GRIP_EFFORT_FRACTION: f64 = 0.5;
 /// Time to move from home to the first frame's configuration [s] (at least; longer when a
 /// joint would exceed its rated speed).
 pub const APPROACH_TIME: f64 = 1.5;
@@ -97,6 +106,7 @@ pub struct ObjRetargetConfig {
     pub lambda_pose: f64,
     pub finger_weights: [f64; 5],
     pub lambda_hand_previous: f64,
+    pub grip_effort_fraction: f64,
     pub vector_hand: VectorHandConfig,
     pub frame_options: LmOptions,
     pub trajectory_options: LmOptions,
@@ -119,6 +129,7 @@ impl Default for ObjRetargetConfig {
             lambda_pose: LAMBDA_POSE,
             finger_weights: FINGER_WEIGHTS,
             lambda_hand_previous: LAMBDA_HAND_PREVIOUS,
+            grip_effort_fraction: GRIP_EFFORT_FRACTION,
             vector_hand: VectorHandConfig::default(),
             frame_options: LmOptions {
                 max_iterations: 50,

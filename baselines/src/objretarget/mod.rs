@@ -19,11 +19,25 @@
 //!    [`crate::solver`] from step 3's trajectory. **Choices the paper leaves open:** n_ref is
 //!    evaluated on the reference path (so the problem stays banded); w(t) is
 //!    `config::PLANE_SPEED_V0`'s law (speed term × contact-distance term).
-//! 5. [`polytope`] hand in contact: finger-wise contacts from the demo object's point cloud,
+//!    **Addition:** where the hand at its step-2 command would put its palm centre or a
+//!    fingertip below `config::TABLE_CLEARANCE` above the table plane (z = 0 by the world's
+//!    convention, not an observation of the trial), the reference is lifted by the
+//!    difference: the human's hand rests on the table at the start and end of every
+//!    demonstration, and the robot's larger hand placed at the human palm would press into it
+//!    (the paper's method has no collision terms).
+//! 5. [`polytope`] hand in contact: finger-wise contacts from the demo object's point cloud
+//!    (the camera's cloud carried along the track, plus points on the tracked model's surface:
+//!    the paper reconstructs the object surface; one camera view alone misses the fingers
+//!    behind the object),
 //!    tetrahedra (palm centre, fingertip, adjacent fingertip, contact centroid), `Σ_f w_f
 //!    (L_edge + λ L_pose)` over the 6 actuators within limits, with the robot palm where the
 //!    refined arm puts it and the human vertices carried to the trial object. **Choice:** the
-//!    local frames of L_pose are per tetrahedron (see `polytope`).
+//!    local frames of L_pose are per tetrahedron (see `polytope`). **Addition (grip):** the
+//!    solve reproduces the touch geometry, and a position-controlled hand commanded to where
+//!    its fingers touch presses with no force; each contacting finger's actuator (the thumb's
+//!    pitch for the thumb) is therefore commanded `config::GRIP_EFFORT_FRACTION` × its rated
+//!    effort / the finger servo stiffness past the solution (≈ 0.09 rad for the index), the
+//!    squeeze the servo turns into half its rated torque once the object stops the finger.
 //! 6. Scheduler: one clock for both arms and hands. Arms follow step 4. Each hand follows
 //!    step 2 outside contact and step 5 inside each contact event of the demo (the perception
 //!    model's events: interaction distance below δ), switching back after release, for every
@@ -50,9 +64,9 @@ pub mod polytope;
 use crate::human_map::{ArmMap, SIDES, side_index};
 use crate::retargeter::{MethodError, MethodInput, MethodOutput, Reference, Retargeter};
 use crate::solver::{LmReport, Smoothing, minimize_dense, minimize_trajectory};
-use crate::vector_hand::{HandKinematics, VectorHand};
+use crate::vector_hand::{HandKinematics, HandPoint, VectorHand};
 use arm::{ArmKinematics, InitProblem, RefineProblem, plane_weights};
-use config::{ABLATIONS, APPROACH_TIME, ObjRetargetConfig, SPEED_MARGIN};
+use config::{ABLATIONS, APPROACH_TIME, ObjRetargetConfig, SPEED_MARGIN, TABLE_CLEARANCE};
 use nalgebra::{Isometry3, Point3};
 use polytope::{ADJACENT, PolytopeProblem, Tetrahedron, detect_contacts};
 use scenes::executor::{Phase, RobotPlan};
@@ -66,6 +80,8 @@ const INIT_RESTARTS: usize = 12;
 /// At most this many start configurations (home first, then distinct IK branches of the
 /// mapped and adapted wrist at four key frames).
 const MAX_STARTS: usize = 8;
+/// Points sampled on each object's model surface for the contact detection.
+const SURFACE_POINTS: usize = 2000;
 
 /// The ObjRetarget method. `config: None` = the full method with the run's ablation switches.
 #[derive(Debug, Clone, Default)]
@@ -109,10 +125,20 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
     }
     let n = frames.len();
     let map = ArmMap::new(demo, robot).ok_or_else(|| missing("arm keypoints"))?;
-    let adapted = adapt::adapt(demo, input.scene, robot, &map).map_err(|e| missing(&e.0))?;
+    let mut adapted = adapt::adapt(demo, input.scene, robot, &map).map_err(|e| missing(&e.0))?;
     let home = robot.home_configuration();
     let dt = 1.0 / demo.rate();
     let vh = VectorHand::new(robot, cfg.vector_hand.clone());
+    // The objects' reconstructed surfaces (the tracker's model), object frame.
+    let surfaces: Vec<Vec<Point3<f64>>> = demo
+        .objects()
+        .iter()
+        .map(|o| {
+            scenes::world::ShapeQuery::new(o.shape())
+                .map(|q| q.surface_points(SURFACE_POINTS))
+                .unwrap_or_default()
+        })
+        .collect();
     let mut out_frames = vec![home.clone(); n];
     let mut init_all: [Vec<Vec<f64>>; 2] = [vec![], vec![]];
     let mut reports: Vec<LmReport> = vec![];
@@ -136,6 +162,18 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             };
             prev = cmd.clone();
             init_hand.push(cmd);
+        }
+        // Table clearance: lift the reference where the hand at its command would dip below
+        // the table plane (see the module doc).
+        for (k, x) in adapted.base_ref[h].iter_mut().enumerate() {
+            let poses = hand.poses(robot, &init_hand[k]);
+            let lowest = std::iter::once(HandPoint::PalmCenter)
+                .chain((0..5).map(HandPoint::Tip))
+                .map(|p| (*x * hand.point(&poses, p)).z)
+                .fold(f64::INFINITY, f64::min);
+            if lowest < TABLE_CLEARANCE {
+                x.translation.vector.z += TABLE_CLEARANCE - lowest;
+            }
         }
         // Step 3: arm initialization.
         let arm = ArmKinematics::new(robot, side);
@@ -280,6 +318,14 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             }
         }
         // Step 5 + scheduler: hand commands.
+        let finger_stiffness = scenes::config::PhysicsConfig::default().finger.stiffness;
+        let squeeze: Vec<f64> = c
+            .hand_dofs
+            .iter()
+            .map(|&d| {
+                cfg.grip_effort_fraction * robot.kinematics.dof_joint(d).effort / finger_stiffness
+            })
+            .collect();
         let s = shoulder_index(side);
         let mut last_poly: Option<(usize, Vec<f64>)> = None;
         for k in 0..n {
@@ -295,7 +341,8 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             {
                 let obj = &demo.objects()[o];
                 let carry = frames[k].objects()[o] * obj.pose().inverse();
-                let cloud: Vec<Point3<f64>> = obj.cloud().iter().map(|p| carry * p).collect();
+                let mut cloud: Vec<Point3<f64>> = obj.cloud().iter().map(|p| carry * p).collect();
+                cloud.extend(surfaces[o].iter().map(|p| frames[k].objects()[o] * p));
                 let kp = &kps[k];
                 let contacts = detect_contacts(kp, &cloud, demo.contact_threshold());
                 let arm_q: Vec<f64> = rep.x[6 * k..6 * k + 6].to_vec();
@@ -333,8 +380,13 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                     };
                     let sol =
                         minimize_dense(&mut p, &start, &hand.lower, &hand.upper, &cfg.hand_options);
+                    last_poly = Some((k, sol.x.clone()));
                     cmd = sol.x;
-                    last_poly = Some((k, cmd.clone()));
+                    // Grip: contacting fingers commanded past the touch geometry.
+                    for t in &tetrahedra {
+                        let a = if t.finger == 0 { 1 } else { t.finger + 1 };
+                        cmd[a] = (cmd[a] + squeeze[a]).min(hand.upper[a]);
+                    }
                     poly_frames[h].push(k);
                 }
             }

@@ -14,8 +14,8 @@
 //!    command, warm-started, limits. **Adaptation:** the paper trains an encoder/decoder
 //!    network for this; an unconstrained decoder's optimum is the per-frame optimum, which we
 //!    compute directly with the shared bounded LM (no training data exists here).
-//! 4. [`arm`] trajectory refinement of all frames of each arm: `Σ_t [L_task + λ_p w(t) L_plane
-//!    + λ_s ‖Δq‖²]`, joint limits as a box, solved by the banded projected Gauss–Newton/LM of
+//! 4. [`arm`] trajectory refinement of all frames of each arm: `Σ_t [L_task + λ_p w(t) L_plane +
+//!    λ_s ‖Δq‖²]`, joint limits as a box, solved by the banded projected Gauss–Newton/LM of
 //!    [`crate::solver`] from step 3's trajectory. **Choices the paper leaves open:** n_ref is
 //!    evaluated on the reference path (so the problem stays banded); w(t) is
 //!    `config::PLANE_SPEED_V0`'s law (speed term × contact-distance term).

@@ -288,9 +288,6 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             acceleration: 0.0,
             dof_weights: vec![],
         };
-        if std::env::var("OBJR_DEBUG").is_ok() {
-            eprintln!("{side:?}: {} starts", starts.len());
-        }
         let mut best: Option<(Vec<Vec<f64>>, LmReport)> = None;
         let candidates: Vec<Vec<Vec<f64>>> = if cfg.arm_init {
             starts.iter().map(|st| run_init(st).0).collect()

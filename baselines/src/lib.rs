@@ -3,9 +3,13 @@
 //! from keypoints, the human-to-robot arm mapping). Methods so far: [`direct`] (the paper's
 //! Fig. 1(a)(b) conventional pipeline, the floor). ObjRetarget, OKAMI-style and ORION-style
 //! come with their issues.
+pub mod diff_ik;
 pub mod direct;
 pub mod human_map;
+pub mod registration;
 pub mod retargeter;
+pub mod se3_fit;
+pub mod segment;
 
 pub use retargeter::{
     MethodError, MethodInput, MethodOutput, Reference, Retargeter, all, by_id, ids,

@@ -6,15 +6,16 @@
 //!
 //! Sources: OKAMI's `tap_segmentation.py` and ORION's appendix B both detect changes in the
 //! velocity statistics of tracked object points with ruptures' `KernelCPD` (RBF kernel,
-//! `min_size` 2, penalty 10) on standardised signals; OKAMI's `plan_inference` types segments
+//! `min_size` 2, penalty 10); OKAMI's `plan_inference` types segments
 //! from hand–object contact (reach before a contact, manipulation during it, release after)
 //! and picks the manipulated object by its track speed and the reference object by
 //! object–object proximity at the segment's end.
 //!
 //! Adaptations (what the simulated observations allow): keypoint tracks are the first-frame
 //! object cloud carried by the tracked object pose (the TAP model's role); the signal has one
-//! channel per object (its mean keypoint speed) instead of OKAMI's K-means clusters of tracks;
-//! the RBF bandwidth is the median heuristic of ruptures' `CostRbf` on the standardised signal;
+//! channel per object (its mean keypoint speed over a 0.5 s window, [`SPEED_WINDOW`]) instead
+//! of OKAMI's K-means clusters of frame-to-frame track speeds; the RBF bandwidth is the median
+//! heuristic of ruptures' `CostRbf`;
 //! contact comes from the perception model's contact events (fingertip–surface distance below
 //! δ) instead of OKAMI's hand/object point counts; speeds and distances are in metres instead
 //! of pixels (thresholds [`MOVING_SPEED`], [`OBJECT_CONTACT_DISTANCE`]).
@@ -27,10 +28,11 @@ use tasks::perception::ObservedDemo;
 pub const CPD_PENALTY: f64 = 10.0;
 /// ruptures `KernelCPD` minimum segment length used by OKAMI (`min_size=2`) [frames].
 pub const CPD_MIN_SIZE: usize = 2;
-/// Mean keypoint speed above which an object counts as moved in a step [m/s] (OKAMI: 0.8
-/// px/frame; ≈ 0.8 px × 0.6 m / 910 px × 30 Hz ≈ 1.6 cm/s at the head camera's range,
-/// rounded up to 2 cm/s to stay above the 7 mm, 0.5 s tracking noise).
-pub const MOVING_SPEED: f64 = 0.02;
+/// Mean keypoint speed above which an object counts as moved in a segment [m/s]. OKAMI: 0.8
+/// px/frame, ≈ 0.8 px × 0.6 m / 910 px × 30 Hz ≈ 1.6 cm/s at the head camera's range; that is
+/// below the ~3 cm/s noise floor of the smoothed tracks ([`SPEED_WINDOW`]), so ours is 5 cm/s
+/// (carries move at 15–40 cm/s).
+pub const MOVING_SPEED: f64 = 0.05;
 /// Two objects touch when a keypoint of one is this close to the other's keypoints [m]
 /// (OKAMI: > 600 points of one cloud within 5 cm of the other).
 pub const OBJECT_CONTACT_DISTANCE: f64 = 0.05;
@@ -39,23 +41,16 @@ pub const TRACK_POINTS: usize = 64;
 
 /// Kernel change-point detection with an RBF kernel: the segmentation minimising the sum of
 /// within-segment kernel costs plus `penalty` per change point, every segment at least
-/// `min_size` long (exact dynamic programme, as ruptures' `KernelCPD.predict(pen=…)`). Channels
-/// are standardised first. Returns the change points (first frame of each new segment).
+/// `min_size` long (exact dynamic programme, as ruptures' `KernelCPD.predict(pen=…)`). The
+/// signal is used as given (OKAMI standardises tracks only to cluster them; its change-point
+/// signal is the clusters' mean speed). Returns the change points (first frame of each new
+/// segment).
 pub fn kernel_change_points(signal: &[Vec<f64>], penalty: f64, min_size: usize) -> Vec<usize> {
     let n = signal.len();
     if n < 2 * min_size.max(1) {
         return vec![];
     }
-    let d = signal[0].len();
-    let mut z: Vec<Vec<f64>> = signal.to_vec();
-    for c in 0..d {
-        let m = signal.iter().map(|s| s[c]).sum::<f64>() / n as f64;
-        let v = signal.iter().map(|s| (s[c] - m).powi(2)).sum::<f64>() / n as f64;
-        let sd = v.sqrt();
-        for row in z.iter_mut() {
-            row[c] = if sd > 1e-12 { (row[c] - m) / sd } else { 0.0 };
-        }
-    }
+    let z = signal;
     let d2 =
         |i: usize, j: usize| -> f64 { z[i].iter().zip(&z[j]).map(|(a, b)| (a - b).powi(2)).sum() };
     let mut all: Vec<f64> = Vec::with_capacity(n * (n - 1) / 2);
@@ -165,28 +160,6 @@ pub fn speed_signal(demo: &ObservedDemo) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// Step types (OKAMI's `plan_inference`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StepKind {
-    Reach,
-    Manipulation,
-    Release,
-}
-
-/// One step of one hand over demo frames `start..=end`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Step {
-    pub kind: StepKind,
-    pub hand: Side,
-    pub start: usize,
-    pub end: usize,
-    /// Reach: the object the hand goes to; manipulation: the manipulated object (the contact's
-    /// object when it moved, else `None`); release: the object let go.
-    pub object: Option<usize>,
-    /// Manipulation: the object the manipulated one touches at the step's end (its reference).
-    pub reference: Option<usize>,
-}
-
 /// The reference object of a manipulation ending at `frame`: among the other objects, the one
 /// with the most keypoints within [`OBJECT_CONTACT_DISTANCE`] of the manipulated object's
 /// keypoints (ties and no contact: the nearest centroid).
@@ -228,60 +201,275 @@ pub fn reference_object(
     best.map(|b| b.0)
 }
 
-/// Reach / manipulation / release steps per hand from the demo's contact events: for each
-/// contact of a hand (in time order), a reach from the hand's previous step end (or frame 0)
-/// to the contact start, the manipulation over the contact, and a release from its end to the
-/// hand's next contact (or the last frame). Steps come sorted by start frame, then hand.
-pub fn contact_steps(demo: &ObservedDemo) -> Vec<Step> {
+/// Step types (OKAMI's `plan_inference`), plus `Idle` for a hand that does nothing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepKind {
+    Reach,
+    Manipulation,
+    Release,
+    Idle,
+}
+
+/// One hand's role in one segment (demo frames `start..=end`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Step {
+    pub kind: StepKind,
+    pub hand: Side,
+    pub start: usize,
+    pub end: usize,
+    /// Reach: the object the hand goes to; manipulation: the object in contact; release: the
+    /// object let go.
+    pub object: Option<usize>,
+    /// Manipulation: whether the object moved in the segment (else the hand only holds it).
+    pub moved: bool,
+    /// Manipulation of a moved object: the object it touches at the segment's end.
+    pub reference: Option<usize>,
+    /// Whether this arm moves in the step (OKAMI's "moving arm").
+    pub moving: bool,
+}
+
+/// The segmentation both baselines start from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Segmentation {
+    /// Segment boundaries: `0 = b_0 < b_1 < … < b_m = last frame`; segment `i` is
+    /// `b_i..=b_{i+1}`.
+    pub boundaries: Vec<usize>,
+    /// Change points of the object speed signal alone (part of `boundaries`).
+    pub change_points: Vec<usize>,
+    /// Objects that moved in the demonstration or are the reference of one that did (the
+    /// task-relevant objects).
+    pub relevant: Vec<bool>,
+    /// Per side `[left, right]`, one step per segment.
+    pub steps: [Vec<Step>; 2],
+}
+
+/// Speeds are central differences over this many frames (0.5 s at 30 Hz). Ours: the
+/// perception model's object tracks jitter ~2.5 mm per frame and axis (7 mm, 0.5 s
+/// Ornstein–Uhlenbeck), so frame-to-frame speeds (~13 cm/s of noise) would hide a carry.
+pub const SPEED_WINDOW: usize = 15;
+/// Contact runs of a hand with one object separated by at most this many frames are one
+/// contact (OKAMI smooths its per-frame contact labels with a 5-frame majority filter).
+pub const CONTACT_MERGE_GAP: usize = 5;
+/// A hand is in contact with an object over a segment when at least this fraction of the
+/// segment's frames are contact frames (OKAMI's per-segment contact vote; majority).
+pub const CONTACT_VOTE: f64 = 0.5;
+/// OKAMI moves the arm with the larger hand displacement in a segment; the other arm also
+/// moves when its displacement is at least this fraction of the larger one (ours, for the
+/// bimanual task, where both hands move together).
+pub const BIMANUAL_RATIO: f64 = 0.5;
+/// A hand whose palm moves less than this over a segment does not move its arm [m] (ours).
+pub const MIN_HAND_DISPLACEMENT: f64 = 0.02;
+
+/// Mean keypoint speed from central differences over [`SPEED_WINDOW`] frames [m/s].
+pub fn smoothed_speed(tracks: &[Vec<Point3<f64>>], rate: f64) -> Vec<f64> {
+    let n = tracks.len();
+    let h = SPEED_WINDOW / 2;
+    (0..n)
+        .map(|k| {
+            let (a, b) = (k.saturating_sub(h), (k + h).min(n - 1));
+            if b == a {
+                return 0.0;
+            }
+            let m = tracks[k].len().max(1) as f64;
+            tracks[b]
+                .iter()
+                .zip(&tracks[a])
+                .map(|(p, q)| (p - q).norm())
+                .sum::<f64>()
+                / m
+                * rate
+                / (b - a) as f64
+        })
+        .collect()
+}
+
+/// The palm point of observed hand keypoints (mean of the four finger MCPs, OKAMI's palm
+/// point) per frame, the last detection repeated over dropped frames.
+pub fn palm_points(demo: &ObservedDemo, side: Side) -> Vec<Option<Point3<f64>>> {
+    let mut last = None;
+    demo.frames()
+        .iter()
+        .map(|f| {
+            if let Some(kp) = f.hand(side) {
+                let c = [5, 9, 13, 17]
+                    .iter()
+                    .fold(nalgebra::Vector3::zeros(), |a, &i| a + kp[i].coords)
+                    / 4.0;
+                last = Some(Point3::from(c));
+            }
+            last
+        })
+        .collect()
+}
+
+/// Per hand and frame, the contact object (contact events merged over gaps of at most
+/// [`CONTACT_MERGE_GAP`] frames, task-relevant objects only).
+fn contact_frames(demo: &ObservedDemo, relevant: &[bool]) -> [Vec<Option<usize>>; 2] {
     let n = demo.frames().len();
-    if n == 0 {
-        return vec![];
-    }
-    let tracks: Vec<Vec<Vec<Point3<f64>>>> = (0..demo.objects().len())
-        .map(|o| object_tracks(demo, o))
-        .collect();
-    let mut steps = vec![];
-    for side in [Side::Left, Side::Right] {
-        let mut ev: Vec<_> = demo.contacts().iter().filter(|c| c.hand == side).collect();
-        ev.sort_by_key(|c| c.start);
-        let mut from = 0;
-        for (k, c) in ev.iter().enumerate() {
-            let obj = demo.object_index(&c.object);
-            let end = c.end.min(n - 1);
-            steps.push(Step {
-                kind: StepKind::Reach,
-                hand: side,
-                start: from,
-                end: c.start,
-                object: obj,
-                reference: None,
-            });
-            let moved = obj.filter(|&o| {
-                let sp = track_speed(&tracks[o][c.start..=end], demo.rate());
-                sp.iter().sum::<f64>() / sp.len().max(1) as f64 > MOVING_SPEED
-            });
-            steps.push(Step {
-                kind: StepKind::Manipulation,
-                hand: side,
-                start: c.start,
-                end,
-                object: moved,
-                reference: moved.and_then(|o| reference_object(&tracks, o, end)),
-            });
-            let next = ev.get(k + 1).map(|c| c.start).unwrap_or(n - 1);
-            steps.push(Step {
-                kind: StepKind::Release,
-                hand: side,
-                start: end,
-                end: next.max(end),
-                object: obj,
-                reference: None,
-            });
-            from = next.max(end);
+    let mut out = [vec![None; n], vec![None; n]];
+    for (h, side) in [Side::Left, Side::Right].into_iter().enumerate() {
+        let mut ev: Vec<(usize, usize, usize)> = demo
+            .contacts()
+            .iter()
+            .filter(|c| c.hand == side)
+            .filter_map(|c| {
+                demo.object_index(&c.object)
+                    .map(|o| (c.start, c.end.min(n - 1), o))
+            })
+            .filter(|e| relevant[e.2])
+            .collect();
+        ev.sort();
+        let mut merged: Vec<(usize, usize, usize)> = vec![];
+        for e in ev {
+            match merged.last_mut() {
+                Some(m) if m.2 == e.2 && e.0 <= m.1 + CONTACT_MERGE_GAP + 1 => m.1 = m.1.max(e.1),
+                _ => merged.push(e),
+            }
+        }
+        for (a, b, o) in merged {
+            for f in out[h].iter_mut().take(b + 1).skip(a) {
+                *f = Some(o);
+            }
         }
     }
-    steps.sort_by_key(|s| (s.start, s.hand == Side::Right));
-    steps
+    out
+}
+
+/// Segments the demonstration: boundaries from kernel change points of the smoothed object
+/// speeds ([`kernel_change_points`], OKAMI/ORION) and the edges of hand–object contact; each
+/// segment typed per hand as OKAMI's `plan_inference` does (manipulation when the hand is in
+/// contact, reach when it is in contact in the next segment, release when it was before, idle
+/// otherwise), with the moving arm(s), the manipulated object and its reference.
+pub fn segment(demo: &ObservedDemo) -> Segmentation {
+    let n = demo.frames().len();
+    let no = demo.objects().len();
+    let tracks: Vec<Vec<Vec<Point3<f64>>>> = (0..no).map(|o| object_tracks(demo, o)).collect();
+    let speeds: Vec<Vec<f64>> = tracks
+        .iter()
+        .map(|t| smoothed_speed(t, demo.rate()))
+        .collect();
+    let with_cloud: Vec<usize> = (0..no)
+        .filter(|&o| !demo.objects()[o].cloud().is_empty())
+        .collect();
+    let signal: Vec<Vec<f64>> = (0..n)
+        .map(|k| with_cloud.iter().map(|&o| speeds[o][k]).collect())
+        .collect();
+    let change_points = if n > 0 {
+        kernel_change_points(&signal, CPD_PENALTY, CPD_MIN_SIZE)
+    } else {
+        vec![]
+    };
+    let mean =
+        |o: usize, a: usize, b: usize| speeds[o][a..=b].iter().sum::<f64>() / (b - a + 1) as f64;
+    // Motion-only segments first: which objects move at all.
+    let mut cp_bounds = vec![0];
+    cp_bounds.extend(
+        change_points
+            .iter()
+            .copied()
+            .filter(|&c| c > 0 && c < n.saturating_sub(1)),
+    );
+    cp_bounds.push(n.saturating_sub(1));
+    let mut relevant = vec![false; no];
+    for w in cp_bounds.windows(2) {
+        for &o in &with_cloud {
+            if mean(o, w[0], w[1]) > MOVING_SPEED {
+                relevant[o] = true;
+            }
+        }
+    }
+    let movers: Vec<usize> = (0..no).filter(|&o| relevant[o]).collect();
+    for &o in &movers {
+        for k in 0..n {
+            if speeds[o][k] > MOVING_SPEED
+                && let Some(r) = reference_object(&tracks, o, k)
+            {
+                relevant[r] = true;
+            }
+        }
+    }
+    let contact = contact_frames(demo, &relevant);
+    let mut bounds: Vec<usize> = cp_bounds.clone();
+    for c in &contact {
+        for k in 1..n {
+            if c[k] != c[k - 1] {
+                bounds.push(if c[k].is_some() { k } else { k - 1 });
+            }
+        }
+    }
+    bounds.sort();
+    bounds.dedup();
+    let palms = [
+        palm_points(demo, Side::Left),
+        palm_points(demo, Side::Right),
+    ];
+    let segs: Vec<(usize, usize)> = bounds.windows(2).map(|w| (w[0], w[1])).collect();
+    let vote = |h: usize, a: usize, b: usize| -> Option<usize> {
+        let mut counts = vec![0usize; no];
+        for f in contact[h][a..=b].iter().flatten() {
+            counts[*f] += 1;
+        }
+        let (o, c) = counts
+            .iter()
+            .enumerate()
+            .max_by_key(|(o, c)| (**c, std::cmp::Reverse(*o)))?;
+        (*c as f64 >= CONTACT_VOTE * (b - a + 1) as f64 && *c > 0).then_some(o)
+    };
+    let disp = |h: usize, a: usize, b: usize| -> f64 {
+        match (palms[h][a], palms[h][b]) {
+            (Some(p), Some(q)) => (q - p).norm(),
+            _ => 0.0,
+        }
+    };
+    let mut steps: [Vec<Step>; 2] = [vec![], vec![]];
+    for (i, &(a, b)) in segs.iter().enumerate() {
+        let d = [disp(0, a, b), disp(1, a, b)];
+        let big = d[0].max(d[1]);
+        for (h, side) in [Side::Left, Side::Right].into_iter().enumerate() {
+            let here = vote(h, a, b);
+            let next = segs.get(i + 1).and_then(|&(c, e)| vote(h, c, e));
+            let before = steps[h]
+                .iter()
+                .rev()
+                .find(|s| s.kind == StepKind::Manipulation)
+                .and_then(|s| s.object);
+            let was_holding = steps[h]
+                .last()
+                .is_some_and(|s| matches!(s.kind, StepKind::Manipulation | StepKind::Release));
+            let (kind, object) = match (here, next) {
+                (Some(o), _) => (StepKind::Manipulation, Some(o)),
+                (None, Some(o)) => (StepKind::Reach, Some(o)),
+                (None, None) if was_holding => (StepKind::Release, before),
+                _ => (StepKind::Idle, None),
+            };
+            let moved = kind == StepKind::Manipulation
+                && object.is_some_and(|o| mean(o, a, b) > MOVING_SPEED);
+            let reference = if moved {
+                object.and_then(|o| reference_object(&tracks, o, b))
+            } else {
+                None
+            };
+            let moving = d[h] >= MIN_HAND_DISPLACEMENT
+                && d[h] >= BIMANUAL_RATIO * big
+                && kind != StepKind::Idle;
+            steps[h].push(Step {
+                kind,
+                hand: side,
+                start: a,
+                end: b,
+                object,
+                moved,
+                reference,
+                moving,
+            });
+        }
+    }
+    Segmentation {
+        boundaries: bounds,
+        change_points,
+        relevant,
+        steps,
+    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,71 @@
+//! Development aid: prints each task's observed demonstration as the OKAMI/ORION baselines
+//! segment it (contact events, steps, change points, cloud sizes) and the observed scene's
+//! objects. `cargo run --release -p baselines --example demo_steps [TASK] [TRIAL]`.
+
+use baselines::segment::segment;
+use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let trial: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(0);
+    let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
+    let d = tasks::demonstrator::Demonstrator::load("1").expect("built-in demonstrator");
+    for task in tasks::task::all() {
+        if args.get(1).is_some_and(|t| t != task.id()) {
+            continue;
+        }
+        let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
+        let obs = observe_demo(&demo, trial, &PerceptionConfig::default());
+        println!(
+            "== {} ({} frames at {} Hz)",
+            task.id(),
+            obs.frames().len(),
+            obs.rate()
+        );
+        for (i, o) in obs.objects().iter().enumerate() {
+            println!(
+                "  demo object {i} {}: {} cloud points",
+                o.name(),
+                o.cloud().len()
+            );
+        }
+        for c in obs.contacts() {
+            println!("  contact {:?} {} {}..{}", c.hand, c.object, c.start, c.end);
+        }
+        let seg = segment(&obs);
+        for o in 0..obs.objects().len() {
+            let sp = baselines::segment::smoothed_speed(&baselines::segment::object_tracks(&obs, o), obs.rate());
+            let v: Vec<String> = sp.iter().step_by(10).map(|x| format!("{:.0}", x * 100.0)).collect();
+            println!("  speed cm/s {o}: {}", v.join(" "));
+        }
+        println!("  change points {:?}", seg.change_points);
+        println!("  relevant {:?}", seg.relevant);
+        for (h, st) in seg.steps.iter().enumerate() {
+            for s in st {
+                if s.kind != baselines::segment::StepKind::Idle {
+                    println!(
+                        "  step {h} {:?} {}..{} object {:?} moved {} reference {:?} moving {}",
+                        s.kind, s.start, s.end, s.object, s.moved, s.reference, s.moving
+                    );
+                }
+            }
+        }
+        let layout = task.sample_layout(&robot, trial).expect("layout");
+        let scene = task
+            .build(
+                robot.clone(),
+                scenes::config::PhysicsConfig::default(),
+                &layout,
+            )
+            .expect("scene");
+        let sc = observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::default());
+        for o in sc.objects() {
+            println!(
+                "  scene object {}: {} cloud points, centroid {:?}",
+                o.name(),
+                o.cloud().len(),
+                o.centroid().map(|c| [c.x, c.y, c.z])
+            );
+        }
+    }
+}

@@ -34,8 +34,15 @@ fn main() {
         }
         let seg = segment(&obs);
         for o in 0..obs.objects().len() {
-            let sp = baselines::segment::smoothed_speed(&baselines::segment::object_tracks(&obs, o), obs.rate());
-            let v: Vec<String> = sp.iter().step_by(10).map(|x| format!("{:.0}", x * 100.0)).collect();
+            let sp = baselines::segment::smoothed_speed(
+                &baselines::segment::object_tracks(&obs, o),
+                obs.rate(),
+            );
+            let v: Vec<String> = sp
+                .iter()
+                .step_by(10)
+                .map(|x| format!("{:.0}", x * 100.0))
+                .collect();
             println!("  speed cm/s {o}: {}", v.join(" "));
         }
         println!("  change points {:?}", seg.change_points);

@@ -80,6 +80,14 @@ pub enum MethodError {
     },
     #[error("{method}: the observation has no {what}")]
     Missing { method: &'static str, what: String },
+    /// The demo and scene clouds of an object could not be registered (ORION's "missed
+    /// tracking").
+    #[error("{method}: registration of '{object}' failed: {detail}")]
+    Registration {
+        method: &'static str,
+        object: String,
+        detail: String,
+    },
 }
 
 /// A retargeting method.
@@ -96,7 +104,11 @@ pub trait Retargeter: Send + Sync {
 
 /// Every registered method (add yours here).
 pub fn all() -> Vec<Box<dyn Retargeter>> {
-    vec![Box::new(crate::direct::Direct)]
+    vec![
+        Box::new(crate::direct::Direct),
+        Box::new(crate::okami::Okami::default()),
+        Box::new(crate::orion::Orion::default()),
+    ]
 }
 
 pub fn ids() -> Vec<&'static str> {

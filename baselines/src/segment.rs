@@ -1,24 +1,28 @@
 //! Temporal segmentation of an observed demonstration, shared by the OKAMI-style and
-//! ORION-style baselines: tracked object keypoints ([`object_tracks`]), their speed signal,
-//! kernel change-point detection on it ([`kernel_change_points`]), and steps from hand–object
-//! contact edges ([`contact_steps`]: reach / manipulation / release per hand, with the
-//! manipulated and reference objects).
+//! ORION-style baselines: tracked object keypoints ([`object_tracks`]), their speed signal
+//! ([`smoothed_speed`]), kernel change-point detection on it ([`kernel_change_points`]) and
+//! the typed segments ([`segment`]: per hand reach / manipulation / release / idle, with the
+//! object in contact, whether it moved, its reference object and whether the arm moves).
 //!
 //! Sources: OKAMI's `tap_segmentation.py` and ORION's appendix B both detect changes in the
 //! velocity statistics of tracked object points with ruptures' `KernelCPD` (RBF kernel,
-//! `min_size` 2, penalty 10); OKAMI's `plan_inference` types segments
-//! from hand–object contact (reach before a contact, manipulation during it, release after)
-//! and picks the manipulated object by its track speed and the reference object by
-//! object–object proximity at the segment's end.
+//! `min_size` 2, penalty 10); OKAMI's `plan_inference` types each segment from hand–object
+//! contact (a per-segment vote; reach when contact comes in the next segment, release when no
+//! hand is in contact, else manipulation), picks the manipulated object by its track speed, the
+//! reference object by object–object proximity at the segment's end, and moves the arm whose
+//! hand moves more. ORION's keyframes are the same change points, with the hand–object contact
+//! edges read between them.
 //!
 //! Adaptations (what the simulated observations allow): keypoint tracks are the first-frame
 //! object cloud carried by the tracked object pose (the TAP model's role); the signal has one
 //! channel per object (its mean keypoint speed over a 0.5 s window, [`SPEED_WINDOW`]) instead
 //! of OKAMI's K-means clusters of frame-to-frame track speeds; the RBF bandwidth is the median
-//! heuristic of ruptures' `CostRbf`;
-//! contact comes from the perception model's contact events (fingertip–surface distance below
-//! δ) instead of OKAMI's hand/object point counts; speeds and distances are in metres instead
-//! of pixels (thresholds [`MOVING_SPEED`], [`OBJECT_CONTACT_DISTANCE`]).
+//! heuristic of ruptures' `CostRbf`; contact comes from the perception model's contact events
+//! (fingertip–surface distance below δ, merged over short gaps) voted per segment, instead of
+//! OKAMI's hand/object point counts; the task-relevant objects (OKAMI/ORION ask a VLM) are
+//! those that moved and their references; speeds and distances are in metres instead of
+//! pixels (thresholds [`MOVING_SPEED`], [`OBJECT_CONTACT_DISTANCE`]); both arms move in a
+//! segment when their hands move comparably ([`BIMANUAL_RATIO`], for the bimanual task).
 
 use nalgebra::{Isometry3, Point3};
 use scenes::description::Side;
@@ -127,39 +131,6 @@ pub fn object_tracks(demo: &ObservedDemo, object: usize) -> Vec<Vec<Point3<f64>>
         .collect()
 }
 
-/// Mean keypoint speed per frame [m/s] (frame 0 repeats frame 1's).
-pub fn track_speed(tracks: &[Vec<Point3<f64>>], rate: f64) -> Vec<f64> {
-    let n = tracks.len();
-    let mut v: Vec<f64> = (1..n)
-        .map(|k| {
-            let m = tracks[k].len().max(1) as f64;
-            tracks[k]
-                .iter()
-                .zip(&tracks[k - 1])
-                .map(|(a, b)| (a - b).norm())
-                .sum::<f64>()
-                / m
-                * rate
-        })
-        .collect();
-    if let Some(&f) = v.first() {
-        v.insert(0, f);
-    }
-    v
-}
-
-/// The speed signal of every object with a cloud, one channel per object, `[frame][object]`.
-pub fn speed_signal(demo: &ObservedDemo) -> Vec<Vec<f64>> {
-    let n = demo.frames().len();
-    let chans: Vec<Vec<f64>> = (0..demo.objects().len())
-        .filter(|&o| !demo.objects()[o].cloud().is_empty())
-        .map(|o| track_speed(&object_tracks(demo, o), demo.rate()))
-        .collect();
-    (0..n)
-        .map(|k| chans.iter().map(|c| c[k]).collect())
-        .collect()
-}
-
 /// The reference object of a manipulation ending at `frame`: among the other objects, the one
 /// with the most keypoints within [`OBJECT_CONTACT_DISTANCE`] of the manipulated object's
 /// keypoints (ties and no contact: the nearest centroid).
@@ -231,10 +202,10 @@ pub struct Step {
 /// The segmentation both baselines start from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Segmentation {
-    /// Segment boundaries: `0 = b_0 < b_1 < … < b_m = last frame`; segment `i` is
-    /// `b_i..=b_{i+1}`.
+    /// Segment boundaries (the keyframes): `0 = b_0 < b_1 < … < b_m = last frame`; segment
+    /// `i` is `b_i..=b_{i+1}`.
     pub boundaries: Vec<usize>,
-    /// Change points of the object speed signal alone (part of `boundaries`).
+    /// Change points of the object speed signal.
     pub change_points: Vec<usize>,
     /// Objects that moved in the demonstration or are the reference of one that did (the
     /// task-relevant objects).
@@ -335,11 +306,11 @@ fn contact_frames(demo: &ObservedDemo, relevant: &[bool]) -> [Vec<Option<usize>>
     out
 }
 
-/// Segments the demonstration: boundaries from kernel change points of the smoothed object
-/// speeds ([`kernel_change_points`], OKAMI/ORION) and the edges of hand–object contact; each
-/// segment typed per hand as OKAMI's `plan_inference` does (manipulation when the hand is in
-/// contact, reach when it is in contact in the next segment, release when it was before, idle
-/// otherwise), with the moving arm(s), the manipulated object and its reference.
+/// Segments the demonstration: boundaries at the kernel change points of the smoothed object
+/// speeds ([`kernel_change_points`]); each segment typed per hand as OKAMI's `plan_inference`
+/// does (manipulation when the hand's contact vote passes, reach when it passes in the next
+/// segment, release when no contact follows a manipulation, idle otherwise), with the moving
+/// arm(s), the object in contact, whether it moved and its reference object.
 pub fn segment(demo: &ObservedDemo) -> Segmentation {
     let n = demo.frames().len();
     let no = demo.objects().len();
@@ -354,56 +325,48 @@ pub fn segment(demo: &ObservedDemo) -> Segmentation {
     let signal: Vec<Vec<f64>> = (0..n)
         .map(|k| with_cloud.iter().map(|&o| speeds[o][k]).collect())
         .collect();
-    let change_points = if n > 0 {
+    let change_points = if n > 0 && !with_cloud.is_empty() {
         kernel_change_points(&signal, CPD_PENALTY, CPD_MIN_SIZE)
     } else {
         vec![]
     };
     let mean =
         |o: usize, a: usize, b: usize| speeds[o][a..=b].iter().sum::<f64>() / (b - a + 1) as f64;
-    // Motion-only segments first: which objects move at all.
-    let mut cp_bounds = vec![0];
-    cp_bounds.extend(
+    let mut bounds = vec![0];
+    bounds.extend(
         change_points
             .iter()
             .copied()
             .filter(|&c| c > 0 && c < n.saturating_sub(1)),
     );
-    cp_bounds.push(n.saturating_sub(1));
+    bounds.push(n.saturating_sub(1));
+    bounds.dedup();
+    let segs: Vec<(usize, usize)> = bounds.windows(2).map(|w| (w[0], w[1])).collect();
+    // Task-relevant objects (the VLM's list in OKAMI/ORION): those that moved in a segment and
+    // their references.
     let mut relevant = vec![false; no];
-    for w in cp_bounds.windows(2) {
+    for &(a, b) in &segs {
         for &o in &with_cloud {
-            if mean(o, w[0], w[1]) > MOVING_SPEED {
+            if mean(o, a, b) > MOVING_SPEED {
                 relevant[o] = true;
             }
         }
     }
     let movers: Vec<usize> = (0..no).filter(|&o| relevant[o]).collect();
     for &o in &movers {
-        for k in 0..n {
-            if speeds[o][k] > MOVING_SPEED
-                && let Some(r) = reference_object(&tracks, o, k)
+        for &(a, b) in &segs {
+            if mean(o, a, b) > MOVING_SPEED
+                && let Some(r) = reference_object(&tracks, o, b)
             {
                 relevant[r] = true;
             }
         }
     }
     let contact = contact_frames(demo, &relevant);
-    let mut bounds: Vec<usize> = cp_bounds.clone();
-    for c in &contact {
-        for k in 1..n {
-            if c[k] != c[k - 1] {
-                bounds.push(if c[k].is_some() { k } else { k - 1 });
-            }
-        }
-    }
-    bounds.sort();
-    bounds.dedup();
     let palms = [
         palm_points(demo, Side::Left),
         palm_points(demo, Side::Right),
     ];
-    let segs: Vec<(usize, usize)> = bounds.windows(2).map(|w| (w[0], w[1])).collect();
     let vote = |h: usize, a: usize, b: usize| -> Option<usize> {
         let mut counts = vec![0usize; no];
         for f in contact[h][a..=b].iter().flatten() {
@@ -413,7 +376,7 @@ pub fn segment(demo: &ObservedDemo) -> Segmentation {
             .iter()
             .enumerate()
             .max_by_key(|(o, c)| (**c, std::cmp::Reverse(*o)))?;
-        (*c as f64 >= CONTACT_VOTE * (b - a + 1) as f64 && *c > 0).then_some(o)
+        (*c > 0 && *c as f64 >= CONTACT_VOTE * (b - a + 1) as f64).then_some(o)
     };
     let disp = |h: usize, a: usize, b: usize| -> f64 {
         match (palms[h][a], palms[h][b]) {
@@ -428,18 +391,18 @@ pub fn segment(demo: &ObservedDemo) -> Segmentation {
         for (h, side) in [Side::Left, Side::Right].into_iter().enumerate() {
             let here = vote(h, a, b);
             let next = segs.get(i + 1).and_then(|&(c, e)| vote(h, c, e));
-            let before = steps[h]
+            let last_held = steps[h]
                 .iter()
                 .rev()
                 .find(|s| s.kind == StepKind::Manipulation)
                 .and_then(|s| s.object);
-            let was_holding = steps[h]
+            let after_contact = steps[h]
                 .last()
                 .is_some_and(|s| matches!(s.kind, StepKind::Manipulation | StepKind::Release));
             let (kind, object) = match (here, next) {
                 (Some(o), _) => (StepKind::Manipulation, Some(o)),
                 (None, Some(o)) => (StepKind::Reach, Some(o)),
-                (None, None) if was_holding => (StepKind::Release, before),
+                (None, None) if after_contact => (StepKind::Release, last_held),
                 _ => (StepKind::Idle, None),
             };
             let moved = kind == StepKind::Manipulation
@@ -449,9 +412,9 @@ pub fn segment(demo: &ObservedDemo) -> Segmentation {
             } else {
                 None
             };
-            let moving = d[h] >= MIN_HAND_DISPLACEMENT
-                && d[h] >= BIMANUAL_RATIO * big
-                && kind != StepKind::Idle;
+            let moving = kind != StepKind::Idle
+                && d[h] >= MIN_HAND_DISPLACEMENT
+                && d[h] >= BIMANUAL_RATIO * big;
             steps[h].push(Step {
                 kind,
                 hand: side,

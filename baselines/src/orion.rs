@@ -15,10 +15,12 @@
 //!    touches at the grasp's end). Registration is geometric only, so a symmetric object's
 //!    orientation is ambiguous (ORION's stated limitation) and shows in the plan.
 //! 3. **Predicted keypoints**: the grasped object's demo keypoint tracks are carried into the
-//!    scene by the registration, blended from the grasped object's transform at the grasp's
-//!    start to the reference object's at its end by the fraction of the path travelled (our
-//!    reading of "warp the keypoint trajectories into the robot workspace": the place is
-//!    relative to the reference object, the pick relative to the object).
+//!    scene by its registration, and shifted, in proportion to the path travelled, so that
+//!    they end where the reference object's registration puts the demo's final keypoint
+//!    centroid (our reading of "warp the keypoint trajectories into the robot workspace": the
+//!    pick is relative to the object, the place relative to the reference object; rotations
+//!    come from the grasped object's registration alone, since a symmetric reference's
+//!    registered orientation is arbitrary).
 //! 4. **SE(3) object motion** ([`crate::se3_fit::fit_motion`]): per consecutive frame pair,
 //!    rotation first, then rotation and translation (ORION's two stages, in closed form).
 //! 5. **End-effector path**: the grasp frame — the midpoint of the human's thumb and index
@@ -63,10 +65,16 @@ pub const REACH_LEAD: f64 = 0.4;
 pub const WITHDRAW_TIME: f64 = 0.5;
 /// Orientation weight of the pose IK [m/rad] (as `direct`: 0.2 rad weighs like 4 cm).
 pub const ROTATION_WEIGHT: f64 = 0.2;
-/// A palm pose is unreachable when the IK ends farther than this [m] ...
-pub const IK_POSITION: f64 = 0.01;
-/// ... or turned more than this [rad] from it (ours).
-pub const IK_ROTATION: f64 = 0.15;
+/// A palm pose is unreachable (an IK failure, no plan) when the IK's nearest pose is farther
+/// than this [m] ...
+pub const IK_POSITION: f64 = 0.05;
+/// ... or turned more than this [rad] from it. Ours (ORION publishes none): a closer miss is
+/// executed as the IK's nearest pose, as an IK-driven controller does, and its consequence
+/// (a missed grasp, a wrong place) is judged physically; a farther one would not touch the
+/// object at all.
+pub const IK_ROTATION: f64 = 0.5;
+/// Restarts of the pose IK where the warm-started solve does not reach (ours).
+pub const IK_RESTARTS: usize = 12;
 /// Time of a joint-space reach or reset at least [s] (ours; slowed further by the rated
 /// speeds).
 pub const PRIMITIVE_TIME: f64 = 1.5;
@@ -191,6 +199,12 @@ impl Orion {
         for side in SIDES {
             let h = side_index(side);
             let steps = &seg.steps[h];
+            // The floor applies to the palm centre (hand-base poses carry it along).
+            let c = robot.side(side);
+            let home = robot.kinematics.fk(&robot.home_configuration());
+            let base_t_palm = home[c.hand_base].inverse() * home[c.palm_center];
+            let above_floor =
+                |base: Isometry3<f64>| above_floor(base * base_t_palm) * base_t_palm.inverse();
             let grasp_t_base = Isometry3::from_parts(
                 Translation3::from(robot_grasp_point(robot, side)),
                 nalgebra::UnitQuaternion::identity(),
@@ -240,14 +254,16 @@ impl Orion {
                     along.push(along.last().copied().unwrap_or(0.0) + (w[1] - w[0]).norm());
                 }
                 let total = along.last().copied().unwrap_or(0.0).max(1e-9);
+                // The end position relative to the reference: the demo's final keypoint
+                // centroid carried by the reference's registration instead of the object's.
+                let c_end = Point3::from(cent[cent.len() - 1]);
+                let shift = t_ref
+                    .map(|tr| tr * c_end - t_obj * c_end)
+                    .unwrap_or_else(Vector3::zeros);
                 let predicted: Vec<Vec<Point3<f64>>> = (start..=end)
                     .map(|k| {
                         let u = along[k - start] / total;
-                        let t = match t_ref {
-                            Some(tr) => t_obj.lerp_slerp(&tr, u),
-                            None => t_obj,
-                        };
-                        tracks[k].iter().map(|p| t * p).collect()
+                        tracks[k].iter().map(|p| t_obj * p + shift * u).collect()
                     })
                     .collect();
                 let weights: Vec<Vec<f64>> = predicted
@@ -354,11 +370,24 @@ impl Retargeter for Orion {
                 world_t_frame: *target,
                 rotation_weight: ROTATION_WEIGHT,
             };
-            let sol = if multistart {
-                scenes::ik::solve_multistart(&robot.kinematics, &c.arm_dofs, q, &t, &opts, 12)
-                    .unwrap_or_else(|e| e)
+            let local = solve(&robot.kinematics, &c.arm_dofs, q, q, &t, &opts);
+            let ok = |s: &scenes::ik::IkSolution| {
+                s.position_error <= IK_POSITION && s.rotation_error <= IK_ROTATION
+            };
+            // The warm-started solve first; where it is stuck (or for a free-space reach),
+            // deterministic restarts, the solution nearest the current configuration.
+            let sol = if multistart || !ok(&local) {
+                scenes::ik::solve_multistart(
+                    &robot.kinematics,
+                    &c.arm_dofs,
+                    q,
+                    &t,
+                    &opts,
+                    IK_RESTARTS,
+                )
+                .unwrap_or_else(|e| e)
             } else {
-                solve(&robot.kinematics, &c.arm_dofs, q, q, &t, &opts)
+                local
             };
             if sol.position_error > IK_POSITION || sol.rotation_error > IK_ROTATION {
                 return Err(MethodError::Ik {

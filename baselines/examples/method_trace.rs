@@ -75,9 +75,15 @@ fn main() {
                 )
             })
             .collect();
+        let tick =
+            ((f.time / out.plan.control_dt).round() as usize).min(out.plan.targets.len() - 1);
+        let pr = palm(&out.plan.targets[tick], scenes::description::Side::Right);
         println!(
-            "t={:6.2} R palm [{:.3} {:.3} {:.3}] contacts {} objs {}",
+            "t={:6.2} plan [{:.3} {:.3} {:.3}] R palm [{:.3} {:.3} {:.3}] contacts {} objs {}",
             f.time,
+            pr.x,
+            pr.y,
+            pr.z,
             r.x,
             r.y,
             r.z,

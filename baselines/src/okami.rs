@@ -47,7 +47,9 @@
 //! commands and its joint post-filter; both arms move in a segment where both hands move
 //! comparably (bimanual); warped palm poses are kept above a workspace floor
 //! ([`crate::timeline::PALM_FLOOR`]); a reach that starts with the hand still closed from a manipulation
-//! first opens it (the segment holds both the release and the next reach); the band remap is
+//! first opens it (the segment holds both the release and the next reach); a palm the IK
+//! leaves more than [`IK_ABORT`] from its target stops the robot there (the plan's last phase
+//! says so); the band remap is
 //! applied to the Inspire actuators in degrees with their URDF ranges as the output limits.
 
 use crate::diff_ik::{ArmTarget, DiffIk, DiffIkParams};
@@ -67,6 +69,14 @@ pub const MANIPULATION_LIFT: f64 = 0.05;
 pub const OUTLIER_WINDOW: usize = 5;
 pub const OUTLIER_STEP: f64 = 0.1;
 pub const OUTLIER_ROTATION: f64 = 0.5;
+/// A palm that the differential IK leaves farther than this from its warped target stops
+/// the robot there (a safety stop) [m]. Ours: OKAMI executes whatever its IK gives; here the
+/// arm is then stuck at a joint limit (the RM65's joint 1 sits 0.48 rad from its limit at
+/// home) and would flail towards the target. What was done before the stop is judged as
+/// usual (a stop after the last place can still succeed).
+pub const IK_ABORT: f64 = 0.1;
+/// How long the stopped robot holds before the plan ends [s] (ours).
+pub const STOP_HOLD: f64 = 0.5;
 /// OKAMI's finger scaling factors `[left, right]` (`smpl_gr1_warp_dex.yaml`).
 pub const FINGER_SCALE: [f64; 2] = [1.2, 1.8];
 /// dex-retargeting's output low-pass α in OKAMI's config.
@@ -464,7 +474,8 @@ impl Okami {
         );
         let mut closed = [false; 2];
         let nseg = seg.steps[0].len();
-        for i in 0..nseg {
+        let mut stopped: Option<(usize, Side, f64)> = None;
+        'segments: for i in 0..nseg {
             let steps: [&Step; 2] = [&seg.steps[0][i], &seg.steps[1][i]];
             let (a, b) = (steps[0].start, steps[0].end);
             tl.phase(&format!(
@@ -549,7 +560,11 @@ impl Okami {
                             upper_arm: u.zip(calib[h].0).map(|(u, c)| u * c),
                             forearm: f.zip(calib[h].1).map(|(f, c)| f * c),
                         };
-                        iks[h].track(&mut q, &target);
+                        let (pe, _) = iks[h].track(&mut q, &target);
+                        if pe > IK_ABORT {
+                            stopped = Some((k, side, pe));
+                            break;
+                        }
                         palms[h] = p[k - a];
                     }
                     if steps[h].kind == StepKind::Manipulation {
@@ -558,6 +573,9 @@ impl Okami {
                         }
                         closed[h] = true;
                     }
+                }
+                if stopped.is_some() {
+                    break 'segments;
                 }
                 tl.move_to(&q, 1.0 / demo.rate());
                 tl.sample(k, wrists_of(palms), arm_kp(k));
@@ -577,6 +595,13 @@ impl Okami {
             if close_any {
                 tl.move_to(&goal, 0.0);
             }
+        }
+        if let Some((k, side, pe)) = stopped {
+            // The safety stop: the robot holds where the IK could still follow.
+            tl.phase(&format!(
+                "ik stop at demo frame {k} ({side:?} palm {pe:.3} m from its target)"
+            ));
+            tl.hold(STOP_HOLD);
         }
         let (plan, reference) = tl.finish();
         reference

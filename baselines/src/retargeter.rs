@@ -85,6 +85,14 @@ pub enum MethodError {
         method: &'static str,
         detail: String,
     },
+    /// The demo and scene clouds of an object could not be registered (ORION's "missed
+    /// tracking").
+    #[error("{method}: registration of '{object}' failed: {detail}")]
+    Registration {
+        method: &'static str,
+        object: String,
+        detail: String,
+    },
 }
 
 /// A retargeting method.
@@ -104,6 +112,8 @@ pub fn all() -> Vec<Box<dyn Retargeter>> {
     vec![
         Box::new(crate::direct::Direct),
         Box::new(crate::objretarget::ObjRetarget::default()),
+        Box::new(crate::okami::Okami::default()),
+        Box::new(crate::orion::Orion::default()),
     ]
 }
 

@@ -162,6 +162,16 @@ pub struct DepthImage {
 /// Ray-casts a noise-free depth image of `world`. The world must have stepped at least once
 /// since its last collider was added (ray queries use the broad phase of the last step).
 pub fn render(world: &World, camera: &Camera) -> DepthImage {
+    render_impl(world, camera, true)
+}
+
+/// [`render`] as if the robot were out of the camera's view: its links neither return depth
+/// nor hide what lies behind them.
+pub fn render_without_robot(world: &World, camera: &Camera) -> DepthImage {
+    render_impl(world, camera, false)
+}
+
+fn render_impl(world: &World, camera: &Camera, robot: bool) -> DepthImage {
     let k = &camera.intrinsics;
     let origin = Point3::from(camera.world_t_camera.translation.vector);
     let mut depth = vec![0.0f32; k.width * k.height];
@@ -171,7 +181,12 @@ pub fn render(world: &World, camera: &Camera) -> DepthImage {
             let d_cam = k.pixel_ray(u, v);
             let dir = camera.world_t_camera.rotation * d_cam;
             let reach = k.max_depth * d_cam.norm();
-            if let Some(hit) = world.cast_ray(&origin, &dir, reach) {
+            let hit = if robot {
+                world.cast_ray(&origin, &dir, reach)
+            } else {
+                world.cast_ray_without_robot(&origin, &dir, reach)
+            };
+            if let Some(hit) = hit {
                 let z = hit.distance / d_cam.norm();
                 if z >= k.min_depth {
                     depth[v * k.width + u] = z as f32;

@@ -1270,11 +1270,40 @@ impl World {
         dir: &Vector3<f64>,
         max_dist: f64,
     ) -> Option<RayHit> {
+        self.cast_ray_filtered(origin, dir, max_dist, true)
+    }
+
+    /// [`World::cast_ray`] that passes through the robot's links (what a camera sees of the
+    /// scene when the robot is out of its view).
+    pub fn cast_ray_without_robot(
+        &self,
+        origin: &Point3<f64>,
+        dir: &Vector3<f64>,
+        max_dist: f64,
+    ) -> Option<RayHit> {
+        self.cast_ray_filtered(origin, dir, max_dist, false)
+    }
+
+    fn cast_ray_filtered(
+        &self,
+        origin: &Point3<f64>,
+        dir: &Vector3<f64>,
+        max_dist: f64,
+        robot: bool,
+    ) -> Option<RayHit> {
         let d = dir.try_normalize(1e-12)?;
         let ray = Ray::new(v32(&origin.coords), v32(&d));
-        let (h, hit) =
-            self.pw
-                .cast_ray_and_get_normal(&ray, max_dist as f32, true, QueryFilter::default())?;
+        let not_robot = |_: ColliderHandle, c: &Collider| {
+            !matches!(Tag::decode(c.user_data), Some(Tag::Robot(_)))
+        };
+        let filter = if robot {
+            QueryFilter::default()
+        } else {
+            QueryFilter::default().predicate(&not_robot)
+        };
+        let (h, hit) = self
+            .pw
+            .cast_ray_and_get_normal(&ray, max_dist as f32, true, filter)?;
         let tag = Tag::decode(self.pw.colliders.get(h)?.user_data)?;
         Some(RayHit {
             tag,

@@ -30,7 +30,7 @@ use crate::task::{Task, TaskScene};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use scenes::camera::{Camera, DepthNoise, render};
+use scenes::camera::{Camera, DepthNoise, render_without_robot};
 use scenes::description::Side;
 use scenes::human::{FINGERTIPS, HAND_KEYPOINTS};
 use scenes::objects::ObjectShape;
@@ -540,8 +540,13 @@ fn contact_events(
 
 /// Observes a trial's world at its start: each task object (roles except the water; each
 /// distractor on its own) with a tracked pose (the task's pose of that role plus tracking
-/// noise) and its segmented cloud from the head camera's depth image (robot occlusion
-/// included).
+/// noise) and its segmented cloud from the head camera's depth image. The scene is observed
+/// with the robot's arms out of the camera's view (as the demonstration's clouds are not
+/// hidden by the human's body): at the home pose the hands hang in front of the head camera
+/// and hid most of the table's right half (the mango, lemon, toy and medicine box often
+/// returned 0–20 points, `cargo run --release -p tasks --example scene_clouds`), which no
+/// experimenter would accept as a trial's start. Objects still hide each other and their
+/// own far sides.
 pub fn observe_scene(
     task: &dyn Task,
     scene: &TaskScene,
@@ -551,7 +556,7 @@ pub fn observe_scene(
     let seed = perception_seed(task.id(), demonstrator, scene.layout.trial);
     let mut n = rng(seed, 2);
     let camera = Camera::head_mounted();
-    let mut image = render(&scene.world, &camera);
+    let mut image = render_without_robot(&scene.world, &camera);
     if !config.ideal {
         image.add_noise(&config.depth_noise, &mut || n.sample());
     }

@@ -313,4 +313,34 @@ mod perception {
         }
         assert!(obs.object("water").is_none());
     }
+
+    #[test]
+    fn every_task_object_is_seen_by_the_camera() {
+        // Each object a method must find has a usable cloud in trials 0 and 1 of every task
+        // (with the robot's home pose in view, the hands hid the mango, lemon, toy and
+        // medicine box down to 0-20 points).
+        let robot = Arc::new(scenes::robot::RobotModel::project_default());
+        for task in tasks::task::all() {
+            for trial in 0..2 {
+                let layout = task.sample_layout(&robot, trial).unwrap();
+                let scene = task
+                    .build(
+                        robot.clone(),
+                        scenes::config::PhysicsConfig::default(),
+                        &layout,
+                    )
+                    .unwrap();
+                let obs = observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::ideal());
+                for o in obs.objects() {
+                    assert!(
+                        o.cloud().len() >= 40,
+                        "{} trial {trial}: {} has {} points",
+                        task.id(),
+                        o.name(),
+                        o.cloud().len()
+                    );
+                }
+            }
+        }
+    }
 }

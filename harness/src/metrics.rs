@@ -643,6 +643,7 @@ mod tests {
                     measured: vec![],
                     links: links.clone(),
                     objects: vec![Isometry3::translation(start.x + dx, start.y, start.z)],
+                    object_joints: vec![],
                     contacts,
                 }
             })

@@ -73,7 +73,7 @@ pub const ABLATIONS: [&str; 5] = [
 ];
 
 /// The column names of `trials.csv`.
-pub const COLUMNS: [&str; 24] = [
+pub const COLUMNS: [&str; 25] = [
     "task",
     "method",
     "variant",
@@ -81,6 +81,7 @@ pub const COLUMNS: [&str; 24] = [
     "trial",
     "seed",
     "success",
+    "success_once",
     "stage_1",
     "stage_2",
     "stage_3",
@@ -139,6 +140,7 @@ impl Row {
             r.key.trial.to_string(),
             format!("{:#018x}", r.seed),
             r.outcome.success.to_string(),
+            r.success_once.to_string(),
             stage(0),
             stage(1),
             stage(2),

@@ -40,6 +40,9 @@ pub struct TrialResult {
     /// The layout seed (from task and trial).
     pub seed: u64,
     pub outcome: Outcome,
+    /// The goal held at some moment of the episode ([`tasks::task::success_once`]); the
+    /// outcome's `success` is success-at-end.
+    pub success_once: bool,
     /// The method's error, when it produced no plan.
     pub plan_error: Option<String>,
     /// What the physics health monitor stopped the episode for, if it did.
@@ -141,6 +144,7 @@ pub fn run_trial_episode(
                     key: key.clone(),
                     seed: layout.seed,
                     outcome: Outcome::all_failed(task.stage_names(), FailureLabel::PlanFailed),
+                    success_once: false,
                     plan_error: Some(e.to_string()),
                     health: None,
                     metrics: Default::default(),
@@ -159,6 +163,7 @@ pub fn run_trial_episode(
             source: Box::new(source),
         })?;
     let outcome = task.evaluate(&scene, &log);
+    let success_once = outcome.success || tasks::task::success_once(task, &scene, &log);
     let metrics = crate::metrics::evaluate(&crate::metrics::MetricInput {
         log: &log,
         world: &scene.world,
@@ -170,6 +175,7 @@ pub fn run_trial_episode(
         key: key.clone(),
         seed: layout.seed,
         outcome,
+        success_once,
         plan_error: None,
         health: log.health.clone(),
         metrics,

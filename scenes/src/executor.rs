@@ -257,6 +257,8 @@ pub struct Frame {
     pub links: Vec<Isometry3<f64>>,
     /// World pose of every object.
     pub objects: Vec<Isometry3<f64>>,
+    /// Position of every object joint (e.g. the drawer's slide) [m or rad].
+    pub object_joints: Vec<f64>,
     pub contacts: Vec<LinkContact>,
 }
 
@@ -336,6 +338,9 @@ fn record(world: &World, commanded: &[f64]) -> Frame {
         links: world.link_poses(),
         objects: (0..world.num_objects())
             .map(|i| world.object_pose(i))
+            .collect(),
+        object_joints: (0..world.num_object_joints())
+            .map(|j| world.object_joint_position(j))
             .collect(),
         contacts,
     }

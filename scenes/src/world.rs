@@ -969,6 +969,11 @@ impl World {
         Ok(self.object_joints.len() - 1)
     }
 
+    /// Number of object joints.
+    pub fn num_object_joints(&self) -> usize {
+        self.object_joints.len()
+    }
+
     /// The spec an object joint was added with.
     pub fn object_joint_spec(&self, joint: usize) -> &ObjectJointSpec {
         &self.object_joints[joint].spec

@@ -186,7 +186,7 @@ impl Task for DrawerClose {
         let in_drawer = in_cavity(&drawer, &DRAWER_CAVITY, &bottom, 0.0)
             && released(last, b)
             && at_rest(&log.frames, b);
-        let closed = scene.world.object_joint_position(scene.joints["drawer"]) <= CLOSED_WITHIN;
+        let closed = last.object_joints[scene.joints["drawer"]] <= CLOSED_WITHIN;
         Outcome::from_stages(
             vec![
                 Stage {

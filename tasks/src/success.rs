@@ -201,6 +201,7 @@ mod tests {
             measured: vec![],
             links: vec![],
             objects,
+            object_joints: vec![],
             contacts,
         }
     }

@@ -204,7 +204,9 @@ pub trait Task: Send + Sync {
     ) -> Result<TaskScene, WorldError>;
     /// The task's steps at this layout (the demonstration script).
     fn script(&self, layout: &Layout) -> Vec<Step>;
-    /// Judges an episode on its recorded frames (the last frame is the state after settling).
+    /// Judges an episode on its recorded frames (the last frame is the state after settling),
+    /// reading only the log and the scene's indices and layout (never the world's current
+    /// state), so that [`success_once`] can judge prefixes.
     fn evaluate(&self, scene: &TaskScene, log: &EpisodeLog) -> Outcome;
     /// How the privileged oracle holds an object.
     fn grip(&self, object: &str) -> crate::oracle::Grip;
@@ -507,6 +509,27 @@ pub fn play(
         task: task.id().into(),
         source,
     })
+}
+
+/// Success-once: whether the task's whole goal held at any recorded moment of the episode
+/// (the episode judged as if it had ended at that frame: objects placed, released and at
+/// rest), where [`Task::evaluate`] judges its end (success-at-end). False for an episode the
+/// health monitor stopped. A task's `evaluate` reads only the log and the scene's indices and
+/// layout, so a prefix of the log is an episode that ended earlier.
+pub fn success_once(task: &dyn Task, scene: &TaskScene, log: &EpisodeLog) -> bool {
+    if log.health.is_some() {
+        return false;
+    }
+    // Judge the whole log, then ever shorter prefixes (one copy, frames popped off the end).
+    let mut prefix = log.clone();
+    while let Some(last) = prefix.frames.last() {
+        prefix.sim_time = last.time;
+        if task.evaluate(scene, &prefix).success {
+            return true;
+        }
+        prefix.frames.pop();
+    }
+    false
 }
 
 /// The plan of an idle robot: hold the home configuration for `duration` [s].

@@ -166,6 +166,44 @@ fn an_open_drawer_fails_stage_two() {
     }
 }
 
+/// Success-once vs success-at-end: the box lies in the shut drawer (a success), then the
+/// recorded drawer is pulled open again in the last frames: judged at its end the episode
+/// fails stage 2, but its goal held earlier; with the drawer open throughout it never held.
+#[test]
+fn success_once_sees_a_goal_that_held_before_the_end() {
+    for (opening, once) in [(0.0, true), (0.15, false)] {
+        let (t, mut scene) = drawer_scene(opening);
+        let d = scene.object("drawer");
+        let drawer = scene.world.object_pose(d);
+        let spot = drawer * Point3::new(-0.05, 0.0, 0.01);
+        scene
+            .world
+            .add_object(scenes::library::medicine_box(Isometry3::from_parts(
+                spot.coords.into(),
+                drawer.rotation,
+            )))
+            .unwrap();
+        let b = scene.world.num_objects() - 1;
+        scene.roles.insert("medicine_box".into(), vec![b]);
+        scene.world.step();
+        let r = scene.world.robot().clone();
+        let plan = task::idle_plan(&r, scene.world.config().control_dt(), 1.0);
+        let mut log = task::play(t.as_ref(), &mut scene, &plan).unwrap();
+        let j = scene.joints["drawer"];
+        let n = log.frames.len();
+        for f in &mut log.frames[n - 3..] {
+            f.object_joints[j] = 0.15;
+        }
+        let o = t.evaluate(&scene, &log);
+        assert!(!o.success && !o.stages[1].success, "{o:?}");
+        assert_eq!(
+            task::success_once(t.as_ref(), &scene, &log),
+            once,
+            "opening {opening}"
+        );
+    }
+}
+
 /// A bottle lying on its side with its water spilled on the table fails both stages. (The
 /// state is written into the recorded frames: knocking a full bottle over in the simulation
 /// sinks its 3 mm rim 2 cm into the table on impact, which the health monitor flags; see the

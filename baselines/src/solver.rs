@@ -58,9 +58,13 @@ const BOUND_TOLERANCE: f64 = 1e-12;
 /// Why a solve stopped and where.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LmReport {
+    /// The solution (within the bounds).
     pub x: Vec<f64>,
+    /// Its cost.
     pub cost: f64,
+    /// The cost at the (clamped) start.
     pub initial_cost: f64,
+    /// Steps tried (accepted and rejected).
     pub iterations: usize,
     /// A tolerance was met (rather than the iteration cap or the damping blowing up).
     pub converged: bool,
@@ -218,7 +222,9 @@ pub fn minimize_dense<P: DenseProblem>(
 /// A trajectory problem: `frames` frames of `dofs` variables each; frame `t`'s residual
 /// depends on its own variables only (couplings between frames are the [`Smoothing`] terms).
 pub trait TrajectoryProblem {
+    /// Number of frames.
     fn frames(&self) -> usize;
+    /// Variables per frame.
     fn dofs(&self) -> usize;
     /// Residual length of every frame.
     fn residual_len(&self) -> usize;
@@ -237,7 +243,9 @@ pub trait TrajectoryProblem {
 /// acceleration · Σ_t ‖q_{t+1} − 2 q_t + q_{t−1}‖²` (per-dof weights multiply both).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Smoothing {
+    /// Weight of the first differences.
     pub velocity: f64,
+    /// Weight of the second differences.
     pub acceleration: f64,
     /// Per-dof factor on both terms (empty = all 1).
     pub dof_weights: Vec<f64>,

@@ -42,8 +42,11 @@ pub enum HandPoint {
 /// points it maps onto, with a weight.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VectorPair {
+    /// Human keypoints (origin, target), MANO indices.
     pub human: (usize, usize),
+    /// Robot points (origin, target).
     pub robot: (HandPoint, HandPoint),
+    /// Weight w_i of the vector.
     pub weight: f64,
 }
 
@@ -80,6 +83,7 @@ pub const DEX_RETARGETING_PREVIOUS_WEIGHT: f64 = 4e-3;
 /// The vector set and weights.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VectorHandConfig {
+    /// The vector set.
     pub vectors: Vec<VectorPair>,
     /// Human vectors are multiplied by this.
     pub scale: f64,
@@ -87,6 +91,7 @@ pub struct VectorHandConfig {
     pub huber_delta: f64,
     /// Weight λ_prev of ‖q − q_prev‖².
     pub previous_weight: f64,
+    /// Solver settings.
     pub options: LmOptions,
 }
 
@@ -112,12 +117,16 @@ impl Default for VectorHandConfig {
 /// polytope-cluster solve of ObjRetarget).
 #[derive(Debug, Clone)]
 pub struct HandKinematics {
+    /// Which hand.
     pub side: Side,
+    /// The hand-base → palm centre and fingertips chain over the actuators.
     pub chain: Chain,
     /// Configuration indices of the actuators (the project's order: thumb yaw, thumb pitch,
     /// index, middle, ring, pinky).
     pub dofs: Vec<usize>,
+    /// Actuator limits (URDF).
     pub lower: Vec<f64>,
+    /// See `lower`.
     pub upper: Vec<f64>,
     /// Chain target index of [`HandPoint::PalmCenter`] and of the five tips; the base is
     /// the chain's base.
@@ -127,6 +136,7 @@ pub struct HandKinematics {
 }
 
 impl HandKinematics {
+    /// The kinematics of one hand of `robot`.
     pub fn new(robot: &RobotModel, side: Side) -> Self {
         let c: &SideChain = robot.side(side);
         let mut targets = vec![c.palm_center];
@@ -195,7 +205,9 @@ impl HandKinematics {
 /// The vector retargeter of one robot (both hands).
 #[derive(Debug, Clone)]
 pub struct VectorHand {
+    /// Vector set and weights.
     pub config: VectorHandConfig,
+    /// Left and right hand kinematics.
     pub hands: [HandKinematics; 2],
 }
 
@@ -204,7 +216,9 @@ pub struct VectorHand {
 pub struct VectorHandSolution {
     /// Actuator values (thumb yaw, thumb pitch, index, middle, ring, pinky) [rad].
     pub actuators: Vec<f64>,
+    /// The cost C(q) at the solution.
     pub cost: f64,
+    /// Solver steps.
     pub iterations: usize,
 }
 
@@ -267,6 +281,7 @@ impl DenseProblem for Problem<'_> {
 }
 
 impl VectorHand {
+    /// The retargeter of `robot`'s two hands.
     pub fn new(robot: &RobotModel, config: VectorHandConfig) -> Self {
         Self {
             config,

@@ -37,14 +37,20 @@ const TIP0: usize = 4;
 /// One arm's kinematics from the world root over its 6 joints.
 #[derive(Debug, Clone)]
 pub struct ArmKinematics {
+    /// Which arm.
     pub side: Side,
+    /// Root → shoulder, elbow, wrist, hand base and fingertips over the arm joints.
     pub chain: Chain,
+    /// Configuration indices of the arm joints.
     pub dofs: Vec<usize>,
+    /// Joint limits (URDF).
     pub lower: Vec<f64>,
+    /// See `lower`.
     pub upper: Vec<f64>,
 }
 
 impl ArmKinematics {
+    /// The kinematics of one arm of `robot`.
     pub fn new(robot: &RobotModel, side: Side) -> Self {
         let c = robot.side(side);
         let root = robot

@@ -26,7 +26,9 @@
 //! the demonstration is not adapted: its reference is the shoulder-mapped demonstration.
 //! Distractors (`distractor_*`) differ between layouts and are never anchors.
 
-use super::config::{ANCHOR_POWER, ANCHOR_SOFTENING, CARRY_MOTION, FREE_SPACE_DISTANCE};
+use super::config::{
+    ANCHOR_POWER, ANCHOR_SOFTENING, CARRY_MOTION, FREE_SPACE_DISTANCE, LIFT_MOTION,
+};
 use crate::human_map::{ArmMap, SIDES, hand_frame, side_index};
 use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use scenes::description::Side;
@@ -54,6 +56,10 @@ pub struct Adapted {
     pub interaction: [Vec<f64>; 2],
     /// Whether the side has any contact event (then its reference is adapted).
     pub active: [bool; 2],
+    /// Grasp and release frames of carried objects, in order: the first frame the carried
+    /// object has moved `config::LIFT_MOTION` from where it was grasped, and the event's last
+    /// frame (the scheduler lets the hand close / open there before the arm goes on).
+    pub holds: Vec<usize>,
 }
 
 /// A contact event's object (demo index) and the map from its demo frame to its trial pose.
@@ -116,6 +122,7 @@ pub fn adapt(
         contact: [vec![None; n], vec![None; n]],
         interaction: [vec![], vec![]],
         active: [false; 2],
+        holds: vec![],
     };
     let mut palm_t_base = [Isometry3::identity(); 2];
     for side in SIDES {
@@ -194,6 +201,18 @@ pub fn adapt(
     for h in 0..2 {
         out.active[h] = events.iter().any(|e| e.side == h);
     }
+    for e in events.iter().filter(|e| e.carried) {
+        let Some(o) = e.obj else { continue };
+        let p0 = frames[e.start].objects()[o].translation.vector;
+        if let Some(k) = (e.start..=e.end)
+            .find(|&k| (frames[k].objects()[o].translation.vector - p0).norm() > LIFT_MOTION)
+        {
+            out.holds.push(k);
+        }
+        out.holds.push(e.end);
+    }
+    out.holds.sort_unstable();
+    out.holds.dedup();
     let mut predicted: Vec<Isometry3<f64>> = objects.iter().map(|o| o.1).collect();
     let mut grasp_anchor: [Option<GraspAnchor>; 2] = [None, None];
     for (k, frame) in frames.iter().enumerate() {

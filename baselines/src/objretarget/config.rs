@@ -78,6 +78,14 @@ pub const TABLE_CLEARANCE: f64 = 0.01;
 /// the robot's hand controller gain, not an observation of the trial). Half the rating: a
 /// firm hold that leaves the servo headroom.
 pub const GRIP_EFFORT_FRACTION: f64 = 0.5;
+/// A carried object has been lifted once its tracked demo pose moved this far from where it was
+/// grasped [m] (a third of `CARRY_MOTION`).
+pub const LIFT_MOTION: f64 = 0.01;
+/// At each grasp (the lift frame) and release (the event's last frame) of a carried object the
+/// scheduler holds the arm while the hand moves to its command at its rated speed, plus this
+/// settle time [s] (the finger servos' step response, ~0.2 s at k = 5 N·m/rad with the URDF
+/// inertias, rounded up).
+pub const HOLD_SETTLE: f64 = 0.3;
 /// Time to move from home to the first frame's configuration [s] (at least; longer when a
 /// joint would exceed its rated speed).
 pub const APPROACH_TIME: f64 = 1.5;

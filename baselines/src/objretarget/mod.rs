@@ -32,12 +32,13 @@
 //!    tetrahedra (palm centre, fingertip, adjacent fingertip, contact centroid), `Σ_f w_f
 //!    (L_edge + λ L_pose)` over the 6 actuators within limits, with the robot palm where the
 //!    refined arm puts it and the human vertices carried to the trial object. **Choice:** the
-//!    local frames of L_pose are per tetrahedron (see `polytope`). **Addition (grip):** the
-//!    solve reproduces the touch geometry, and a position-controlled hand commanded to where
-//!    its fingers touch presses with no force; each contacting finger's actuator (the thumb's
-//!    pitch for the thumb) is therefore commanded `config::GRIP_EFFORT_FRACTION` × its rated
-//!    effort / the finger servo stiffness past the solution (≈ 0.09 rad for the index), the
-//!    squeeze the servo turns into half its rated torque once the object stops the finger.
+//!    local frames of L_pose are per tetrahedron (see `polytope`). **Addition (grip), in
+//!    every contact frame whichever hand module made the command:** a position-controlled
+//!    hand commanded to where its fingers touch presses with no force, so each finger the
+//!    demonstration has in contact (the thumb through its pitch) is commanded
+//!    `config::GRIP_EFFORT_FRACTION` × its rated effort / the finger servo stiffness past the
+//!    command (≈ 0.09 rad for the index): the squeeze the servo turns into half its rated
+//!    torque once the object stops the finger.
 //! 6. Scheduler: one clock for both arms and hands. Arms follow step 4. Each hand follows
 //!    step 2 outside contact and step 5 inside each contact event of the demo (the perception
 //!    model's events: interaction distance below δ), switching back after release, for every
@@ -45,7 +46,10 @@
 //!    least `config::APPROACH_TIME`, longer if a joint would exceed its rated speed), then plays
 //!    the frames, uniformly slowed if an arm joint would exceed `SPEED_MARGIN` of its rated
 //!    speed (the [`Reference`] times say so); hand commands are slew-limited at that fraction
-//!    of their rated speed.
+//!    of their rated speed. At each grasp (the frame a carried object starts to move) and
+//!    release of a carried object the arm holds while the hand reaches its command at that
+//!    speed plus `config::HOLD_SETTLE` (the demonstration's hand closes and lifts within a
+//!    few frames; the robot's fingers cannot), and the reference times include the holds.
 //!
 //! Ablations ([`config::ABLATIONS`]): `arm-init` (refinement starts from the home
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the
@@ -66,7 +70,9 @@ use crate::retargeter::{MethodError, MethodInput, MethodOutput, Reference, Retar
 use crate::solver::{LmReport, Smoothing, minimize_dense, minimize_trajectory};
 use crate::vector_hand::{HandKinematics, HandPoint, VectorHand};
 use arm::{ArmKinematics, InitProblem, RefineProblem, plane_weights};
-use config::{ABLATIONS, APPROACH_TIME, ObjRetargetConfig, SPEED_MARGIN, TABLE_CLEARANCE};
+use config::{
+    ABLATIONS, APPROACH_TIME, HOLD_SETTLE, ObjRetargetConfig, SPEED_MARGIN, TABLE_CLEARANCE,
+};
 use nalgebra::{Isometry3, Point3};
 use polytope::{ADJACENT, PolytopeProblem, Tetrahedron, detect_contacts};
 use scenes::executor::{Phase, RobotPlan};
@@ -106,6 +112,8 @@ pub struct Retargeted {
     pub refinement: [LmReport; 2],
     /// Frames whose hand command came from the polytope solve, per side.
     pub polytope_frames: [Vec<usize>; 2],
+    /// Frames where the scheduler holds the arm for the hand (grasps and releases).
+    pub holds: Vec<usize>,
 }
 
 fn missing(what: &str) -> MethodError {
@@ -333,9 +341,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 map.point(side, &body[s + 2]),
             ]);
             let mut cmd = init_hand[k].clone();
-            if cfg.hand_geometry
-                && let Some((o, delta)) = adapted.contact[h][k]
-            {
+            if let Some((o, delta)) = adapted.contact[h][k] {
                 let obj = &demo.objects()[o];
                 let carry = frames[k].objects()[o] * obj.pose().inverse();
                 let mut cloud: Vec<Point3<f64>> = obj.cloud().iter().map(|p| carry * p).collect();
@@ -361,7 +367,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                         })
                     })
                     .collect();
-                if !tetrahedra.is_empty() {
+                if cfg.hand_geometry && !tetrahedra.is_empty() {
                     let start = match &last_poly {
                         Some((j, q)) if *j + 1 == k => q.clone(),
                         _ => init_hand[k].clone(),
@@ -379,12 +385,13 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                         minimize_dense(&mut p, &start, &hand.lower, &hand.upper, &cfg.hand_options);
                     last_poly = Some((k, sol.x.clone()));
                     cmd = sol.x;
-                    // Grip: contacting fingers commanded past the touch geometry.
-                    for t in &tetrahedra {
-                        let a = if t.finger == 0 { 1 } else { t.finger + 1 };
-                        cmd[a] = (cmd[a] + squeeze[a]).min(hand.upper[a]);
-                    }
                     poly_frames[h].push(k);
+                }
+                // Grip (whichever hand module made the command): each finger the
+                // demonstration has in contact is commanded past its solution by the squeeze.
+                for t in &tetrahedra {
+                    let a = if t.finger == 0 { 1 } else { t.finger + 1 };
+                    cmd[a] = (cmd[a] + squeeze[a]).min(hand.upper[a]);
                 }
             }
             for (i, &d) in c.hand_dofs.iter().enumerate() {
@@ -403,6 +410,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         init: init_all,
         refinement: [left, right],
         polytope_frames: poly_frames,
+        holds: adapted.holds,
     })
 }
 
@@ -448,11 +456,43 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
     }
     let t0 = r.times[0];
     let t_end = r.times[r.times.len() - 1];
-    let follow_ticks = ((t_end - t0) * scale / dt).floor() as usize;
-    let mut j = 0;
     let n = r.frames.len();
+    // Holds: (demo time, duration) — the hand's move from the previous hold (or the start)
+    // to this frame's command at its rated speed, plus the settle time.
+    let mut holds: Vec<(f64, f64)> = vec![];
+    let mut prev_frame = 0;
+    for &k in &r.holds {
+        let mut need: f64 = 0.0;
+        for &d in &hand_dofs {
+            let span = (r.frames[prev_frame..=k].iter().map(|q| q[d]))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v), hi.max(v))
+                });
+            need = need.max((span.1 - span.0) / rated(d));
+        }
+        holds.push((r.times[k], need + HOLD_SETTLE));
+        prev_frame = k;
+    }
+    let total_hold: f64 = holds.iter().map(|h| h.1).sum();
+    // Plan time since the follow phase began → demo time.
+    let to_demo = |tau: f64| {
+        let mut acc = 0.0;
+        for &(th, dur) in &holds {
+            let at = (th - t0) * scale + acc;
+            if tau < at {
+                break;
+            }
+            if tau < at + dur {
+                return th;
+            }
+            acc += dur;
+        }
+        t0 + (tau - acc) / scale
+    };
+    let follow_ticks = (((t_end - t0) * scale + total_hold) / dt).floor() as usize;
+    let mut j = 0;
     for k in 0..=follow_ticks {
-        let t = t0 + k as f64 * dt / scale;
+        let t = to_demo(k as f64 * dt).min(t_end);
         while j + 2 < n && r.times[j + 1] <= t {
             j += 1;
         }

@@ -3,8 +3,8 @@
 //! from keypoints, the human-to-robot arm mapping; [`solver`]: the bounded dense and banded
 //! trajectory Levenberg–Marquardt; [`chain`]: partial kinematics for solvers; [`vector_hand`]:
 //! vector-based hand retargeting). Methods so far: [`direct`] (the paper's
-//! Fig. 1(a)(b) conventional pipeline, the floor). ObjRetarget, OKAMI-style and ORION-style
-//! come with their issues.
+//! Fig. 1(a)(b) conventional pipeline, the floor) and [`objretarget`] (the paper's method,
+//! with its ablation switches). OKAMI-style and ORION-style come with their issues.
 pub mod chain;
 pub mod direct;
 pub mod human_map;

@@ -5,7 +5,7 @@
 //! vector-based hand retargeting; [`segment`], [`registration`], [`se3_fit`], [`diff_ik`],
 //! [`timeline`]: the OKAMI/ORION building blocks). Methods so far: [`direct`] (the paper's
 //! Fig. 1(a)(b) conventional pipeline, the floor), [`okami`] (OKAMI-style) and [`orion`]
-//! (ORION-style), [`objretarget`] (the paper's method).
+//! (ORION-style), [`objretarget`] (the paper's method, with its ablation switches).
 pub mod chain;
 pub mod diff_ik;
 pub mod direct;

@@ -33,6 +33,40 @@ fn main() {
             println!("  contact {:?} {} {}..{}", c.hand, c.object, c.start, c.end);
         }
         let seg = segment(&obs);
+        // The human palm point and grasp point relative to the grasped object's cloud centroid
+        // at each reach's end.
+        for (h, st) in seg.steps.iter().enumerate() {
+            let side = [
+                scenes::description::Side::Left,
+                scenes::description::Side::Right,
+            ][h];
+            let palms = baselines::segment::palm_points(&obs, side);
+            for s in st
+                .iter()
+                .filter(|s| s.kind == baselines::segment::StepKind::Reach)
+            {
+                let Some(o) = s.object else { continue };
+                let ob = &obs.objects()[o];
+                let c = ob
+                    .centroid()
+                    .map(|c| obs.frames()[s.end].objects()[o] * (ob.pose().inverse() * c));
+                if let (Some(c), Some(p)) = (c, palms[s.end]) {
+                    let d = p - c;
+                    let tip = obs.frames()[s.end]
+                        .hand(side)
+                        .map(|kp| (kp[4].coords + kp[8].coords) * 0.5 - c.coords);
+                    println!(
+                        "  reach end {} palm - centroid [{:.3} {:.3} {:.3}] grasp pt - centroid {:?} centroid z {:.3}",
+                        s.end,
+                        d.x,
+                        d.y,
+                        d.z,
+                        tip.map(|t| [t.x, t.y, t.z]),
+                        c.z
+                    );
+                }
+            }
+        }
         for o in 0..obs.objects().len() {
             let sp = baselines::segment::smoothed_speed(
                 &baselines::segment::object_tracks(&obs, o),

@@ -19,8 +19,13 @@ fn main() {
     let mut scene = task
         .build(robot.clone(), physics.clone(), &layout)
         .expect("scene");
-    let od = observe_demo(&demo, trial, &PerceptionConfig::default());
-    let os = observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::default());
+    let pc = if std::env::var("IDEAL").is_ok() {
+        PerceptionConfig::ideal()
+    } else {
+        PerceptionConfig::default()
+    };
+    let od = observe_demo(&demo, trial, &pc);
+    let os = observe_scene(task.as_ref(), &scene, "1", &pc);
     for o in os.objects() {
         let c = o.centroid();
         println!(
@@ -45,6 +50,13 @@ fn main() {
         let q = &out.plan.targets[p.start_tick.min(out.plan.targets.len() - 1)];
         let r = palm(q, scenes::description::Side::Right);
         let l = palm(q, scenes::description::Side::Left);
+        let hand: Vec<String> = robot
+            .side(scenes::description::Side::Right)
+            .hand_dofs
+            .iter()
+            .map(|&d| format!("{:.2}", q[d]))
+            .collect();
+        println!("  right hand at phase start [{}]", hand.join(" "));
         println!(
             "phase {:5} t={:6.2} {}: R palm [{:.3} {:.3} {:.3}] L palm [{:.3} {:.3} {:.3}]",
             p.start_tick,

@@ -30,14 +30,20 @@
 //!    MANO keypoints 3, 7, 11, 15, 19), scaling 1.2 (left) / 1.8 (right), output low-pass
 //!    α = 0.2, and optionally ([`OkamiParams::remap`], on by default as in OKAMI's config;
 //!    ablation `no-remap` turns it off) OKAMI's `GR1DexRetargetFilter` re-mapping ([`remap`]).
+//!    Ablation `dex-scale` uses dex-retargeting's Inspire scaling 1.15 on both hands instead:
+//!    with OKAMI's 1.8 the right hand's targets are longer than the Inspire fingers can be
+//!    when curled, so its raw solution stays within ~0.1 rad of open on a human power grasp
+//!    (measured on the fruit_place demo, ideal perception) and even the re-mapping leaves
+//!    the fingers open.
 //!    During a reach the fingers are held; once the reach has arrived they move open-loop to
 //!    the end-of-reach retargeted pose; during manipulation they follow the retargeted pose per
 //!    frame; a release opens them linearly (OKAMI: over 5 commands at 20 Hz, here at least that
 //!    and no faster than the fingers' rated speed).
 //!
 //! Adaptations (each named where it is implemented): the palm frame is the robot's
-//! `palm_center` link and the human palm point the mean of the four finger MCPs (OKAMI's palm
-//! point); the human's palm orientation is the keypoint hand frame (shared convention with the
+//! `palm_center` link and the human palm point the same construction on the human hand (mean
+//! of the wrist and the four MCPs; OKAMI matches the MCP mean to a virtual palm frame 12 cm
+//! along GR1's hand); the human's palm orientation is the keypoint hand frame (shared convention with the
 //! robot hand base, so no T-pose calibration); the upper-arm/forearm orientation targets are
 //! frames on the human's shoulder–elbow and elbow–wrist segments, calibrated once so that the
 //! first demo frame maps onto the robot's home links (OKAMI calibrates against a T-pose);
@@ -57,7 +63,9 @@ use crate::human_map::{ArmMap, SIDES, hand_frame, side_index};
 use crate::retargeter::{MethodError, MethodInput, MethodOutput, Retargeter};
 use crate::segment::{Segmentation, Step, StepKind, palm_points, segment};
 use crate::timeline::{Timeline, above_floor};
-use crate::vector_hand::{HandPoint, VectorHand, VectorHandConfig, VectorPair};
+use crate::vector_hand::{
+    DEX_RETARGETING_INSPIRE_SCALE, HandPoint, VectorHand, VectorHandConfig, VectorPair,
+};
 use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use scenes::description::Side;
 use scenes::human::shoulder_index;
@@ -388,13 +396,16 @@ impl Retargeter for Okami {
     }
 
     fn ablations(&self) -> &'static [&'static str] {
-        &["no-remap"]
+        &["no-remap", "dex-scale"]
     }
 
     fn plan(&self, input: &MethodInput) -> Result<MethodOutput, MethodError> {
         let mut me = self.clone();
         if input.ablations.iter().any(|a| a == "no-remap") {
             me.params.remap = false;
+        }
+        if input.ablations.iter().any(|a| a == "dex-scale") {
+            me.params.finger_scale = [DEX_RETARGETING_INSPIRE_SCALE; 2];
         }
         me.plan_with(input)
     }

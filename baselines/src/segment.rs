@@ -254,18 +254,20 @@ pub fn smoothed_speed(tracks: &[Vec<Point3<f64>>], rate: f64) -> Vec<f64> {
         .collect()
 }
 
-/// The palm point of observed hand keypoints (mean of the four finger MCPs, OKAMI's palm
-/// point) per frame, the last detection repeated over dropped frames.
+/// The palm centre of observed hand keypoints per frame (the project's convention, the mean
+/// of the wrist and the four finger MCPs, which is where the robot's `palm_center` link sits
+/// on its own hand; OKAMI's palm point is the mean of the MCPs alone, matched to a virtual palm
+/// frame on the robot), the last detection repeated over dropped frames.
 pub fn palm_points(demo: &ObservedDemo, side: Side) -> Vec<Option<Point3<f64>>> {
     let mut last = None;
     demo.frames()
         .iter()
         .map(|f| {
             if let Some(kp) = f.hand(side) {
-                let c = [5, 9, 13, 17]
+                let c = [0, 5, 9, 13, 17]
                     .iter()
                     .fold(nalgebra::Vector3::zeros(), |a, &i| a + kp[i].coords)
-                    / 4.0;
+                    / 5.0;
                 last = Some(Point3::from(c));
             }
             last

@@ -51,6 +51,19 @@ fn main() {
                     .centroid()
                     .map(|c| obs.frames()[s.end].objects()[o] * (ob.pose().inverse() * c));
                 if let (Some(c), Some(p)) = (c, palms[s.end]) {
+                    if let Some(kp) = obs.frames()[s.end].hand(side)
+                        && let Some(fr) = baselines::human_map::hand_frame(kp, side)
+                    {
+                        let x = fr.rotation * nalgebra::Vector3::x();
+                        let z = fr.rotation * nalgebra::Vector3::z();
+                        let to_obj = (c.coords - fr.translation.vector).normalize();
+                        println!(
+                            "  hand x (palm normal) {:.2?} z {:.2?} x.(object - wrist) {:.2}",
+                            x.as_slice(),
+                            z.as_slice(),
+                            x.dot(&to_obj)
+                        );
+                    }
                     let d = p - c;
                     let tip = obs.frames()[s.end]
                         .hand(side)

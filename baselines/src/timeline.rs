@@ -94,7 +94,8 @@ impl<'a> Timeline<'a> {
         }
         let t0 = self.t;
         let t1 = t0 + d;
-        let mut k = self.targets.len() + 1;
+        // Tick `k` is at plan time `k · dt` (tick 0, the plan's first target, at time 0).
+        let mut k = self.targets.len();
         while (k as f64) * self.dt <= t1 + 1e-9 {
             let u = ((k as f64 * self.dt - t0) / d).clamp(0.0, 1.0);
             self.targets.push(
@@ -114,7 +115,6 @@ impl<'a> Timeline<'a> {
     pub fn hold(&mut self, duration: f64) {
         let q = self.q.clone();
         self.move_to(&q, duration);
-        // `move_to` with an unchanged goal still advances the clock.
     }
 
     /// Records a reference sample at the current time.
@@ -175,5 +175,21 @@ mod tests {
             prev = t[d];
         }
         assert!((plan.targets.last().unwrap()[d] - goal[d]).abs() < 1e-12);
+    }
+
+    #[test]
+    fn tick_k_is_at_plan_time_k_dt() {
+        let robot = RobotModel::project_default();
+        let q0 = robot.home_configuration();
+        let mut tl = Timeline::new(&robot, 0.01, q0.clone());
+        let d = robot.side(scenes::description::Side::Left).hand_dofs[2];
+        let mut goal = q0.clone();
+        goal[d] += 0.5;
+        tl.move_to(&goal, 1.0);
+        assert!((tl.time() - 1.0).abs() < 1e-12);
+        let (plan, _) = tl.finish();
+        assert_eq!(plan.targets.len(), 101);
+        assert_eq!(plan.targets[0], q0);
+        assert!((plan.targets[50][d] - (q0[d] + 0.25)).abs() < 1e-9);
     }
 }

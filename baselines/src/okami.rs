@@ -617,7 +617,10 @@ impl Okami {
         let (plan, reference) = tl.finish();
         reference
             .validate()
-            .map_err(|e| missing(format!("a consistent reference ({e})")))?;
+            .map_err(|detail| MethodError::Reference {
+                method: "okami",
+                detail,
+            })?;
         Ok(MethodOutput { plan, reference })
     }
 }

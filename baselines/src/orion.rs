@@ -503,7 +503,10 @@ impl Retargeter for Orion {
         let (plan, reference) = tl.finish();
         reference
             .validate()
-            .map_err(|e| fail(format!("a consistent reference ({e})")))?;
+            .map_err(|detail| MethodError::Reference {
+                method: "orion",
+                detail,
+            })?;
         Ok(MethodOutput { plan, reference })
     }
 }

@@ -88,6 +88,11 @@ pub enum MethodError {
         object: String,
         detail: String,
     },
+    #[error("{method}: invalid reference: {detail}")]
+    Reference {
+        method: &'static str,
+        detail: String,
+    },
 }
 
 /// A retargeting method.

@@ -53,6 +53,256 @@ enum Command {
     /// Run paired trials of tasks × methods and write DIR/trials.csv, config.toml,
     /// provenance.json.
     Run(RunArgs),
+    /// Run every trial behind the paper's Tables I–III and Fig. 5 and write them (with
+    /// trials.csv) into DIR.
+    Paper {
+        /// Trials per cell.
+        #[arg(long, default_value_t = 20)]
+        trials: u64,
+        /// First trial index.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Fig. 5's tasks, comma-separated.
+        #[arg(long, default_value = "fruit_place,pour_water,drawer_close")]
+        fig5_tasks: String,
+        /// Worker threads (results do not depend on it); default: all cores.
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Skip trials already in DIR.
+        #[arg(long)]
+        resume: bool,
+        /// Run the deterministic slice i of n (default: from Slurm / Kubernetes variables);
+        /// `objr merge` then writes the tables.
+        #[arg(long)]
+        shard: Option<String>,
+        /// Output directory.
+        #[arg(long, default_value = "results/paper")]
+        out: std::path::PathBuf,
+    },
+    /// Combine shard directories into one (checks completeness and matching provenance).
+    Merge {
+        /// The shards' run directories.
+        #[arg(required = true)]
+        dirs: Vec<std::path::PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: std::path::PathBuf,
+    },
+    /// Compare a run with the committed reference: exact per-trial match and statistical
+    /// floors (exit 1 on a regression).
+    Check {
+        /// The reference directory (trials.csv, optional floors.toml).
+        #[arg(long)]
+        reference: std::path::PathBuf,
+        /// The run directory to check.
+        #[arg(long)]
+        run: std::path::PathBuf,
+    },
+    /// Re-run one trial bit for bit and write its Foxglove MCAP recording.
+    Replay {
+        /// Trial key task/method/variant/demonstrator/trial (e.g. fruit_place/direct/full/1/0).
+        key: String,
+        /// Output MCAP file.
+        #[arg(long)]
+        mcap: std::path::PathBuf,
+        /// The run directory the trial came from: its configuration is used and the row is
+        /// compared with its trials.csv (exit 1 if it differs).
+        #[arg(long)]
+        run: Option<std::path::PathBuf>,
+    },
+    /// Write Tables I–III, Fig. 5 and the paired tests from DIR/trials.csv.
+    Report {
+        /// A run directory (with trials.csv).
+        dir: std::path::PathBuf,
+        /// Where to write the tables (default: DIR).
+        #[arg(long)]
+        out: Option<std::path::PathBuf>,
+        /// The demonstrator of Tables I–III.
+        #[arg(long, default_value = "1")]
+        demonstrator: String,
+        /// Fig. 5's tasks, comma-separated.
+        #[arg(long, default_value = "fruit_place,pour_water,drawer_close")]
+        fig5_tasks: String,
+    },
+}
+
+fn merge(dirs: &[std::path::PathBuf], out: &std::path::Path) -> ExitCode {
+    match harness::merge::merge(dirs, out) {
+        Ok(s) => {
+            println!(
+                "{}: {} trials from {} directories ({} duplicate rows identical and dropped)",
+                out.join("trials.csv").display(),
+                s.rows,
+                dirs.len(),
+                s.duplicates
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
+    }
+}
+
+fn check(reference: &std::path::Path, run: &std::path::Path) -> ExitCode {
+    let r = match harness::check::check(reference, run) {
+        Ok(r) => r,
+        Err(e) => return fail(e),
+    };
+    println!(
+        "exact: {} reference trials compared, {} differ, {} missing from the run",
+        r.compared,
+        r.mismatches.len(),
+        r.missing.len()
+    );
+    for m in r.mismatches.iter().take(20) {
+        println!("  differs: {m}");
+    }
+    for m in r.missing.iter().take(20) {
+        println!("  missing: {m}");
+    }
+    for f in &r.floors {
+        println!(
+            "floor {}/{}: {}/{} successes, required {} (baseline {}/{}) {}",
+            f.floor.method,
+            f.floor.variant,
+            f.successes,
+            f.trials,
+            f.required
+                .map_or("– (not run)".to_string(), |x| x.to_string()),
+            f.floor.baseline_successes,
+            f.floor.baseline_trials,
+            if f.passed() { "ok" } else { "BELOW FLOOR" }
+        );
+    }
+    if r.passed() {
+        println!("check passed");
+        ExitCode::SUCCESS
+    } else {
+        println!("check FAILED");
+        ExitCode::from(1)
+    }
+}
+
+fn replay(key: &str, mcap: &std::path::Path, run: Option<&std::path::Path>) -> ExitCode {
+    match harness::replay::replay(key, mcap, run) {
+        Ok(r) => {
+            let col = |c: &str| {
+                harness::run::COLUMNS
+                    .iter()
+                    .position(|x| *x == c)
+                    .map_or("", |i| r.row.0[i].as_str())
+            };
+            println!(
+                "{key}: success {} {}; wrote {}",
+                col("success"),
+                col("failure"),
+                mcap.display()
+            );
+            match r.differences {
+                None => ExitCode::SUCCESS,
+                Some(d) if d.is_empty() => {
+                    println!("reproduces its trials.csv row exactly");
+                    ExitCode::SUCCESS
+                }
+                Some(d) => {
+                    for x in &d {
+                        println!("  differs: {x}");
+                    }
+                    println!("does NOT reproduce its trials.csv row");
+                    ExitCode::from(1)
+                }
+            }
+        }
+        Err(e) => fail(e),
+    }
+}
+
+fn threads(t: Option<usize>) -> usize {
+    t.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
+fn fail(e: harness::run::RunError) -> ExitCode {
+    eprintln!("objr: {e}");
+    ExitCode::from(if e.is_bad_input() { 2 } else { 1 })
+}
+
+fn split_list(s: &str) -> Vec<String> {
+    s.split(',')
+        .map(str::trim)
+        .filter(|x| !x.is_empty())
+        .map(String::from)
+        .collect()
+}
+
+fn paper(
+    trials: u64,
+    seed: u64,
+    fig5_tasks: &str,
+    threads_arg: Option<usize>,
+    resume: bool,
+    shard: Option<&str>,
+    out: &std::path::Path,
+) -> ExitCode {
+    if trials == 0 {
+        return fail(harness::run::RunError::BadInput(
+            "--trials 0: expected at least 1".into(),
+        ));
+    }
+    let mut config = harness::paper::PaperConfig::new(trials, seed, split_list(fig5_tasks));
+    config.shard = match shard.map(harness::run::parse_shard).transpose() {
+        Ok(Some(s)) => s,
+        Ok(None) => match harness::run::shard_from_env() {
+            Ok(s) => s.unwrap_or((0, 1)),
+            Err(e) => return fail(e),
+        },
+        Err(e) => return fail(e),
+    };
+    let opts = harness::run::RunOptions {
+        out: out.to_path_buf(),
+        threads: threads(threads_arg),
+        resume,
+        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        record: false,
+    };
+    let t0 = std::time::Instant::now();
+    match harness::paper::run(&config, &opts) {
+        Ok(s) => {
+            println!(
+                "{}: {} trials ({} run, {} resumed) in {:.0} s; tables and figure in {}",
+                out.join("trials.csv").display(),
+                s.rows.len(),
+                s.ran,
+                s.skipped,
+                t0.elapsed().as_secs_f64(),
+                out.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
+    }
+}
+
+fn report(
+    dir: &std::path::Path,
+    out: Option<&std::path::Path>,
+    demonstrator: &str,
+    fig5: &str,
+) -> ExitCode {
+    let opts = harness::report::ReportOptions {
+        demonstrator: demonstrator.into(),
+        fig5_tasks: split_list(fig5),
+    };
+    match harness::report::report(dir, out.unwrap_or(dir), &opts) {
+        Ok(r) => {
+            println!("{}", r.markdown);
+            eprintln!(
+                "wrote {} files to {}",
+                r.files.len(),
+                out.unwrap_or(dir).display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
+    }
 }
 
 #[derive(clap::Args)]
@@ -91,6 +341,9 @@ struct RunArgs {
     /// Skip trials already in DIR.
     #[arg(long)]
     resume: bool,
+    /// Also write one Foxglove MCAP recording per trial into DIR/mcap/.
+    #[arg(long)]
+    record: bool,
     /// Output directory.
     #[arg(long)]
     out: std::path::PathBuf,
@@ -152,6 +405,7 @@ fn run(a: RunArgs) -> ExitCode {
         threads,
         resume: a.resume,
         progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        record: a.record,
     };
     match harness::run::run(&config, &opts) {
         Ok(s) => {
@@ -245,6 +499,32 @@ fn main() -> ExitCode {
             out,
         } => demo(&task, &demonstrator, seed, &out),
         Command::Run(a) => run(a),
+        Command::Paper {
+            trials,
+            seed,
+            fig5_tasks,
+            threads,
+            resume,
+            shard,
+            out,
+        } => paper(
+            trials,
+            seed,
+            &fig5_tasks,
+            threads,
+            resume,
+            shard.as_deref(),
+            &out,
+        ),
+        Command::Merge { dirs, out } => merge(&dirs, &out),
+        Command::Replay { key, mcap, run } => replay(&key, &mcap, run.as_deref()),
+        Command::Check { reference, run } => check(&reference, &run),
+        Command::Report {
+            dir,
+            out,
+            demonstrator,
+            fig5_tasks,
+        } => report(&dir, out.as_deref(), &demonstrator, &fig5_tasks),
         Command::SelfCheck { json } => match harness::selfcheck::run() {
             Ok(report) => {
                 if json {

@@ -72,7 +72,8 @@ fn main() {
     }
     let r = &out.reference;
     for k in (0..r.times.len()).step_by((r.times.len() / 8).max(1)) {
-        let tick = ((r.times[k] / out.plan.control_dt).round() as usize).min(out.plan.targets.len() - 1);
+        let tick =
+            ((r.times[k] / out.plan.control_dt).round() as usize).min(out.plan.targets.len() - 1);
         let c = robot.side(scenes::description::Side::Right);
         let b = robot.link_pose(&out.plan.targets[tick], c.hand_base);
         let w = r.wrists[1][k];
@@ -80,7 +81,12 @@ fn main() {
         let sh = robot.link_position(&out.plan.targets[tick], c.shoulder);
         println!(
             "ref k {k} t {:.2} frame {}: ref wrist {:.3?} plan base {:.3?} | ref shoulder {:.3?} robot shoulder {:.3?}",
-            r.times[k], r.demo_frames[k], w.translation.vector.as_slice(), b.translation.vector.as_slice(), kp[0].coords.as_slice(), sh.as_slice()
+            r.times[k],
+            r.demo_frames[k],
+            w.translation.vector.as_slice(),
+            b.translation.vector.as_slice(),
+            kp[0].coords.as_slice(),
+            sh.as_slice()
         );
     }
     let log = tasks::task::play(task.as_ref(), &mut scene, &out.plan).expect("play");

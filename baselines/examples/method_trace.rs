@@ -19,8 +19,13 @@ fn main() {
     let mut scene = task
         .build(robot.clone(), physics.clone(), &layout)
         .expect("scene");
-    let od = observe_demo(&demo, trial, &PerceptionConfig::default());
-    let os = observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::default());
+    let pc = if std::env::var("IDEAL").is_ok() {
+        PerceptionConfig::ideal()
+    } else {
+        PerceptionConfig::default()
+    };
+    let od = observe_demo(&demo, trial, &pc);
+    let os = observe_scene(task.as_ref(), &scene, "1", &pc);
     for o in os.objects() {
         let c = o.centroid();
         println!(
@@ -45,6 +50,13 @@ fn main() {
         let q = &out.plan.targets[p.start_tick.min(out.plan.targets.len() - 1)];
         let r = palm(q, scenes::description::Side::Right);
         let l = palm(q, scenes::description::Side::Left);
+        let hand: Vec<String> = robot
+            .side(scenes::description::Side::Right)
+            .hand_dofs
+            .iter()
+            .map(|&d| format!("{:.2}", q[d]))
+            .collect();
+        println!("  right hand at phase start [{}]", hand.join(" "));
         println!(
             "phase {:5} t={:6.2} {}: R palm [{:.3} {:.3} {:.3}] L palm [{:.3} {:.3} {:.3}]",
             p.start_tick,
@@ -56,6 +68,25 @@ fn main() {
             l.x,
             l.y,
             l.z
+        );
+    }
+    let r = &out.reference;
+    for k in (0..r.times.len()).step_by((r.times.len() / 8).max(1)) {
+        let tick =
+            ((r.times[k] / out.plan.control_dt).round() as usize).min(out.plan.targets.len() - 1);
+        let c = robot.side(scenes::description::Side::Right);
+        let b = robot.link_pose(&out.plan.targets[tick], c.hand_base);
+        let w = r.wrists[1][k];
+        let kp = r.arm_keypoints[1][k];
+        let sh = robot.link_position(&out.plan.targets[tick], c.shoulder);
+        println!(
+            "ref k {k} t {:.2} frame {}: ref wrist {:.3?} plan base {:.3?} | ref shoulder {:.3?} robot shoulder {:.3?}",
+            r.times[k],
+            r.demo_frames[k],
+            w.translation.vector.as_slice(),
+            b.translation.vector.as_slice(),
+            kp[0].coords.as_slice(),
+            sh.as_slice()
         );
     }
     let log = tasks::task::play(task.as_ref(), &mut scene, &out.plan).expect("play");

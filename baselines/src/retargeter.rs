@@ -80,17 +80,17 @@ pub enum MethodError {
     },
     #[error("{method}: the observation has no {what}")]
     Missing { method: &'static str, what: String },
-    #[error("{method}: invalid reference: {detail}")]
-    Reference {
-        method: &'static str,
-        detail: String,
-    },
     /// The demo and scene clouds of an object could not be registered (ORION's "missed
     /// tracking").
     #[error("{method}: registration of '{object}' failed: {detail}")]
     Registration {
         method: &'static str,
         object: String,
+        detail: String,
+    },
+    #[error("{method}: invalid reference: {detail}")]
+    Reference {
+        method: &'static str,
         detail: String,
     },
 }

@@ -188,8 +188,11 @@ impl Task for SoftPlace {
         roles: &BTreeMap<String, Vec<usize>>,
         layout: &Layout,
         world: &World,
-        _object: &str,
+        object: &str,
     ) -> Isometry3<f64> {
+        if object != "toy" {
+            return world.object_pose(roles[object][0]);
+        }
         // The toy's frame (the lattice's bottom centre) from its first ball's true position,
         // turned as it was laid out.
         let toy = layout.pose("toy");

@@ -92,6 +92,38 @@ fn an_idle_robot_scores_nothing() {
     }
 }
 
+/// Each role's true pose (what the oracle and the demo frames read) lies at that role's
+/// bodies, not at another object's (soft_place once gave the toy's pose for the basket).
+#[test]
+fn true_poses_belong_to_their_roles() {
+    let r = robot();
+    for t in task::all() {
+        let layout = t.sample_layout(&r, 0).unwrap();
+        let scene = t
+            .build(r.clone(), PhysicsConfig::default(), &layout)
+            .unwrap();
+        for (role, bodies) in &scene.roles {
+            if role == "water" || role == "distractors" {
+                continue;
+            }
+            let p = t
+                .true_pose(&scene.roles, &scene.layout, &scene.world, role)
+                .translation
+                .vector;
+            // Within 10 cm of one of its bodies (the toy's frame is its lattice's bottom
+            // centre, a few cm from its balls; single-body roles are at their body).
+            let near = bodies
+                .iter()
+                .any(|&b| (scene.world.object_pose(b).translation.vector - p).norm() < 0.10);
+            assert!(
+                near,
+                "{} {role}: true pose {p:?} is away from its bodies",
+                t.id()
+            );
+        }
+    }
+}
+
 /// The mango let go 15 cm above the table next to its start, instead of in the basket,
 /// falls: the task fails as dropped (the oracle's own run of this layout succeeds; see
 /// `the_oracle_is_deterministic_and_solves_fruit_place`).

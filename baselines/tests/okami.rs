@@ -178,6 +178,28 @@ fn okami_plans_are_deterministic_within_limits_and_rated_speeds() {
         }
         prev = t.clone();
     }
+    // The reference is the path the plan follows: the planned hand base at each sample's
+    // plan time is near the reference wrist (the IK's residual only).
+    let c = robot.side(scenes::description::Side::Right);
+    let mut worst: f64 = 0.0;
+    let mut sum = 0.0;
+    for (k, t) in a.reference.times.iter().enumerate() {
+        let tick = ((t / 0.01).round() as usize).min(a.plan.targets.len() - 1);
+        let base = robot.link_pose(&a.plan.targets[tick], c.hand_base);
+        let d = (base.translation.vector - a.reference.wrists[1][k].translation.vector).norm();
+        worst = worst.max(d);
+        sum += d;
+    }
+    let mean = sum / a.reference.times.len() as f64;
+    assert!(
+        mean < 0.03,
+        "reference wrist {mean} m from the planned hand base on average"
+    );
+    // At most the safety stop's palm distance plus the wrist's lever (0.11 m) × 0.4 rad.
+    assert!(
+        worst < baselines::okami::IK_ABORT + 0.05,
+        "reference wrist {worst} m from the planned hand base"
+    );
     // The ablation switches the re-mapping off (a different plan).
     let ab = vec!["no-remap".to_string()];
     let c = Okami::default()

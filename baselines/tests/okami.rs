@@ -188,9 +188,16 @@ fn okami_plans_are_deterministic_within_limits_and_rated_speeds() {
         let base = robot.link_pose(&a.plan.targets[tick], c.hand_base);
         let d = (base.translation.vector - a.reference.wrists[1][k].translation.vector).norm();
         worst = worst.max(d);
+        sum += d;
     }
+    let mean = sum / a.reference.times.len() as f64;
     assert!(
-        worst < 0.05,
+        mean < 0.03,
+        "reference wrist {mean} m from the planned hand base on average"
+    );
+    // At most the safety stop's palm distance plus the wrist's lever (0.11 m) × 0.4 rad.
+    assert!(
+        worst < baselines::okami::IK_ABORT + 0.05,
         "reference wrist {worst} m from the planned hand base"
     );
     // The ablation switches the re-mapping off (a different plan).

@@ -105,7 +105,9 @@ fn the_grasp_point_lies_in_front_of_the_palm_and_postures_are_within_limits() {
 #[test]
 fn orion_plans_are_deterministic_within_limits_and_rated_speeds() {
     let robot = Arc::new(RobotModel::project_default());
-    let task = tasks::task::by_id("sequential_place").unwrap();
+    // drawer_close trial 0: a trial ORION plans (with the scene observed robot-free, its IK
+    // fails on sequential_place trial 0; see results/reference).
+    let task = tasks::task::by_id("drawer_close").unwrap();
     let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
     let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
     let layout = task.sample_layout(&robot, 0).unwrap();

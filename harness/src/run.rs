@@ -384,7 +384,9 @@ pub fn provenance() -> Provenance {
     Provenance {
         crate_version: env!("CARGO_PKG_VERSION").into(),
         git_commit: git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into()),
-        git_dirty: git(&["status", "--porcelain"]).map(|s| !s.is_empty()),
+        // Tracked files only: a run directory inside the checkout (results/paper) is untracked
+        // output, not a modified source.
+        git_dirty: git(&["status", "--porcelain", "--untracked-files=no"]).map(|s| !s.is_empty()),
         cargo_lock_fnv1a: format!("{h:016x}"),
         rustc: env!("OBJR_RUSTC").into(),
         features: vec!["scenes/enhanced-determinism".into()],

@@ -165,26 +165,32 @@ fn drawer_scene(opening: f64) -> (Box<dyn Task>, task::TaskScene) {
     (t, scene)
 }
 
+/// The drawer scene with a medicine box lying in the drawer (put there by the test, not by a
+/// robot); the predicates look for the role's object, so the role points at the new box.
+fn drawer_with_box(opening: f64) -> (Box<dyn Task>, task::TaskScene) {
+    let (t, mut scene) = drawer_scene(opening);
+    let d = scene.object("drawer");
+    let drawer = scene.world.object_pose(d);
+    let spot = drawer * Point3::new(-0.05, 0.0, 0.01);
+    scene
+        .world
+        .add_object(scenes::library::medicine_box(Isometry3::from_parts(
+            spot.coords.into(),
+            drawer.rotation,
+        )))
+        .unwrap();
+    let b = scene.world.num_objects() - 1;
+    scene.roles.insert("medicine_box".into(), vec![b]);
+    scene.world.step();
+    (t, scene)
+}
+
 /// A medicine box lying in the drawer (put there by the test, not by a robot): with the drawer
 /// left open stage 2 fails as not closed; with the drawer shut both stages pass.
 #[test]
 fn an_open_drawer_fails_stage_two() {
     for (opening, closed) in [(0.15, false), (0.0, true)] {
-        let (t, mut scene) = drawer_scene(opening);
-        let d = scene.object("drawer");
-        let drawer = scene.world.object_pose(d);
-        let spot = drawer * Point3::new(-0.05, 0.0, 0.01);
-        scene
-            .world
-            .add_object(scenes::library::medicine_box(Isometry3::from_parts(
-                spot.coords.into(),
-                drawer.rotation,
-            )))
-            .unwrap();
-        // The predicates look for the role's object: point the role at the box just added.
-        let b = scene.world.num_objects() - 1;
-        scene.roles.insert("medicine_box".into(), vec![b]);
-        scene.world.step();
+        let (t, mut scene) = drawer_with_box(opening);
         let r = scene.world.robot().clone();
         let plan = task::idle_plan(&r, scene.world.config().control_dt(), 1.0);
         let log = task::play(t.as_ref(), &mut scene, &plan).unwrap();
@@ -204,20 +210,7 @@ fn an_open_drawer_fails_stage_two() {
 #[test]
 fn success_once_sees_a_goal_that_held_before_the_end() {
     for (opening, once) in [(0.0, true), (0.15, false)] {
-        let (t, mut scene) = drawer_scene(opening);
-        let d = scene.object("drawer");
-        let drawer = scene.world.object_pose(d);
-        let spot = drawer * Point3::new(-0.05, 0.0, 0.01);
-        scene
-            .world
-            .add_object(scenes::library::medicine_box(Isometry3::from_parts(
-                spot.coords.into(),
-                drawer.rotation,
-            )))
-            .unwrap();
-        let b = scene.world.num_objects() - 1;
-        scene.roles.insert("medicine_box".into(), vec![b]);
-        scene.world.step();
+        let (t, mut scene) = drawer_with_box(opening);
         let r = scene.world.robot().clone();
         let plan = task::idle_plan(&r, scene.world.config().control_dt(), 1.0);
         let mut log = task::play(t.as_ref(), &mut scene, &plan).unwrap();

@@ -126,24 +126,13 @@ pub fn check(reference: &Path, run: &Path) -> Result<CheckReport, RunError> {
     let reference_rows = by_key(read_csv(&reference.join("trials.csv"))?);
     let run_rows = by_key(read_csv(&run.join("trials.csv"))?);
     let mut report = CheckReport::default();
-    let columns: Vec<&str> = crate::run::COLUMNS
-        .iter()
-        .copied()
-        .filter(|c| !c.ends_with("_wall_s"))
-        .collect();
     for (key, want) in &reference_rows {
         let Some(got) = run_rows.get(key) else {
             report.missing.push(key.to_string());
             continue;
         };
         report.compared += 1;
-        let (w, g) = (want.deterministic_part(), got.deterministic_part());
-        let diffs: Vec<String> = columns
-            .iter()
-            .zip(w.iter().zip(&g))
-            .filter(|(_, (a, b))| a != b)
-            .map(|(c, (a, b))| format!("{c}: reference '{a}', run '{b}'"))
-            .collect();
+        let diffs = want.differences(got, "reference", "run");
         if !diffs.is_empty() {
             report
                 .mismatches

@@ -177,8 +177,9 @@ fn active_sides(demo: &HumanDemo) -> Vec<Side> {
         .collect()
 }
 
-/// The recorded frame nearest to plan time `tau`, if the episode reached it.
-fn frame_at(log: &EpisodeLog, tau: f64) -> Option<&Frame> {
+/// The recorded frame nearest to plan time `tau`, if the episode reached it (what the
+/// metrics and the recordings compare at each reference sample).
+pub fn frame_at(log: &EpisodeLog, tau: f64) -> Option<&Frame> {
     let t0 = log.frames.first()?.time;
     let t = t0 + tau;
     let last = log.frames.last()?;

@@ -188,11 +188,7 @@ pub fn write(
     let r = &episode.reference;
     let last = log.frames.last().map_or(0.0, |f| f.time - t0);
     for (k, &tau) in r.times.iter().enumerate() {
-        if tau > last {
-            break;
-        }
-        let i = log.frames.partition_point(|f| f.time - t0 < tau);
-        let Some(f) = log.frames.get(i.min(log.frames.len() - 1)) else {
+        let Some(f) = crate::metrics::frame_at(log, tau) else {
             break;
         };
         let mut reference = fox::Primitives::new();

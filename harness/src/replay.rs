@@ -100,23 +100,7 @@ pub fn replay(key: &str, mcap: &Path, run_dir: Option<&Path>) -> Result<Replayed
                         dir.join("trials.csv").display()
                     ))
                 })?;
-            let columns: Vec<&str> = crate::run::COLUMNS
-                .iter()
-                .copied()
-                .filter(|c| !c.ends_with("_wall_s"))
-                .collect();
-            Some(
-                columns
-                    .iter()
-                    .zip(
-                        old.deterministic_part()
-                            .iter()
-                            .zip(row.deterministic_part()),
-                    )
-                    .filter(|(_, (a, b))| *a != b)
-                    .map(|(c, (a, b))| format!("{c}: recorded '{a}', replayed '{b}'"))
-                    .collect(),
-            )
+            Some(old.differences(&row, "recorded", "replayed"))
         }
         None => None,
     };

@@ -164,6 +164,17 @@ impl Row {
         ])
     }
 
+    /// The columns (timings aside) where `other` differs from this row, as
+    /// "column: <self_name> 'a', <other_name> 'b'".
+    pub fn differences(&self, other: &Row, self_name: &str, other_name: &str) -> Vec<String> {
+        COLUMNS
+            .iter()
+            .zip(self.0.iter().zip(&other.0))
+            .filter(|(c, (a, b))| !c.ends_with("_wall_s") && a != b)
+            .map(|(c, (a, b))| format!("{c}: {self_name} '{a}', {other_name} '{b}'"))
+            .collect()
+    }
+
     /// The row without its timing (`*_wall_s`) columns: what must be identical across runs.
     pub fn deterministic_part(&self) -> Vec<String> {
         self.0
@@ -526,7 +537,8 @@ pub fn execute(
         .cloned()
         .collect();
     write_atomic(&opts.out.join("config.toml"), config_text.as_bytes())?;
-    let prov = serde_json::to_string_pretty(&provenance()).map_err(|e| io(&opts.out, e))?;
+    let prov_record = provenance();
+    let prov = serde_json::to_string_pretty(&prov_record).map_err(|e| io(&opts.out, e))?;
     write_atomic(&opts.out.join("provenance.json"), prov.as_bytes())?;
 
     let robot = Arc::new(scenes::robot::RobotModel::project_default());
@@ -534,7 +546,6 @@ pub fn execute(
     if opts.record {
         std::fs::create_dir_all(&mcap_dir).map_err(|e| io(&mcap_dir, e))?;
     }
-    let prov_record = provenance();
     let journal = Mutex::new(
         std::fs::OpenOptions::new()
             .create(true)

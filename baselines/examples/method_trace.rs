@@ -1,6 +1,8 @@
 //! Development aid: plans one trial with a method, prints the plan's phases (right/left palm
-//! positions at each phase start), plays it and prints every 0.25 s the palm positions, the
-//! moving objects and the health issue. `cargo run --release -p baselines --example
+//! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
+//! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
+//! mN·s), with `HAND=1` the right hand's commanded and measured actuators, then the health
+//! issue and the outcome. `IDEAL=1`: noise-free perception, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
 use baselines::MethodInput;
@@ -35,13 +37,17 @@ fn main() {
             o.pose().translation.vector.as_slice()
         );
     }
+    // ABLATE=a,b: the method's ablation switches.
+    let ablations: Vec<String> = std::env::var("ABLATE")
+        .map(|v| v.split(',').map(str::to_string).collect())
+        .unwrap_or_default();
     let out = method
         .plan(&MethodInput {
             demo: &od,
             scene: &os,
             robot: &robot,
             control_dt: physics.control_dt(),
-            ablations: &[],
+            ablations: &ablations,
         })
         .expect("plan");
     let palm =
@@ -90,37 +96,76 @@ fn main() {
         );
     }
     let log = tasks::task::play(task.as_ref(), &mut scene, &out.plan).expect("play");
-    let every = (0.25
-        / (log.frames.get(1).map(|f| f.time).unwrap_or(0.01) - log.frames[0].time).max(1e-3))
-    .round()
-    .max(1.0) as usize;
-    for f in log.frames.iter().step_by(every) {
+    let names: Vec<String> = robot
+        .kinematics
+        .links()
+        .iter()
+        .map(|l| l.name.clone())
+        .collect();
+    let roles: Vec<(String, usize)> = scene
+        .roles
+        .iter()
+        .filter(|(r, v)| !v.is_empty() && r.as_str() != "distractors" && r.as_str() != "water")
+        .map(|(r, v)| (r.clone(), v[0]))
+        .collect();
+    let step: f64 = std::env::var("EVERY")
+        .map(|v| v.parse().unwrap())
+        .unwrap_or(0.25);
+    let mut next = 0.0;
+    for (fi, f) in log.frames.iter().enumerate() {
+        if f.time + 1e-9 < next && fi + 1 < log.frames.len() {
+            continue;
+        }
+        next = f.time + step;
         let r = palm(&f.measured, scenes::description::Side::Right);
-        let objs: Vec<String> = f
-            .objects
-            .iter()
-            .map(|o| {
-                format!(
-                    "[{:.2} {:.2} {:.2}]",
-                    o.translation.x, o.translation.y, o.translation.z
-                )
-            })
-            .collect();
         let tick =
             ((f.time / out.plan.control_dt).round() as usize).min(out.plan.targets.len() - 1);
         let pr = palm(&out.plan.targets[tick], scenes::description::Side::Right);
-        println!(
-            "t={:6.2} plan [{:.3} {:.3} {:.3}] R palm [{:.3} {:.3} {:.3}] contacts {} objs {}",
-            f.time,
-            pr.x,
-            pr.y,
-            pr.z,
-            r.x,
-            r.y,
-            r.z,
-            f.contacts.len(),
-            objs.join(" ")
+        let mut line = format!(
+            "t={:6.2} plan [{:.3} {:.3} {:.3}] R palm [{:.3} {:.3} {:.3}]",
+            f.time, pr.x, pr.y, pr.z, r.x, r.y, r.z,
         );
+        // HAND=1: the right hand's commanded / measured actuators.
+        if std::env::var_os("HAND").is_some() {
+            let hd = &robot.side(scenes::description::Side::Right).hand_dofs;
+            let c: Vec<String> = hd
+                .iter()
+                .map(|&d| format!("{:.2}", f.commanded[d]))
+                .collect();
+            let m: Vec<String> = hd
+                .iter()
+                .map(|&d| format!("{:.2}", f.measured[d]))
+                .collect();
+            line += &format!(" hand cmd [{}] meas [{}]", c.join(" "), m.join(" "));
+        }
+        for (role, i) in &roles {
+            let p = f.objects[*i].translation.vector;
+            let touch: Vec<String> = f
+                .contacts
+                .iter()
+                .filter(|c| c.object == *i)
+                .map(|c| {
+                    let n = names[c.link]
+                        .trim_start_matches("right_")
+                        .trim_start_matches("left_");
+                    format!("{n}:{:.0}", c.normal_impulse * 1e3)
+                })
+                .collect();
+            let side = if p.y < 0.0 { &robot.right } else { &robot.left };
+            let h = f.links[side.palm_center].inverse() * f.objects[*i];
+            let v = h.translation.vector * 1e3;
+            line += &format!(
+                " | {role} [{:.3} {:.3} {:.3}] in palm [{:.0} {:.0} {:.0}] {}",
+                p.x,
+                p.y,
+                p.z,
+                v.x,
+                v.y,
+                v.z,
+                touch.join(",")
+            );
+        }
+        println!("{line}");
     }
     println!("health {:?}", log.health);
     println!("outcome {:?}", task.evaluate(&scene, &log));

@@ -1,8 +1,8 @@
 //! ObjRetarget end to end on noise-free observations (`PerceptionConfig::ideal()`) of a task's
 //! demonstration, with the trial scene at the demonstration's own layout: the refined wrist
 //! tracks the object-adapted reference, the plan stays within joint limits and rated speeds,
-//! is deterministic, and every ablation switch changes it. (Executing plans in the simulator
-//! is `objr run`, not a test here: see the README.)
+//! is deterministic, every ablation switch changes it, and on fruit_place the plan completes
+//! the task in the simulator (the runs over many trials are `objr run`: see the README).
 
 use baselines::objretarget::{ObjRetarget, config::ObjRetargetConfig, retarget};
 use baselines::{MethodInput, Retargeter};
@@ -81,6 +81,75 @@ fn wrist_tracks_the_adapted_reference_on_the_demo_layout() {
     );
 }
 
+/// At the grasp and release frames the hand must be where the reference says: the start
+/// configurations include the IK branches of those frames (soft_place's grasp was 12 cm off
+/// on the branch nearest home, whose joint 2 ran into its limit).
+#[test]
+fn wrist_reaches_the_reference_at_every_grasp_and_release() {
+    for task in ["soft_place", "fruit_place"] {
+        let s = setup(task);
+        let none: Vec<String> = vec![];
+        let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+        let c = s.robot.side(Side::Right);
+        assert!(
+            !r.holds.is_empty(),
+            "{task}: the demonstration carries an object"
+        );
+        for &k in &r.holds {
+            let e = (s.robot.link_position(&r.frames[k], c.hand_base)
+                - r.base_ref[1][k].translation.vector)
+                .norm();
+            assert!(e < 0.02, "{task} frame {k}: {e:.3} m off the reference");
+        }
+    }
+}
+
+/// The grip closure closes held fingers further than the solved command, never opens them,
+/// and stays within the actuator limits.
+#[test]
+fn grip_closure_only_closes_held_fingers() {
+    let s = setup("fruit_place");
+    let none: Vec<String> = vec![];
+    let with = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+    let off = ObjRetargetConfig {
+        grip_closure: false,
+        ..ObjRetargetConfig::default()
+    };
+    let without = retarget(&input(&s, &none), &off).unwrap();
+    let c = s.robot.side(Side::Right);
+    let mut closed_more = 0;
+    for (a, b) in with.frames.iter().zip(&without.frames) {
+        for &d in &c.hand_dofs[1..] {
+            assert!(a[d] >= b[d] - 1e-12, "dof {d}: {} < {}", a[d], b[d]);
+            if a[d] > b[d] + 1e-9 {
+                closed_more += 1;
+            }
+        }
+    }
+    assert!(closed_more > 0, "some held finger closed further");
+}
+
+/// Executed in the simulator on the noise-free demonstration's own layout, ObjRetarget picks
+/// the mango up and puts it in the basket (`cargo run --release -p baselines --example
+/// method_trace objretarget fruit_place 1000000` with `IDEAL=1` shows the episode). The other
+/// tasks' demo layouts do not succeed yet: see the README, "What the methods do".
+#[test]
+fn completes_fruit_place_on_the_demo_layout() {
+    let task = tasks::task::by_id("fruit_place").unwrap();
+    let s = setup("fruit_place");
+    let none: Vec<String> = vec![];
+    let out = ObjRetarget::default().plan(&input(&s, &none)).unwrap();
+    let physics = scenes::config::PhysicsConfig::default();
+    let layout = task
+        .sample_layout(&s.robot, tasks::demo::DEMO_TRIAL)
+        .unwrap();
+    let mut scene = task.build(s.robot.clone(), physics, &layout).unwrap();
+    let log = tasks::task::play(task.as_ref(), &mut scene, &out.plan).unwrap();
+    assert_eq!(log.health, None);
+    let outcome = task.evaluate(&scene, &log);
+    assert!(outcome.success, "{outcome:?}");
+}
+
 #[test]
 fn plan_respects_limits_and_rated_speeds_and_is_deterministic() {
     let s = setup("fruit_place");
@@ -127,6 +196,8 @@ fn every_ablation_switch_changes_the_plan() {
         &["arm-plane"],
         &["init-retarget"],
         &["hand-init", "hand-geometry"],
+        &["grip-closure"],
+        &["thumb-preshape"],
     ] {
         let p = plan(sw);
         for other in &seen {

@@ -63,14 +63,19 @@ impl RunError {
     }
 }
 
-/// Switches every method in the registry understands in some form (DESIGN §11).
-pub const ABLATIONS: [&str; 5] = [
-    "arm-init",
-    "hand-init",
-    "hand-geometry",
-    "arm-plane",
-    "init-retarget",
-];
+/// Every ablation switch some method of the registry understands (each method declares its
+/// own in `Retargeter::ablations`), in registry order without repeats.
+pub fn ablations() -> Vec<&'static str> {
+    let mut out: Vec<&'static str> = vec![];
+    for m in baselines::all() {
+        for &a in m.ablations() {
+            if !out.contains(&a) {
+                out.push(a);
+            }
+        }
+    }
+    out
+}
 
 /// The column names of `trials.csv`.
 pub const COLUMNS: [&str; 25] = [
@@ -230,10 +235,11 @@ pub fn resolve_ablations(arg: Option<&str>, methods: &[String]) -> Result<Vec<St
     let Some(arg) = arg else { return Ok(vec![]) };
     let mut out: Vec<String> = vec![];
     for a in arg.split(',').map(str::trim).filter(|s| !s.is_empty()) {
-        if !ABLATIONS.contains(&a) {
+        let known = ablations();
+        if !known.contains(&a) {
             return Err(RunError::BadInput(format!(
                 "unknown ablation switch '{a}' (expected one of: {})",
-                ABLATIONS.join(", ")
+                known.join(", ")
             )));
         }
         let used = methods
@@ -625,4 +631,36 @@ pub fn execute(
         ran,
         rows,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ablation_switches_are_the_methods_own_and_must_apply_to_a_selected_method() {
+        let known = ablations();
+        for m in baselines::all() {
+            for a in m.ablations() {
+                assert!(known.contains(a), "{a} of {}", m.id());
+            }
+        }
+        let obj = vec!["objretarget".to_string()];
+        assert_eq!(
+            resolve_ablations(Some("arm-plane, grip-closure"), &obj).unwrap(),
+            vec!["arm-plane".to_string(), "grip-closure".to_string()]
+        );
+        let e = resolve_ablations(Some("no-such"), &obj).unwrap_err();
+        assert!(
+            e.is_bad_input() && e.to_string().contains("'no-such'"),
+            "{e}"
+        );
+        // OKAMI's switch exists but ObjRetarget does not understand it.
+        let e = resolve_ablations(Some("no-remap"), &obj).unwrap_err();
+        assert!(
+            e.to_string().contains("none of the selected methods"),
+            "{e}"
+        );
+        assert!(resolve_ablations(Some("no-remap"), &["okami".to_string()]).is_ok());
+    }
 }

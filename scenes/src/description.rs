@@ -120,7 +120,7 @@ const FINGER_PROXIMAL_LEN: f64 = 0.0321;
 /// Intermediate joint → fingertip [m]: index, middle, ring, pinky.
 const FINGER_DISTAL_LEN: [f64; 4] = [0.0453, 0.0483, 0.0453, 0.0373];
 /// Finger collision radius [m] (RH56 fingers are about 16 mm wide).
-const FINGER_RADIUS: f64 = 0.008;
+pub const FINGER_RADIUS: f64 = 0.008;
 /// Proximal finger joint limits [rad].
 const FINGER_PROXIMAL_LIMIT: (f64, f64) = (0.0, 1.47);
 /// Intermediate = 1.06399 × proximal − 0.04545 (dex-urdf mimic law); limits.

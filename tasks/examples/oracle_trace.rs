@@ -3,7 +3,7 @@
 //! `SNAP=t1,t2` it also writes depth views to /tmp/probe (development aid). `EVERY=s` sets
 //! the print interval, `RECORD=k` records every k control ticks (default 5), `LINKS=1` names
 //! the touching links, `PEN=1` adds their penetration and impulse, `INHAND=1` each object's
-//! offset in the nearer hand, `QD=dof` one joint's commanded and measured value; a health
+//! offset in the nearer hand (hand base; `PALM=1`: palm centre), `QD=dof` one joint's commanded and measured value; a health
 //! issue is followed by any contact manifolds deeper than 1 cm next to an exact query.
 //! `oracle_trace TASK TRIAL`
 use scenes::config::PhysicsConfig;
@@ -145,7 +145,13 @@ fn main() {
             // INHAND=1: the object's frame origin in the nearer hand's hand-base frame [mm].
             if std::env::var_os("INHAND").is_some() {
                 let side = if p.y < 0.0 { &robot.right } else { &robot.left };
-                let h = f.links[side.hand_base].inverse() * f.objects[*i];
+                // PALM=1: in the palm-centre frame instead.
+                let link = if std::env::var_os("PALM").is_some() {
+                    side.palm_center
+                } else {
+                    side.hand_base
+                };
+                let h = f.links[link].inverse() * f.objects[*i];
                 let v = h.translation.vector * 1e3;
                 line += &format!(" [in hand {:.0} {:.0} {:.0}]", v.x, v.y, v.z);
             }

@@ -60,6 +60,10 @@ pub struct Adapted {
     /// object has moved `config::LIFT_MOTION` from where it was grasped, and the event's last
     /// frame (the scheduler lets the hand close / open there before the arm goes on).
     pub holds: Vec<usize>,
+    /// Per frame: whether the side holds a carried object, from the frame the object has
+    /// lifted `config::LIFT_MOTION` to the frame before its contact event ends (the grip
+    /// closure's window, see `grip`).
+    pub grip: [Vec<bool>; 2],
 }
 
 /// A contact event's object (demo index) and the map from its demo frame to its trial pose.
@@ -123,6 +127,7 @@ pub fn adapt(
         interaction: [vec![], vec![]],
         active: [false; 2],
         holds: vec![],
+        grip: [vec![false; n], vec![false; n]],
     };
     let mut palm_t_base = [Isometry3::identity(); 2];
     for side in SIDES {
@@ -208,6 +213,9 @@ pub fn adapt(
             .find(|&k| (frames[k].objects()[o].translation.vector - p0).norm() > LIFT_MOTION)
         {
             out.holds.push(k);
+            for g in &mut out.grip[e.side][k..e.end] {
+                *g = true;
+            }
         }
         out.holds.push(e.end);
     }

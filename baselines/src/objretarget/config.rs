@@ -6,12 +6,17 @@ use crate::solver::LmOptions;
 use crate::vector_hand::VectorHandConfig;
 
 /// Ablation switch ids (the CLI's `--ablate`), as the issue defines them.
-pub const ABLATIONS: [&str; 5] = [
+/// `grip-closure` and `thumb-preshape` turn off our two additions (`super::grip`, the thumb
+/// preshape of the module doc), which are not the paper's, so their contribution can be
+/// measured.
+pub const ABLATIONS: [&str; 7] = [
     "arm-init",
     "hand-init",
     "hand-geometry",
     "arm-plane",
     "init-retarget",
+    "grip-closure",
+    "thumb-preshape",
 ];
 
 /// λ_ori of L_ref [m²/rad²]: an orientation error of 0.2 rad weighs like 4 cm of position
@@ -105,6 +110,12 @@ pub struct ObjRetargetConfig {
     pub hand_geometry: bool,
     /// The arm-plane term (off: λ_p = 0).
     pub arm_plane: bool,
+    /// Close held fingers onto the observed object (`super::grip`; ours, off: the squeeze
+    /// from the solved command only).
+    pub grip_closure: bool,
+    /// Set the thumb's yaw to its value at each hold from the end of the previous hold
+    /// (ours, off: the yaw follows the hand modules throughout).
+    pub thumb_preshape: bool,
     pub lambda_ori: f64,
     pub lambda_tip: f64,
     pub lambda_warm: f64,
@@ -128,6 +139,8 @@ impl Default for ObjRetargetConfig {
             hand_init: true,
             hand_geometry: true,
             arm_plane: true,
+            grip_closure: true,
+            thumb_preshape: true,
             lambda_ori: LAMBDA_ORI,
             lambda_tip: LAMBDA_TIP,
             lambda_warm: LAMBDA_WARM,
@@ -175,6 +188,8 @@ impl ObjRetargetConfig {
                 "hand-init" => c.hand_init = false,
                 "hand-geometry" => c.hand_geometry = false,
                 "arm-plane" => c.arm_plane = false,
+                "grip-closure" => c.grip_closure = false,
+                "thumb-preshape" => c.thumb_preshape = false,
                 "init-retarget" => {
                     c.arm_init = false;
                     c.hand_init = false;
@@ -208,6 +223,10 @@ mod tests {
         assert!(t2.arm_init && !t2.hand_init && !t2.hand_geometry && t2.arm_plane);
         assert!(!s(&["arm-plane"]).unwrap().arm_plane);
         assert!(!s(&["arm-init"]).unwrap().arm_init);
+        let g = s(&["grip-closure"]).unwrap();
+        assert!(!g.grip_closure && g.arm_init && g.hand_init && g.hand_geometry && g.arm_plane);
+        assert!(full.grip_closure && full.thumb_preshape);
+        assert!(!s(&["thumb-preshape"]).unwrap().thumb_preshape);
         assert!(s(&["nope"]).unwrap_err().contains("'nope'"));
     }
 }

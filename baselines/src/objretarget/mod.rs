@@ -13,7 +13,11 @@
 //!    robot's, offsets scaled by the arm-length ratio), fingertips with the hand at step 2's
 //!    command, warm-started, limits. **Adaptation:** the paper trains an encoder/decoder
 //!    network for this; an unconstrained decoder's optimum is the per-frame optimum, which we
-//!    compute directly with the shared bounded LM (no training data exists here).
+//!    compute directly with the shared bounded LM (no training data exists here). Solved
+//!    from several start configurations, each at an anchor frame and warm-started forwards
+//!    and backwards from it: home at the first frame and the IK branches at the grasp and
+//!    release frames and four spread frames (on soft_place the branch nearest home could not
+//!    reach the grasp within joint 2's limit; one from the grasp frame reaches both holds).
 //! 4. [`arm`] trajectory refinement of all frames of each arm: `Σ_t [L_task + λ_p w(t) L_plane +
 //!    λ_s ‖Δq‖²]`, joint limits as a box, solved by the banded projected Gauss–Newton/LM of
 //!    [`crate::solver`] from step 3's trajectory. **Choices the paper leaves open:** n_ref is
@@ -38,7 +42,12 @@
 //!    demonstration has in contact (the thumb through its pitch) is commanded
 //!    `config::GRIP_EFFORT_FRACTION` × its rated effort / the finger servo stiffness past the
 //!    command (≈ 0.09 rad for the index): the squeeze the servo turns into half its rated
-//!    torque once the object stops the finger.
+//!    torque once the object stops the finger. **Addition (grip closure, [`grip`]):** while a
+//!    carried object is held (from its lift frame to the end of its contact event), each
+//!    contacting finger is first closed from its solved command until the robot finger meets
+//!    the observed object at the planned palm pose, and squeezed from there: the solved robot
+//!    fingertips ended 1–2 cm off the object (the robot's coupled fingers only approximate the
+//!    human tips), so the squeeze alone pressed on nothing.
 //! 6. Scheduler: one clock for both arms and hands. Arms follow step 4. Each hand follows
 //!    step 2 outside contact and step 5 inside each contact event of the demo (the perception
 //!    model's events: interaction distance below δ), switching back after release, for every
@@ -50,11 +59,20 @@
 //!    release of a carried object the arm holds while the hand reaches its command at that
 //!    speed plus `config::HOLD_SETTLE` (the demonstration's hand closes and lifts within a
 //!    few frames; the robot's fingers cannot), and the reference times include the holds.
+//!    **Addition (thumb preshape):** the thumb's yaw (its swing across the palm; its pitch is
+//!    what closes it on the object) takes its value at each grasp from the end of the previous
+//!    hold: swung while the object is already between the digits, the Inspire thumb shoved the
+//!    mango 2 cm aside (the oracle's grips preshape the yaw for the same reason).
+//!
+//! Both additions are ours, not the paper's, and switchable (`grip-closure`,
+//! `thumb-preshape`) so their contribution can be measured: on fruit_place's noise-free demo
+//! layout the full method completes the task and either switch off fails it.
 //!
 //! Ablations ([`config::ABLATIONS`]): `arm-init` (refinement starts from the home
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the
 //! polytope solve's start), `hand-geometry` (step 2 throughout), `arm-plane` (λ_p = 0),
-//! `init-retarget` (= `arm-init` + `hand-init`). Switches of other methods are ignored.
+//! `init-retarget` (= `arm-init` + `hand-init`), and our additions' `grip-closure` and
+//! `thumb-preshape`. Switches of other methods are ignored.
 //!
 //! The reference returned for the metrics: the adapted hand-base path x_w^ref (wrists) and
 //! the shoulder-mapped human shoulder, elbow and wrist (arm keypoints), at the plan times of
@@ -63,6 +81,7 @@
 pub mod adapt;
 pub mod arm;
 pub mod config;
+pub mod grip;
 pub mod polytope;
 
 use crate::human_map::{ArmMap, SIDES, side_index};
@@ -84,8 +103,10 @@ const ID: &str = "objretarget";
 /// deterministic walk).
 const INIT_RESTARTS: usize = 12;
 /// At most this many start configurations (home first, then distinct IK branches of the
-/// mapped and adapted wrist at four key frames).
-const MAX_STARTS: usize = 8;
+/// mapped and adapted wrist at the grasp and release frames and four spread frames) ...
+const MAX_STARTS: usize = 16;
+/// ... and at most this many per key frame.
+const STARTS_PER_FRAME: usize = 3;
 /// Points sampled on each object's model surface for the contact detection.
 const SURFACE_POINTS: usize = 2000;
 
@@ -198,12 +219,18 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             .iter()
             .map(|kp| std::array::from_fn(|f| map.point(side, &kp[FINGERTIPS[f]])))
             .collect();
-        // The whole initialization from one start configuration; returns it and Σ_k L_ref.
-        let run_init = |start: &[f64]| -> (Vec<Vec<f64>>, f64) {
-            let mut out: Vec<Vec<f64>> = Vec::with_capacity(n);
-            let mut prev_arm = start.to_vec();
+        // The whole initialization from one start configuration at an anchor frame: the
+        // anchor solved from the start, then warm-started forwards to the last frame and
+        // backwards to the first. Returns it and Σ_k L_ref.
+        let run_init = |anchor: usize, start: &[f64]| -> (Vec<Vec<f64>>, f64) {
+            let mut out: Vec<Vec<f64>> = vec![vec![]; n];
             let mut total = 0.0;
-            for k in 0..n {
+            let order = (anchor..n).chain((0..anchor).rev());
+            let mut prev_arm = start.to_vec();
+            for k in order {
+                if k + 1 == anchor {
+                    prev_arm = out[anchor].clone();
+                }
                 let mut p = InitProblem {
                     robot,
                     arm: &arm,
@@ -212,7 +239,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                     tips: tips[k],
                     lambda_ori: cfg.lambda_ori,
                     lambda_tip: cfg.lambda_tip,
-                    lambda_warm: if k == 0 { 0.0 } else { cfg.lambda_warm },
+                    lambda_warm: if k == anchor { 0.0 } else { cfg.lambda_warm },
                     previous: &prev_arm,
                 };
                 let rep = minimize_dense(
@@ -224,17 +251,21 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 );
                 total += rep.cost;
                 prev_arm = rep.x.clone();
-                out.push(rep.x);
+                out[k] = rep.x;
             }
             (out, total)
         };
-        // Start configurations: home and the distinct IK branches of the first frame (the
-        // deterministic seeds of `scenes::ik::solve_multistart`); the initialization keeps
-        // the one whose whole trajectory has the lowest L_ref (a warm-started local solve
-        // cannot change branch, and the branch nearest home may run into a joint limit).
-        let mut starts = vec![home_arm.clone()];
+        // Start configurations: home (anchored at the first frame) and the distinct IK
+        // branches of the key frames (the deterministic seeds of
+        // `scenes::ik::solve_multistart`), each anchored at its frame; the refinement keeps
+        // the one with the lowest refined cost (a warm-started local solve cannot change
+        // branch, and the branch nearest home may run into a joint limit before a grasp).
+        let mut starts: Vec<(usize, Vec<f64>)> = vec![(0, home_arm.clone())];
         let (lo, hi) = robot.kinematics.dof_limits();
-        let key_frames = [0, n / 4, n / 2, 3 * n / 4];
+        // The grasp and release frames first (where the hand must be where the reference
+        // says), then frames spread over the demonstration.
+        let mut key_frames: Vec<usize> = adapted.holds.clone();
+        key_frames.extend([0, n / 4, n / 2, 3 * n / 4]);
         'search: for &kf in &key_frames {
             for goal in [adapted.mapped_wrist[h][kf], adapted.base_ref[h][kf]] {
                 let target = IkTarget {
@@ -262,15 +293,15 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                         continue;
                     }
                     let q: Vec<f64> = c.arm_dofs.iter().map(|&d| s.q[d]).collect();
-                    let distinct = starts.iter().all(|o| {
+                    let distinct = starts.iter().filter(|o| o.0 == kf).all(|(_, o)| {
                         o.iter()
                             .zip(&q)
                             .map(|(a, b)| (a - b).abs())
                             .fold(0.0, f64::max)
                             > 0.3
                     });
-                    if distinct {
-                        starts.push(q);
+                    if distinct && starts.iter().filter(|o| o.0 == kf).count() < STARTS_PER_FRAME {
+                        starts.push((kf, q));
                         if starts.len() >= MAX_STARTS {
                             break 'search;
                         }
@@ -298,7 +329,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         };
         let mut best: Option<(Vec<Vec<f64>>, LmReport)> = None;
         let candidates: Vec<Vec<Vec<f64>>> = if cfg.arm_init {
-            starts.iter().map(|st| run_init(st).0).collect()
+            starts.iter().map(|(a, st)| run_init(*a, st).0).collect()
         } else {
             vec![vec![home_arm.clone(); n]]
         };
@@ -331,6 +362,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 cfg.grip_effort_fraction * robot.kinematics.dof_joint(d).effort / finger_stiffness
             })
             .collect();
+        let fingers = grip::FingerGeometry::new(robot, side);
         let s = shoulder_index(side);
         let mut last_poly: Option<(usize, Vec<f64>)> = None;
         for k in 0..n {
@@ -387,15 +419,53 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                     cmd = sol.x;
                     poly_frames[h].push(k);
                 }
-                // Grip (whichever hand module made the command): each finger the
-                // demonstration has in contact is commanded past its solution by the squeeze.
+                // Grip (whichever hand module made the command): while a carried object is
+                // held, each finger the demonstration has in contact is closed onto the
+                // observed object (`grip`), and every contacting finger is commanded past
+                // that by the squeeze.
+                let held: Vec<Point3<f64>> = if cfg.grip_closure && adapted.grip[h][k] {
+                    let cl: Vec<Point3<f64>> = cloud.iter().map(|p| to_base * p).collect();
+                    fingers.near_palm(robot, &cl)
+                } else {
+                    vec![]
+                };
+                let solved = cmd.clone();
                 for t in &tetrahedra {
                     let a = if t.finger == 0 { 1 } else { t.finger + 1 };
+                    if !held.is_empty()
+                        && let Some(x) =
+                            fingers.close_onto(robot, &solved, t.finger, a, hand.upper[a], &held)
+                    {
+                        cmd[a] = x;
+                    }
                     cmd[a] = (cmd[a] + squeeze[a]).min(hand.upper[a]);
                 }
             }
             for (i, &d) in c.hand_dofs.iter().enumerate() {
                 out_frames[k][d] = cmd[i];
+            }
+        }
+        // Thumb preshape (ours): the thumb's yaw of each hold, from the end of the side's
+        // previous hold (or the start) to the end of this one.
+        if cfg.thumb_preshape {
+            let yaw = c.hand_dofs[0];
+            let mut from = 0;
+            let mut k = 0;
+            while k < n {
+                if adapted.grip[h][k] {
+                    let value = out_frames[k][yaw];
+                    let mut end = k;
+                    while end < n && adapted.grip[h][end] {
+                        end += 1;
+                    }
+                    for q in &mut out_frames[from..end] {
+                        q[yaw] = value;
+                    }
+                    from = end;
+                    k = end;
+                } else {
+                    k += 1;
+                }
             }
         }
         init_all[h] = init;

@@ -2,7 +2,7 @@
 //! prints at each grasp/release hold frame of ObjRetarget the carried object's frame in the
 //! human palm frame (hand frame at the palm centre) and in the robot's palm-centre frame at
 //! the planned configuration [mm], and the planned hand command. `cargo run --release -p
-//! baselines --example grasp_offsets TASK`.
+//! baselines --example grasp_offsets TASK [TRIAL]` (default: the demo's own layout).
 
 use baselines::MethodInput;
 use baselines::human_map::{SIDES, hand_frame};
@@ -16,9 +16,12 @@ fn main() {
     let d = tasks::demonstrator::Demonstrator::load("1").expect("demonstrator");
     let human = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
     let physics = scenes::config::PhysicsConfig::default();
-    let layout = task
-        .sample_layout(&robot, tasks::demo::DEMO_TRIAL)
-        .expect("layout");
+    // Optional second argument: the trial layout (default: the demo's own layout).
+    let trial: u64 = args
+        .get(2)
+        .map(|t| t.parse().expect("trial"))
+        .unwrap_or(tasks::demo::DEMO_TRIAL);
+    let layout = task.sample_layout(&robot, trial).expect("layout");
     let scene = task
         .build(robot.clone(), physics.clone(), &layout)
         .expect("scene");
@@ -113,9 +116,10 @@ fn main() {
                     println!("    reachable branch {:.2?}", b);
                 }
                 println!(
-                    "    arm q(margin) [{}] orientation err {:.2} rad",
+                    "    arm q(margin) [{}] orientation err {:.2} rad, table lift {:.0} mm",
                     arm.join(" "),
-                    rot
+                    rot,
+                    r.lift[h][k] * 1e3
                 );
                 println!(
                     "frame {k} {side:?} {}: human palm→obj {:.0?} | robot palm→obj(scene pose) {:.0?} | hand [{}] base_ref err {:.0} mm",

@@ -150,6 +150,31 @@ fn completes_fruit_place_on_the_demo_layout() {
     assert!(outcome.success, "{outcome:?}");
 }
 
+/// The approach from home ends with a descent onto the first frame: the hands pass through
+/// the waypoint `APPROACH_LIFT` above it (within the waypoint's IK tolerance), so a branch
+/// change on the way does not sweep across the table.
+#[test]
+fn approach_descends_onto_the_first_frame() {
+    use baselines::objretarget::config::APPROACH_LIFT;
+    let s = setup("fruit_place");
+    let none: Vec<String> = vec![];
+    let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+    for side in [Side::Left, Side::Right] {
+        let c = s.robot.side(side);
+        let first = s.robot.link_position(&r.frames[0], c.hand_base);
+        let via = s.robot.link_position(&r.approach_via, c.hand_base);
+        let rise = via.z - first.z;
+        assert!(
+            (rise - APPROACH_LIFT).abs() < 0.03 && (via.xy() - first.xy()).norm() < 0.03,
+            "{side:?}: waypoint {rise:.3} m above, {:.3} m aside",
+            (via.xy() - first.xy()).norm()
+        );
+    }
+    // The plan passes through the waypoint.
+    let out = ObjRetarget::default().plan(&input(&s, &none)).unwrap();
+    assert!(out.plan.targets.iter().any(|q| q == &r.approach_via));
+}
+
 #[test]
 fn plan_respects_limits_and_rated_speeds_and_is_deterministic() {
     let s = setup("fruit_place");

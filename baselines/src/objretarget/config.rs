@@ -91,9 +91,23 @@ pub const LIFT_MOTION: f64 = 0.01;
 /// settle time [s] (the finger servos' step response, ~0.2 s at k = 5 N·m/rad with the URDF
 /// inertias, rounded up).
 pub const HOLD_SETTLE: f64 = 0.3;
-/// Time to move from home to the first frame's configuration [s] (at least; longer when a
-/// joint would exceed its rated speed).
+/// The refinement's start configurations are ranked first by how far beyond this [m] their
+/// refined hand base misses the reference at the worst grasp or release frame, then by cost:
+/// 1 cm, about the gap the grip closure can make up.
+pub const HOLD_TOLERANCE: f64 = 0.01;
+/// Time to move from home to the first frame's configuration [s] (at least, half of it for
+/// each of its two legs; longer when a joint would exceed its rated speed).
 pub const APPROACH_TIME: f64 = 1.5;
+/// The approach ends with a descent onto the first frame from this much higher [m]: the
+/// demonstrations start with the hands resting on the table next to the objects, and the
+/// joint-space move from home (which may change IK branch) would otherwise sweep across them
+/// (measured: fruit_place trial 1 knocked the mango over before the reach began).
+pub const APPROACH_LIFT: f64 = 0.15;
+/// The thumb preshape sets the thumb's yaw this long [s] before a grasp's contact event
+/// begins: the 1-rad swing takes ~0.55 s at 0.9 × the 2 rad/s rating, so it is done before
+/// the hand is within δ of the object, and the resting hand (on the table at the start of a
+/// demonstration) keeps its thumb as the demonstration has it.
+pub const PRESHAPE_LEAD: f64 = 1.0;
 /// Fraction of each joint's rated speed the plan may use (the rest is the servo's margin).
 pub const SPEED_MARGIN: f64 = 0.9;
 

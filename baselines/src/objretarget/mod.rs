@@ -60,8 +60,8 @@
 //!    speed plus `config::HOLD_SETTLE` (the demonstration's hand closes and lifts within a
 //!    few frames; the robot's fingers cannot), and the reference times include the holds.
 //!    **Addition (thumb preshape):** the thumb's yaw (its swing across the palm; its pitch is
-//!    what closes it on the object) takes its value at each grasp from the end of the previous
-//!    hold: swung while the object is already between the digits, the Inspire thumb shoved the
+//!    what closes it on the object) takes its value at each grasp from `config::PRESHAPE_LEAD`
+//!    before the grasp's contact event begins: swung while the object is already between the digits, the Inspire thumb shoved the
 //!    mango 2 cm aside (the oracle's grips preshape the yaw for the same reason).
 //!
 //! Both additions are ours, not the paper's, and switchable (`grip-closure`,
@@ -90,7 +90,8 @@ use crate::solver::{LmReport, Smoothing, minimize_dense, minimize_trajectory};
 use crate::vector_hand::{HandKinematics, HandPoint, VectorHand};
 use arm::{ArmKinematics, InitProblem, RefineProblem, plane_weights};
 use config::{
-    ABLATIONS, APPROACH_TIME, HOLD_SETTLE, ObjRetargetConfig, SPEED_MARGIN, TABLE_CLEARANCE,
+    ABLATIONS, APPROACH_LIFT, APPROACH_TIME, HOLD_SETTLE, HOLD_TOLERANCE, ObjRetargetConfig,
+    PRESHAPE_LEAD, SPEED_MARGIN, TABLE_CLEARANCE,
 };
 use nalgebra::{Isometry3, Point3};
 use polytope::{ADJACENT, PolytopeProblem, Tetrahedron, detect_contacts};
@@ -99,14 +100,28 @@ use scenes::human::{FINGERTIPS, shoulder_index};
 use scenes::ik::{IkOptions, IkTarget, solve};
 
 const ID: &str = "objretarget";
-/// Seeds tried for the first frame's IK branches (as `scenes::ik::solve_multistart`'s
-/// deterministic walk).
-const INIT_RESTARTS: usize = 12;
+/// Seeds tried for each key frame's IK branches.
+const INIT_RESTARTS: usize = 40;
+/// Per-joint steps of the seeds' low-discrepancy sequence (fractional parts of √2, √3, √5,
+/// √7, √11, √13).
+const SEED_STEPS: [f64; 6] = [
+    0.414_213_562,
+    0.732_050_808,
+    0.236_067_977,
+    0.645_751_311,
+    0.316_624_790,
+    0.605_551_275,
+];
 /// At most this many start configurations (home first, then distinct IK branches of the
 /// mapped and adapted wrist at the grasp and release frames and four spread frames) ...
 const MAX_STARTS: usize = 16;
 /// ... and at most this many per key frame.
 const STARTS_PER_FRAME: usize = 3;
+/// Two trajectories are on the same IK branch when their first frames differ by at most
+/// this in every joint [rad] (distinct branches differ by about π in some joint).
+const SAME_BRANCH: f64 = 0.8;
+/// Largest position error [m] of the approach waypoint's IK that is still used.
+const VIA_TOLERANCE: f64 = 0.03;
 /// Points sampled on each object's model surface for the contact detection.
 const SURFACE_POINTS: usize = 2000;
 
@@ -135,6 +150,11 @@ pub struct Retargeted {
     pub polytope_frames: [Vec<usize>; 2],
     /// Frames where the scheduler holds the arm for the hand (grasps and releases).
     pub holds: Vec<usize>,
+    /// Table-clearance lift of the reference per side and frame [m].
+    pub lift: [Vec<f64>; 2],
+    /// The approach's waypoint: the first frame's configuration with each active hand base
+    /// `config::APPROACH_LIFT` higher (same IK branch).
+    pub approach_via: Vec<f64>,
 }
 
 fn missing(what: &str) -> MethodError {
@@ -173,6 +193,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
     let mut reports: Vec<LmReport> = vec![];
     let mut poly_frames: [Vec<usize>; 2] = [vec![], vec![]];
     let mut arm_keypoints: [Vec<[Point3<f64>; 3]>; 2] = [vec![], vec![]];
+    let mut lift: [Vec<f64>; 2] = [vec![], vec![]];
     for side in SIDES {
         let h = side_index(side);
         let c = robot.side(side);
@@ -194,6 +215,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         }
         // Table clearance: lift the reference where the hand at its command would dip below
         // the table plane (see the module doc).
+        lift[h] = vec![0.0; n];
         for (k, x) in adapted.base_ref[h].iter_mut().enumerate() {
             let poses = hand.poses(robot, &init_hand[k]);
             let lowest = std::iter::once(HandPoint::PalmCenter)
@@ -202,6 +224,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 .fold(f64::INFINITY, f64::min);
             if lowest < TABLE_CLEARANCE {
                 x.translation.vector.z += TABLE_CLEARANCE - lowest;
+                lift[h][k] = TABLE_CLEARANCE - lowest;
             }
         }
         // Step 3: arm initialization.
@@ -277,7 +300,9 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 for k in 1..INIT_RESTARTS {
                     let mut seed = templates[kf].clone();
                     for (i, &d) in c.arm_dofs.iter().enumerate() {
-                        let u = ((k * 7 + i * 13 + k * k * 3) % 23) as f64 / 22.0;
+                        // Additive recurrence (Kronecker sequence) over the joint ranges: the
+                        // irrational steps √2, √3, √5, … cover the 6-D box evenly.
+                        let u = (0.5 + k as f64 * SEED_STEPS[i]).fract();
                         let (l, hh) = (lo[d].max(-3.1), hi[d].min(3.1));
                         seed[d] = l + (hh - l) * u;
                     }
@@ -327,12 +352,33 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             acceleration: 0.0,
             dof_weights: vec![],
         };
-        let mut best: Option<(Vec<Vec<f64>>, LmReport)> = None;
+        // The candidate's worst hand-base position error at the holds beyond
+        // `config::HOLD_TOLERANCE`: a trajectory that misses a grasp or release loses to one
+        // that makes them, whatever its cost elsewhere (the rest poses at the start and end of
+        // a demonstration are often out of the robot's reach and dominate the sum).
+        let hold_miss = |x: &[f64]| -> f64 {
+            adapted
+                .holds
+                .iter()
+                .map(|&k| {
+                    let mut q = home.clone();
+                    for (i, &d) in c.arm_dofs.iter().enumerate() {
+                        q[d] = x[6 * k + i];
+                    }
+                    let e = (robot.link_position(&q, c.hand_base)
+                        - adapted.base_ref[h][k].translation.vector)
+                        .norm();
+                    (e - HOLD_TOLERANCE).max(0.0)
+                })
+                .fold(0.0, f64::max)
+        };
         let candidates: Vec<Vec<Vec<f64>>> = if cfg.arm_init {
             starts.iter().map(|(a, st)| run_init(*a, st).0).collect()
         } else {
             vec![vec![home_arm.clone(); n]]
         };
+        // (init, refinement, hold miss, first refined frame).
+        let mut solved: Vec<(Vec<Vec<f64>>, LmReport, f64)> = vec![];
         for init in candidates {
             let x0: Vec<f64> = init.iter().flatten().copied().collect();
             let rep = minimize_trajectory(
@@ -343,11 +389,34 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 &arm.upper,
                 &cfg.trajectory_options,
             );
-            if best.as_ref().is_none_or(|b| rep.cost < b.1.cost) {
-                best = Some((init, rep));
+            let miss = hold_miss(&rep.x);
+            solved.push((init, rep, miss));
+        }
+        // Ranking: the smallest hold miss first; among those, a trajectory on the home
+        // candidate's branch (its first frame within `SAME_BRANCH` of the home candidate's)
+        // before one that reconfigures the arm on the way from home (a branch change swings
+        // the whole arm through the workspace: measured, it swept distractors off the table);
+        // then the lowest cost.
+        let home_first: Vec<f64> = solved[0].1.x[..6].to_vec();
+        let other_branch = |x: &[f64]| {
+            x[..6]
+                .iter()
+                .zip(&home_first)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+                > SAME_BRANCH
+        };
+        let min_miss = solved.iter().map(|c| c.2).fold(f64::INFINITY, f64::min);
+        let mut best: Option<(Vec<Vec<f64>>, LmReport, f64)> = None;
+        for cand in solved {
+            let key = |c: &(Vec<Vec<f64>>, LmReport, f64)| {
+                (c.2 > min_miss, other_branch(&c.1.x), c.1.cost)
+            };
+            if best.as_ref().is_none_or(|b| key(&cand) < key(b)) {
+                best = Some(cand);
             }
         }
-        let (init, rep) = best.expect("one candidate at least");
+        let (init, rep, _) = best.expect("one candidate at least");
         for (k, q) in out_frames.iter_mut().enumerate() {
             for (i, &d) in c.arm_dofs.iter().enumerate() {
                 q[d] = rep.x[6 * k + i];
@@ -445,8 +514,8 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 out_frames[k][d] = cmd[i];
             }
         }
-        // Thumb preshape (ours): the thumb's yaw of each hold, from the end of the side's
-        // previous hold (or the start) to the end of this one.
+        // Thumb preshape (ours): the thumb's yaw of each hold, from `PRESHAPE_LEAD` before its
+        // contact event (not before the side's previous hold ends) to the end of the hold.
         if cfg.thumb_preshape {
             let yaw = c.hand_dofs[0];
             let mut from = 0;
@@ -458,7 +527,14 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                     while end < n && adapted.grip[h][end] {
                         end += 1;
                     }
-                    for q in &mut out_frames[from..end] {
+                    // From `config::PRESHAPE_LEAD` before the contact event begins.
+                    let mut start = k;
+                    while start > from && adapted.contact[h][start - 1].is_some() {
+                        start -= 1;
+                    }
+                    let lead = (PRESHAPE_LEAD / dt).round() as usize;
+                    let begin = start.saturating_sub(lead).max(from);
+                    for q in &mut out_frames[begin..end] {
                         q[yaw] = value;
                     }
                     from = end;
@@ -472,6 +548,36 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         reports.push(rep);
     }
     let [left, right]: [LmReport; 2] = reports.try_into().expect("two sides");
+    // Approach waypoint above the first frame, in the first frame's branch (the home → first
+    // frame move may change IK branch; ending it with a vertical descent keeps that swing
+    // off the table and its objects).
+    let mut via = out_frames[0].clone();
+    for side in SIDES {
+        let c = robot.side(side);
+        let mut goal = robot.link_pose(&out_frames[0], c.hand_base);
+        goal.translation.vector.z += APPROACH_LIFT;
+        let target = IkTarget {
+            link: c.hand_base,
+            link_t_frame: Isometry3::identity(),
+            world_t_frame: goal,
+            rotation_weight: crate::direct::ROTATION_WEIGHT,
+        };
+        let sol = solve(
+            &robot.kinematics,
+            &c.arm_dofs,
+            &via,
+            &out_frames[0],
+            &target,
+            &IkOptions::default(),
+        );
+        // A waypoint need not be exact: within a few centimetres of the lifted pose is enough.
+        if sol.converged || sol.position_error < VIA_TOLERANCE {
+            let (lo, hi) = robot.kinematics.dof_limits();
+            for &d in &c.arm_dofs {
+                via[d] = sol.q[d].clamp(lo[d], hi[d]);
+            }
+        }
+    }
     Ok(Retargeted {
         frames: out_frames,
         times: frames.iter().map(|f| f.t()).collect(),
@@ -481,6 +587,8 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         refinement: [left, right],
         polytope_frames: poly_frames,
         holds: adapted.holds,
+        lift,
+        approach_via: via,
     })
 }
 
@@ -508,22 +616,27 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
             scale = scale.max((b[d] - a[d]).abs() / (step * rated(d)));
         }
     }
-    // Approach: min-jerk peaks at 1.875 × the mean speed.
-    let mut approach = APPROACH_TIME;
-    for &d in arm_dofs.iter().chain(&hand_dofs) {
-        approach = approach.max(1.875 * (r.frames[0][d] - home[d]).abs() / rated(d));
-    }
-    let approach_ticks = (approach / dt).ceil() as usize;
+    // Approach: home → the waypoint above the first frame → the first frame, min-jerk in
+    // joint space (a min-jerk move peaks at 1.875 × its mean speed).
+    let leg = |from: &[f64], to: &[f64]| -> usize {
+        let mut time = 0.5 * APPROACH_TIME;
+        for &d in arm_dofs.iter().chain(&hand_dofs) {
+            time = time.max(1.875 * (to[d] - from[d]).abs() / rated(d));
+        }
+        (time / dt).ceil() as usize
+    };
     let mut targets: Vec<Vec<f64>> = Vec::new();
-    for k in 1..=approach_ticks {
-        let s = scenes::script::min_jerk(k as f64 / approach_ticks as f64);
-        targets.push(
-            home.iter()
-                .zip(&r.frames[0])
-                .map(|(a, b)| a + (b - a) * s)
-                .collect(),
-        );
+    let mut from = home.clone();
+    for to in [&r.approach_via, &r.frames[0]] {
+        let ticks = leg(&from, to);
+        for k in 1..ticks {
+            let s = scenes::script::min_jerk(k as f64 / ticks as f64);
+            targets.push(from.iter().zip(to).map(|(a, b)| a + (b - a) * s).collect());
+        }
+        targets.push(to.clone());
+        from = to.clone();
     }
+    let approach_ticks = targets.len();
     let t0 = r.times[0];
     let t_end = r.times[r.times.len() - 1];
     let n = r.frames.len();

@@ -95,9 +95,11 @@ use config::{
 };
 use nalgebra::{Isometry3, Point3};
 use polytope::{ADJACENT, PolytopeProblem, Tetrahedron, detect_contacts};
+use scenes::description::Side;
 use scenes::executor::{Phase, RobotPlan};
 use scenes::human::{FINGERTIPS, shoulder_index};
 use scenes::ik::{IkOptions, IkTarget, solve};
+use scenes::robot::RobotModel;
 
 const ID: &str = "objretarget";
 /// Seeds tried for each key frame's IK branches.
@@ -120,6 +122,9 @@ const STARTS_PER_FRAME: usize = 3;
 /// Two trajectories are on the same IK branch when their first frames differ by at most
 /// this in every joint [rad] (distinct branches differ by about π in some joint).
 const SAME_BRANCH: f64 = 0.8;
+/// The approach's straight joint-space move counts as sweeping low when an arm point goes
+/// this much [m] below the lowest point of both its ends.
+const APPROACH_DIP: f64 = 0.01;
 /// Largest position error [m] of the approach waypoint's IK that is still used.
 const VIA_TOLERANCE: f64 = 0.03;
 /// Points sampled on each object's model surface for the contact detection.
@@ -152,7 +157,7 @@ pub struct Retargeted {
     pub holds: Vec<usize>,
     /// Table-clearance lift of the reference per side and frame [m].
     pub lift: [Vec<f64>; 2],
-    /// The approach's waypoint: the first frame's configuration with each active hand base
+    /// The approach's waypoint: the first frame's configuration with each hand base
     /// `config::APPROACH_LIFT` higher (same IK branch).
     pub approach_via: Vec<f64>,
 }
@@ -406,6 +411,28 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 .fold(0.0, f64::max)
                 > SAME_BRANCH
         };
+        // A candidate on another branch is admissible only when the approach to it (home →
+        // above its first frame, a straight joint-space move) keeps every arm point above the
+        // lower of the move's ends (less `APPROACH_DIP`): a reconfiguring swing that sweeps
+        // the table knocked objects off it (ObjRetarget's paper run at 38c7f64: 40 of 120
+        // trials physics-invalid, 19 with `arm-init` off).
+        let sweeps = |x: &[f64]| -> bool {
+            let mut first = home.clone();
+            for (i, &d) in c.arm_dofs.iter().enumerate() {
+                first[d] = x[i];
+            }
+            let mut above = first.clone();
+            lift_arm(robot, side, &first, &mut above);
+            let ends = lowest_on_move(robot, side, &home, &home)
+                .min(lowest_on_move(robot, side, &above, &above));
+            lowest_on_move(robot, side, &home, &above) < ends - APPROACH_DIP
+        };
+        let solved: Vec<(Vec<Vec<f64>>, LmReport, f64)> = solved
+            .into_iter()
+            .enumerate()
+            .filter(|(i, c)| *i == 0 || !other_branch(&c.1.x) || !sweeps(&c.1.x))
+            .map(|(_, c)| c)
+            .collect();
         let min_miss = solved.iter().map(|c| c.2).fold(f64::INFINITY, f64::min);
         let mut best: Option<(Vec<Vec<f64>>, LmReport, f64)> = None;
         for cand in solved {
@@ -553,30 +580,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
     // off the table and its objects).
     let mut via = out_frames[0].clone();
     for side in SIDES {
-        let c = robot.side(side);
-        let mut goal = robot.link_pose(&out_frames[0], c.hand_base);
-        goal.translation.vector.z += APPROACH_LIFT;
-        let target = IkTarget {
-            link: c.hand_base,
-            link_t_frame: Isometry3::identity(),
-            world_t_frame: goal,
-            rotation_weight: crate::direct::ROTATION_WEIGHT,
-        };
-        let sol = solve(
-            &robot.kinematics,
-            &c.arm_dofs,
-            &via,
-            &out_frames[0],
-            &target,
-            &IkOptions::default(),
-        );
-        // A waypoint need not be exact: within a few centimetres of the lifted pose is enough.
-        if sol.converged || sol.position_error < VIA_TOLERANCE {
-            let (lo, hi) = robot.kinematics.dof_limits();
-            for &d in &c.arm_dofs {
-                via[d] = sol.q[d].clamp(lo[d], hi[d]);
-            }
-        }
+        lift_arm(robot, side, &out_frames[0], &mut via);
     }
     Ok(Retargeted {
         frames: out_frames,
@@ -590,6 +594,54 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         lift,
         approach_via: via,
     })
+}
+
+/// The lowest point [m] of an arm (elbow, wrist, hand base, palm centre, fingertips) along
+/// the straight joint-space move from `a` to `b`, sampled.
+fn lowest_on_move(robot: &RobotModel, side: Side, a: &[f64], b: &[f64]) -> f64 {
+    const SAMPLES: usize = 40;
+    let c = robot.side(side);
+    let mut points = vec![c.elbow, c.wrist, c.hand_base, c.palm_center];
+    points.extend(&c.fingertips);
+    let mut low = f64::INFINITY;
+    for k in 0..=SAMPLES {
+        let u = k as f64 / SAMPLES as f64;
+        let q: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + (y - x) * u).collect();
+        let poses = robot.kinematics.fk(&q);
+        for &l in &points {
+            low = low.min(poses[l].translation.vector.z);
+        }
+    }
+    low
+}
+
+/// Sets `side`'s arm in `out` to the configuration whose hand base is `APPROACH_LIFT` above
+/// where `q` puts it (IK from `q`, so on `q`'s branch; kept when within `VIA_TOLERANCE`).
+fn lift_arm(robot: &RobotModel, side: Side, q: &[f64], out: &mut [f64]) {
+    let c = robot.side(side);
+    let mut goal = robot.link_pose(q, c.hand_base);
+    goal.translation.vector.z += APPROACH_LIFT;
+    let target = IkTarget {
+        link: c.hand_base,
+        link_t_frame: Isometry3::identity(),
+        world_t_frame: goal,
+        rotation_weight: crate::direct::ROTATION_WEIGHT,
+    };
+    let sol = solve(
+        &robot.kinematics,
+        &c.arm_dofs,
+        q,
+        q,
+        &target,
+        &IkOptions::default(),
+    );
+    // A waypoint need not be exact: within a few centimetres of the lifted pose is enough.
+    if sol.converged || sol.position_error < VIA_TOLERANCE {
+        let (lo, hi) = robot.kinematics.dof_limits();
+        for &d in &c.arm_dofs {
+            out[d] = sol.q[d].clamp(lo[d], hi[d]);
+        }
+    }
 }
 
 /// Step 6: the plan on one clock (see the module doc) and the reference at plan times.

@@ -17,7 +17,11 @@
 //!    from several start configurations, each at an anchor frame and warm-started forwards
 //!    and backwards from it: home at the first frame and the IK branches at the grasp and
 //!    release frames and four spread frames (on soft_place the branch nearest home could not
-//!    reach the grasp within joint 2's limit; one from the grasp frame reaches both holds).
+//!    reach the grasp within joint 2's limit). Step 4 refines each and keeps, in order: the
+//!    smallest miss of the worst grasp/release frame beyond `config::HOLD_TOLERANCE`, a
+//!    trajectory on the home start's branch, the lowest cost; a trajectory on another branch
+//!    only if the straight joint-space approach to it keeps every arm point above the lower of
+//!    the move's ends (a reconfiguring swing otherwise sweeps the table).
 //! 4. [`arm`] trajectory refinement of all frames of each arm: `Σ_t [L_task + λ_p w(t) L_plane +
 //!    λ_s ‖Δq‖²]`, joint limits as a box, solved by the banded projected Gauss–Newton/LM of
 //!    [`crate::solver`] from step 3's trajectory. **Choices the paper leaves open:** n_ref is
@@ -51,8 +55,10 @@
 //! 6. Scheduler: one clock for both arms and hands. Arms follow step 4. Each hand follows
 //!    step 2 outside contact and step 5 inside each contact event of the demo (the perception
 //!    model's events: interaction distance below δ), switching back after release, for every
-//!    event. The robot first moves from home to the first frame in joint space (min-jerk, at
-//!    least `config::APPROACH_TIME`, longer if a joint would exceed its rated speed), then plays
+//!    event. The robot first moves from home to the first frame in joint space (min-jerk, two
+//!    legs: to the first frame's configuration with the hand bases `config::APPROACH_LIFT`
+//!    higher, then down onto it; together at least `config::APPROACH_TIME`, longer if a joint
+//!    would exceed its rated speed), then plays
 //!    the frames, uniformly slowed if an arm joint would exceed `SPEED_MARGIN` of its rated
 //!    speed (the [`Reference`] times say so); hand commands are slew-limited at that fraction
 //!    of their rated speed. At each grasp (the frame a carried object starts to move) and

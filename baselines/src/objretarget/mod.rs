@@ -388,7 +388,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         } else {
             vec![vec![home_arm.clone(); n]]
         };
-        // (init, refinement, hold miss, first refined frame).
+        // (init, refinement, hold miss).
         let mut solved: Vec<(Vec<Vec<f64>>, LmReport, f64)> = vec![];
         for init in candidates {
             let x0: Vec<f64> = init.iter().flatten().copied().collect();
@@ -422,6 +422,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         // lower of the move's ends (less `APPROACH_DIP`): a reconfiguring swing that sweeps
         // the table knocked objects off it (ObjRetarget's paper run at 38c7f64: 40 of 120
         // trials physics-invalid, 19 with `arm-init` off).
+        let home_low = lowest_on_move(robot, side, &home, &home);
         let sweeps = |x: &[f64]| -> bool {
             let mut first = home.clone();
             for (i, &d) in c.arm_dofs.iter().enumerate() {
@@ -429,8 +430,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             }
             let mut above = first.clone();
             lift_arm(robot, side, &first, &mut above);
-            let ends = lowest_on_move(robot, side, &home, &home)
-                .min(lowest_on_move(robot, side, &above, &above));
+            let ends = home_low.min(lowest_on_move(robot, side, &above, &above));
             lowest_on_move(robot, side, &home, &above) < ends - APPROACH_DIP
         };
         let solved: Vec<(Vec<Vec<f64>>, LmReport, f64)> = solved

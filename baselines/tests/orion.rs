@@ -105,21 +105,39 @@ fn the_grasp_point_lies_in_front_of_the_palm_and_postures_are_within_limits() {
 #[test]
 fn orion_plans_are_deterministic_within_limits_and_rated_speeds() {
     let robot = Arc::new(RobotModel::project_default());
-    // drawer_close trial 0: a trial ORION plans (with the scene observed robot-free, its IK
-    // fails on sequential_place trial 0; see results/reference).
+    // The first drawer_close trial ORION plans (its IK or registration fails on some; see
+    // results/reference).
     let task = tasks::task::by_id("drawer_close").unwrap();
     let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
     let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
-    let layout = task.sample_layout(&robot, 0).unwrap();
-    let scene = task
-        .build(
-            robot.clone(),
-            scenes::config::PhysicsConfig::default(),
-            &layout,
+    let observed = |trial: u64| {
+        let layout = task.sample_layout(&robot, trial).unwrap();
+        let scene = task
+            .build(
+                robot.clone(),
+                scenes::config::PhysicsConfig::default(),
+                &layout,
+            )
+            .unwrap();
+        (
+            observe_demo(&demo, trial, &PerceptionConfig::default()),
+            observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::default()),
         )
-        .unwrap();
-    let od = observe_demo(&demo, 0, &PerceptionConfig::default());
-    let os = observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::default());
+    };
+    let (od, os) = (0..5)
+        .map(observed)
+        .find(|(od, os)| {
+            Orion::default()
+                .plan(&MethodInput {
+                    demo: od,
+                    scene: os,
+                    robot: &robot,
+                    control_dt: 0.01,
+                    ablations: &[],
+                })
+                .is_ok()
+        })
+        .expect("ORION plans one of drawer_close trials 0-4");
     let input = MethodInput {
         demo: &od,
         scene: &os,

@@ -1,5 +1,6 @@
 //! Prints plausibility statistics of the synthetic demonstrations (development aid):
-//! `demo_stats [TASK] [DEMONSTRATOR]`.
+//! `demo_stats [TASK] [DEMONSTRATOR]`; with `APPROACH=1` also the hand's closest approach to
+//! every object on the way to each grasp, with a profile every 8 frames.
 use scenes::human::{self, FINGER_RADIUS, FINGERTIPS};
 use scenes::world::ShapeQuery;
 use tasks::demo::{PhaseKind, synthesize};
@@ -44,6 +45,63 @@ fn main() {
                     max_bend = max_bend.max(human::wrist_bend(&e, &f.wrists[h]));
                     if !f.hand_poses[h].within_ranges() {
                         bad_hand += 1;
+                    }
+                }
+            }
+            // APPROACH=1: before each grasp, the smallest gap between the hand's bone samples
+            // and each object (negative: the demonstrator's hand passes through it).
+            if std::env::var("APPROACH").is_ok() {
+                for p in demo.phases.iter().filter(|p| p.kind == PhaseKind::Grasp) {
+                    let h = tasks::demo::hand_index(p.hand);
+                    let from = demo
+                        .phases
+                        .iter()
+                        .filter(|q| {
+                            q.hand == p.hand
+                                && q.end <= p.start + 1e-9
+                                && !matches!(q.kind, PhaseKind::Reach | PhaseKind::Idle)
+                        })
+                        .map(|q| q.end)
+                        .fold(0.0_f64, f64::max);
+                    let model = human::HandModel::new(p.hand, dem.hand_scale);
+                    for (o, obj) in demo.objects.iter().enumerate() {
+                        // (gap, time) per frame from the last grasp/release to this grasp.
+                        let gaps: Vec<(f64, f64)> = demo
+                            .frames
+                            .iter()
+                            .filter(|f| f.t >= from && f.t < p.start)
+                            .map(|f| {
+                                let k: [nalgebra::Point3<f64>; 21] =
+                                    f.hands[h].clone().try_into().unwrap();
+                                let g = (0..5)
+                                    .flat_map(|digit| model.digit_samples(&k, digit, 4))
+                                    .map(|s| {
+                                        q[o].distance(&f.objects[o], &s)
+                                            - FINGER_RADIUS * dem.hand_scale
+                                    })
+                                    .fold(f64::INFINITY, f64::min);
+                                (g, f.t)
+                            })
+                            .collect();
+                        let worst = gaps
+                            .iter()
+                            .copied()
+                            .fold((f64::INFINITY, 0.0), |a, b| if b.0 < a.0 { b } else { a });
+                        let profile: Vec<String> = gaps
+                            .iter()
+                            .step_by(8)
+                            .map(|g| format!("{:.0}", g.0 * 1000.0))
+                            .collect();
+                        println!(
+                            "  before grasp of {:?} at {:.2} s ({:?}): {} closest {:.1} mm at t {:.2}; every 8 frames [{}]",
+                            p.object,
+                            p.start,
+                            p.hand,
+                            obj.name,
+                            worst.0 * 1000.0,
+                            worst.1,
+                            profile.join(" ")
+                        );
                     }
                 }
             }

@@ -7,7 +7,8 @@
 //! How each step is performed (all paths minimum-jerk; transports bulge sideways/upwards by the
 //! profile's curvature; the wrist carries the profile's tremor):
 //! - Grasp: reach to a pre-grasp 8 cm back along the palm normal and 4 cm up with the hand
-//!   pre-shaped, approach, then close each digit until it touches the object's collision shape
+//!   pre-shaped (up, over and down instead of the direct move when that would pass within
+//!   1 cm of an object), approach, then close each digit until it touches the object's collision shape
 //!   (first the whole digit, then its distal joints until the pad touches). The hand meets the
 //!   object as the task's grip says (side wrap for boxes, from above for fruit) at the heading
 //!   the oracle prefers; power grasps put the palm on the object, pinch grasps hold it in the
@@ -16,13 +17,18 @@
 //!   (kinematically: this is the recorded human world, not a robot trial).
 //! - Pour: bring the object upright to where rolling the wrist by the step's angle puts its
 //!   mouth over the target point, roll, hold, roll back.
-//! - Release: open the hand, withdraw 7 cm along the palm normal and 5 cm up.
-//! - Push: flat palm on the contact point, push along the direction; the pushed object slides
+//! - Release: open the hand, withdraw 7 cm along the palm normal and 5 cm up (in two legs,
+//!   back and up in the order that keeps the hand off the objects, when the straight move
+//!   would not).
+//! - Push: reach (as a grasp reaches) to 8 cm before the contact point, flat palm on the
+//!   contact point, push along the direction; the pushed object slides
 //!   with the palm up to its joint's stop.
 //! - Together: both hands' steps at once, stretched to the same duration. A one-hand step
 //!   leaves the other hand where it is.
 //!
-//! Every hand that moved returns to its rest pose on the table at the end.
+//! Every hand starts on the table at a rest pose clear of the layout's objects (moved outwards
+//! when the default one would be on an object) and, if it moved, returns there at the end
+//! (up, over and down when needed).
 //!
 //! The arm is solved per frame: shoulders on a trunk that leans about the pelvis just enough
 //! to keep each wrist within 92 % of the arm's length, the elbow on its swivel circle at the
@@ -60,6 +66,22 @@ pub const SURFACE_POINTS: usize = 400;
 /// Pre-grasp offset: back along the palm normal and up [m].
 const PREGRASP_BACK: f64 = 0.08;
 const PREGRASP_UP: f64 = 0.04;
+/// A demonstrator's free-space hand moves (reaches, the return to rest) keep the hand at
+/// least this far [m] from every object (see `Planner::move_margin`): a person reaching for
+/// a bottle does not put their fingers through it on the way. A direct move that comes
+/// closer goes up, over and down instead, at the smallest height of [`VIA_LIFTS`] that
+/// clears.
+const MOVE_CLEARANCE: f64 = 0.01;
+const VIA_LIFTS: [f64; 6] = [0.05, 0.10, 0.15, 0.20, 0.25, 0.30];
+/// Samples along a move for the clearance check.
+const CLEARANCE_SAMPLES: usize = 24;
+/// How much closer than at its start or end a move may bring the hand to an object it
+/// starts or ends near [m] (the sampled path's tolerance).
+const CLEARANCE_SLACK: f64 = 0.001;
+/// The rest pose moves outwards by this step [m], at most [`REST_SHIFTS`] times, until the
+/// resting hand clears every object of the layout.
+const REST_STEP: f64 = 0.02;
+const REST_SHIFTS: usize = 10;
 /// Withdrawal after a release: back along the palm normal and up [m].
 const RELEASE_BACK: f64 = 0.07;
 const RELEASE_UP: f64 = 0.05;
@@ -435,6 +457,54 @@ fn blend_digit(pose: &HandPose, a: &HandPose, b: &HandPose, d: usize, s: f64) ->
 }
 
 /// Distance from a digit's surface to an object [m] (keypoint samples minus the finger radius).
+/// Smallest gap [m] between a hand (bones at the finger radius, palm points at the palm's
+/// half thickness) and any of the objects (`queries` at `poses`) other than `except`.
+fn hand_gap(
+    model: &HandModel,
+    wrist: &Isometry3<f64>,
+    fingers: &HandPose,
+    queries: &[ShapeQuery],
+    poses: &[Isometry3<f64>],
+    except: Option<usize>,
+) -> f64 {
+    let kp = model.world_keypoints(wrist, fingers);
+    let palm = [kp[0], kp[5], kp[9], kp[13], kp[17], model.palm_centre(&kp)];
+    let mut gap = f64::INFINITY;
+    for (o, (q, at)) in queries.iter().zip(poses).enumerate() {
+        if Some(o) == except {
+            continue;
+        }
+        for d in 0..5 {
+            gap = gap.min(digit_gap(model, &kp, d, q, at));
+        }
+        for p in &palm {
+            gap = gap.min(q.distance(at, p) - PALM_HALF_THICKNESS * model.scale);
+        }
+    }
+    gap
+}
+
+/// The rest pose of a hand on the table ([`rest_pose`]), moved outwards in steps of
+/// [`REST_STEP`] while the resting open hand is closer than [`MOVE_CLEARANCE`] to an object
+/// of the layout (a person does not rest their hand on the lemon they are about to pick up).
+fn clear_rest_pose(
+    d: &Demonstrator,
+    side: Side,
+    model: &HandModel,
+    queries: &[ShapeQuery],
+    poses: &[Isometry3<f64>],
+) -> Isometry3<f64> {
+    let outwards = match side {
+        Side::Left => Vector3::y(),
+        Side::Right => -Vector3::y(),
+    };
+    let rest = rest_pose(d, side);
+    (0..=REST_SHIFTS)
+        .map(|i| shifted(&rest, outwards * (REST_STEP * i as f64)))
+        .find(|p| hand_gap(model, p, &HandPose::open(), queries, poses, None) >= MOVE_CLEARANCE)
+        .unwrap_or(rest)
+}
+
 fn digit_gap(
     model: &HandModel,
     keypoints: &[Point3<f64>; HAND_KEYPOINTS],
@@ -633,6 +703,201 @@ impl Planner<'_> {
         (MOVE_FACTOR * (l + turn) / self.demonstrator.speed).max(MIN_MOVE)
     }
 
+    /// How well a move of hand `h` from `from` (wrist and fingers) to `to`, interpolated as
+    /// [`Player::advance`] plays it, keeps clear of the objects it does not hold [m]: the
+    /// smallest, over the move and the objects, of the hand's gap to the object minus the gap
+    /// required of it. The move must keep [`MOVE_CLEARANCE`] from an object, or, from one the
+    /// hand is already closer to at the start or must come closer to at the end (a withdrawal
+    /// from a released object, a pre-push pose by the drawer), not come closer than that
+    /// (within [`CLEARANCE_SLACK`]). Non-negative: the move clears.
+    fn move_margin(
+        &self,
+        h: usize,
+        from: (Isometry3<f64>, HandPose),
+        to: &WristMove,
+        fingers: Option<HandPose>,
+    ) -> f64 {
+        let (a, f0) = from;
+        let f1 = fingers.unwrap_or(f0);
+        let gaps_start = self.hand_gaps(h, &a, &f0);
+        let gaps_end = self.hand_gaps(h, &to.to, &f1);
+        let required: Vec<f64> = gaps_start
+            .iter()
+            .zip(&gaps_end)
+            .map(|(s, e)| MOVE_CLEARANCE.min(*s).min(*e) - CLEARANCE_SLACK)
+            .collect();
+        (1..CLEARANCE_SAMPLES)
+            .map(|i| {
+                let u = i as f64 / CLEARANCE_SAMPLES as f64;
+                let p = a.translation.vector.lerp(&to.to.translation.vector, u)
+                    + to.bulge * (std::f64::consts::PI * u).sin();
+                let r = a.rotation.slerp(&to.to.rotation, u);
+                let w = Isometry3::from_parts(Translation3::from(p), r);
+                self.hand_gaps(h, &w, &f0.lerp(&f1, u))
+                    .iter()
+                    .zip(&required)
+                    .map(|(g, r)| g - r)
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The gap [m] between hand `h` at `wrist` in posture `fingers` and each object at its
+    /// planned pose (infinite for the object the hand holds).
+    fn hand_gaps(&self, h: usize, wrist: &Isometry3<f64>, fingers: &HandPose) -> Vec<f64> {
+        let held = self.hands[h].held.map(|(o, _)| o);
+        let model = &self.hands[h].model;
+        (0..self.queries.len())
+            .map(|o| {
+                if Some(o) == held {
+                    f64::INFINITY
+                } else {
+                    hand_gap(
+                        model,
+                        wrist,
+                        fingers,
+                        &self.queries[o..=o],
+                        &self.poses[o..=o],
+                        None,
+                    )
+                }
+            })
+            .collect()
+    }
+
+    /// A free-space move of hand `h` to `to` (the fingers going to `fingers` on the way): the
+    /// direct move (with the profile's bulge) if it clears the objects ([`Self::move_margin`]),
+    /// otherwise up, over and down: straight up from where the hand is, across to above `to`,
+    /// straight down onto it, at the lowest of [`VIA_LIFTS`] whose three legs all clear (the
+    /// clearest if none does).
+    fn free_move(
+        &self,
+        h: usize,
+        to: Isometry3<f64>,
+        fingers: Option<HandPose>,
+        phase: PhaseKind,
+    ) -> Vec<Segment> {
+        let start = (self.hands[h].wrist, self.hands[h].fingers);
+        let leg = |from: &Isometry3<f64>, to: Isometry3<f64>, bulge: bool| Segment {
+            duration: self.move_time(from, &to),
+            wrist: Some(WristMove {
+                to,
+                bulge: if bulge {
+                    self.bulge(from, &to)
+                } else {
+                    Vector3::zeros()
+                },
+            }),
+            fingers,
+            ..Segment::hold(0.0, phase)
+        };
+        let margin = |from: (Isometry3<f64>, HandPose), seg: &Segment| {
+            seg.wrist.map_or(f64::INFINITY, |m| {
+                self.move_margin(h, from, &m, seg.fingers)
+            })
+        };
+        let direct = leg(&start.0, to, true);
+        let m = margin(start, &direct);
+        if m >= 0.0 {
+            return vec![direct];
+        }
+        let mut best = (m, vec![direct]);
+        for lift in VIA_LIFTS {
+            let (rise, over) = (up(&start.0, lift), up(&to, lift));
+            // The fingers take their new posture on the first leg.
+            let mut legs = vec![
+                leg(&start.0, rise, false),
+                leg(&rise, over, true),
+                leg(&over, to, false),
+            ];
+            legs[1].fingers = None;
+            legs[2].fingers = None;
+            let after = fingers.unwrap_or(start.1);
+            let m = margin(start, &legs[0])
+                .min(margin((rise, after), &legs[1]))
+                .min(margin((over, after), &legs[2]));
+            if m > best.0 {
+                best = (m, legs);
+            }
+            if m >= 0.0 {
+                break;
+            }
+        }
+        best.1
+    }
+
+    /// The withdrawal after a release: back along the palm normal by [`RELEASE_BACK`] and up
+    /// by [`RELEASE_UP`] in one straight move if that clears the objects
+    /// ([`Self::move_margin`]; the hand starts at the released object) and ends at least
+    /// [`MOVE_CLEARANCE`] from every object; otherwise the shortest two-leg withdrawal that
+    /// does (first leg back by none, half or all of [`RELEASE_BACK`] and up, then the rest of
+    /// the way back at a height from [`VIA_LIFTS`]; the clearest if none does): a hand that set
+    /// a box down in a drawer under a cabinet draws back before it lifts out.
+    fn withdrawal(&self, h: usize) -> Vec<Segment> {
+        let (w, fingers) = (self.hands[h].wrist, self.hands[h].fingers);
+        let back = -(w.rotation * Vector3::x()) * RELEASE_BACK;
+        let at = |along: f64, height: f64| shifted(&w, back * along + Vector3::z() * height);
+        let mut routes: Vec<Vec<Isometry3<f64>>> = vec![vec![at(1.0, RELEASE_UP)]];
+        let heights: Vec<f64> = std::iter::once(RELEASE_UP).chain(VIA_LIFTS).collect();
+        for along in [1.0, 0.5, 0.0] {
+            for &first in &heights {
+                for &last in heights.iter().filter(|&&l| l >= first) {
+                    if along < 1.0 || first < last {
+                        routes.push(vec![at(along, first), at(1.0, last)]);
+                    }
+                }
+            }
+        }
+        let length = |r: &[Isometry3<f64>]| {
+            std::iter::once(&w)
+                .chain(r)
+                .collect::<Vec<_>>()
+                .windows(2)
+                .map(|p| (p[1].translation.vector - p[0].translation.vector).norm())
+                .sum::<f64>()
+        };
+        routes.sort_by(|a, b| length(a).total_cmp(&length(b)));
+        let mut best: Option<(f64, Vec<Segment>)> = None;
+        for route in routes {
+            let mut from = w;
+            let mut m = f64::INFINITY;
+            let mut segs = vec![];
+            for to in &route {
+                let seg = self.mv_from(&from, *to, PhaseKind::Release);
+                if let Some(mv) = seg.wrist {
+                    m = m.min(self.move_margin(h, (from, fingers), &mv, None));
+                }
+                from = *to;
+                segs.push(seg);
+            }
+            // The withdrawal ends clear of everything.
+            let end = self
+                .hand_gaps(h, &from, &fingers)
+                .into_iter()
+                .fold(f64::INFINITY, f64::min);
+            m = m.min(end - MOVE_CLEARANCE);
+            if m >= 0.0 {
+                return segs;
+            }
+            if best.as_ref().is_none_or(|b| m > b.0) {
+                best = Some((m, segs));
+            }
+        }
+        best.expect("at least the direct route").1
+    }
+
+    /// A straight move (no bulge) from `from` to `to`.
+    fn mv_from(&self, from: &Isometry3<f64>, to: Isometry3<f64>, phase: PhaseKind) -> Segment {
+        Segment {
+            duration: self.move_time(from, &to),
+            wrist: Some(WristMove {
+                to,
+                bulge: Vector3::zeros(),
+            }),
+            ..Segment::hold(0.0, phase)
+        }
+    }
+
     /// A sideways/upward bulge for a transport from `a` to `b`.
     fn bulge(&self, a: &Isometry3<f64>, b: &Isometry3<f64>) -> Vector3<f64> {
         let d = b.translation.vector - a.translation.vector;
@@ -768,10 +1033,10 @@ impl Planner<'_> {
         let local = Vector3::new(extent + PALM_HALF_THICKNESS * s + gap * s, 0.0, along * s);
         let wrist = Isometry3::from_parts(Translation3::from(centre.coords - rot * local), rot);
         let pre = shifted(&wrist, -normal * PREGRASP_BACK + Vector3::z() * PREGRASP_UP);
-        let mut reach = self.mv(h, pre, true, PhaseKind::Reach);
-        reach.fingers = Some(preshape());
-        reach.object = Some(name.into());
-        self.hands[h].push(reach);
+        for mut reach in self.free_move(h, pre, Some(preshape()), PhaseKind::Reach) {
+            reach.object = Some(name.into());
+            self.hands[h].push(reach);
+        }
         let mut approach = self.mv(h, wrist, false, PhaseKind::Reach);
         approach.duration = approach.duration.max(APPROACH_TIME);
         approach.object = Some(name.into());
@@ -888,14 +1153,10 @@ impl Planner<'_> {
             object: Some(name.into()),
             ..Segment::hold(0.0, PhaseKind::Release)
         });
-        let w = self.hands[h].wrist;
-        let back = shifted(
-            &w,
-            -(w.rotation * Vector3::x()) * RELEASE_BACK + Vector3::z() * RELEASE_UP,
-        );
-        let mut seg = self.mv(h, back, false, PhaseKind::Release);
-        seg.object = Some(name.into());
-        self.hands[h].push(seg);
+        for mut seg in self.withdrawal(h) {
+            seg.object = Some(name.into());
+            self.hands[h].push(seg);
+        }
         Ok(())
     }
 
@@ -924,10 +1185,10 @@ impl Planner<'_> {
         );
         let at = Isometry3::from_parts(Translation3::from(contact.coords - rot * local), rot);
         let pre = shifted(&at, -dir * PREGRASP_BACK);
-        let mut reach = self.mv(h, pre, true, PhaseKind::Reach);
-        reach.fingers = Some(flat);
-        reach.object = Some(name.into());
-        self.hands[h].push(reach);
+        for mut reach in self.free_move(h, pre, Some(flat), PhaseKind::Reach) {
+            reach.object = Some(name.into());
+            self.hands[h].push(reach);
+        }
         let mut approach = self.mv(h, at, false, PhaseKind::Reach);
         approach.duration = approach.duration.max(APPROACH_TIME);
         approach.object = Some(name.into());
@@ -994,9 +1255,9 @@ impl Planner<'_> {
             if (self.hands[h].wrist.translation.vector - rest.translation.vector).norm() > 1e-6
                 || self.hands[h].fingers != HandPose::open()
             {
-                let mut seg = self.mv(h, rest, true, PhaseKind::Retreat);
-                seg.fingers = Some(HandPose::open());
-                self.hands[h].push(seg);
+                for seg in self.free_move(h, rest, Some(HandPose::open()), PhaseKind::Retreat) {
+                    self.hands[h].push(seg);
+                }
             }
         }
         self.sync();
@@ -1121,9 +1382,10 @@ pub fn synthesize(
         .map(|o| ShapeQuery::new(&o.shape).expect("checked in scene_objects"))
         .collect();
     let hand = |side: Side| {
-        let rest = rest_pose(demonstrator, side);
+        let model = HandModel::new(side, demonstrator.hand_scale);
+        let rest = clear_rest_pose(demonstrator, side, &model, &queries, &poses);
         HandPlan {
-            model: HandModel::new(side, demonstrator.hand_scale),
+            model,
             segments: vec![Segment::hold(PAUSE, PhaseKind::Idle)],
             wrist: rest,
             fingers: HandPose::open(),

@@ -133,6 +133,46 @@ fn check(demo: &HumanDemo) {
             f.contacts[h]
         );
     }
+    // Free-space moves keep clear of every object: the hand rests clear of them at the
+    // start, and a reach does not pass through anything on its way to the pre-grasp (or
+    // pre-push) pose, which is under 9 cm from where the reach ends.
+    let gap = |f: &tasks::demo::DemoFrame, h: usize| {
+        let mut g = f64::INFINITY;
+        for (a, b) in HandModel::bones() {
+            let (pa, pb) = (f.hands[h][a], f.hands[h][b]);
+            for i in 0..=4 {
+                let x = pa + (pb - pa) * (i as f64 / 4.0);
+                for (o, q) in queries.iter().enumerate() {
+                    g = g.min(q.distance(&f.objects[o], &x) - FINGER_RADIUS * scale);
+                }
+            }
+        }
+        g
+    };
+    for h in 0..2 {
+        let g = gap(first, h);
+        assert!(g > 0.0, "{name}: hand {h} rests {g} m from an object");
+    }
+    for p in demo.phases.iter().filter(|p| p.kind == PhaseKind::Reach) {
+        let h = hand_index(p.hand);
+        let end = &demo.frames[((p.end * DEMO_RATE).round() as usize).min(demo.frames.len() - 1)];
+        for f in demo
+            .frames
+            .iter()
+            .filter(|f| f.t >= p.start && f.t <= p.end)
+            .filter(|f| {
+                (f.wrists[h].translation.vector - end.wrists[h].translation.vector).norm() > 0.09
+            })
+        {
+            let g = gap(f, h);
+            assert!(
+                g > 0.0,
+                "{name}: reach for {:?} passes {g} m from an object at {:.2} s",
+                p.object,
+                f.t
+            );
+        }
+    }
     for p in demo
         .phases
         .iter()

@@ -2,7 +2,7 @@
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
 //! mN·s), with `HAND=1` the right hand's commanded and measured actuators, then the health
-//! issue and the outcome. `IDEAL=1`: noise-free perception, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
+//! issue and the outcome. `IDEAL=1`: noise-free perception, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
 use baselines::MethodInput;
@@ -21,11 +21,31 @@ fn main() {
     let mut scene = task
         .build(robot.clone(), physics.clone(), &layout)
         .expect("scene");
-    let pc = if std::env::var("IDEAL").is_ok() {
+    let mut pc = if std::env::var("IDEAL").is_ok() {
         PerceptionConfig::ideal()
     } else {
         PerceptionConfig::default()
     };
+    // ZERO=a,b: these noise sources off (to see what each does): hand_offset, keypoint,
+    // body, drop, object, depth.
+    for z in std::env::var("ZERO").unwrap_or_default().split(',') {
+        match z {
+            "hand_offset" => pc.hand_offset_sigma = 0.0,
+            "keypoint" => pc.hand_keypoint_error = 0.0,
+            "body" => {
+                pc.body_keypoint_sigma = 0.0;
+                pc.body_offset_sigma = 0.0
+            }
+            "drop" => pc.hand_drop_rate = 0.0,
+            "object" => {
+                pc.object_translation_sigma = 0.0;
+                pc.object_rotation_sigma = 0.0
+            }
+            "depth" => pc.depth_noise.subpixel = 0.0,
+            "" => {}
+            other => panic!("ZERO: unknown noise source {other}"),
+        }
+    }
     let od = observe_demo(&demo, trial, &pc);
     let os = observe_scene(task.as_ref(), &scene, "1", &pc);
     for o in os.objects() {

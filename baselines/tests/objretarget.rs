@@ -160,23 +160,27 @@ fn completes_fruit_place_on_the_demo_layout() {
 #[test]
 fn approach_descends_onto_the_first_frame() {
     use baselines::objretarget::config::APPROACH_LIFT;
-    let s = setup("fruit_place");
-    let none: Vec<String> = vec![];
-    let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
-    for side in [Side::Left, Side::Right] {
-        let c = s.robot.side(side);
-        let first = s.robot.link_position(&r.frames[0], c.hand_base);
-        let via = s.robot.link_position(&r.approach_via, c.hand_base);
-        let rise = via.z - first.z;
-        assert!(
-            (rise - APPROACH_LIFT).abs() < 0.03 && (via.xy() - first.xy()).norm() < 0.03,
-            "{side:?}: waypoint {rise:.3} m above, {:.3} m aside",
-            (via.xy() - first.xy()).norm()
-        );
+    // bimanual_place: the right arm starts with two joints at their limits, where the hand
+    // can only rise 15 cm tilted (the waypoint was missing and the approach came in low).
+    for task in ["fruit_place", "bimanual_place"] {
+        let s = setup(task);
+        let none: Vec<String> = vec![];
+        let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+        for side in [Side::Left, Side::Right] {
+            let c = s.robot.side(side);
+            let first = s.robot.link_position(&r.frames[0], c.hand_base);
+            let via = s.robot.link_position(&r.approach_via, c.hand_base);
+            let rise = via.z - first.z;
+            assert!(
+                (rise - APPROACH_LIFT).abs() < 0.03 && (via.xy() - first.xy()).norm() < 0.03,
+                "{task} {side:?}: waypoint {rise:.3} m above, {:.3} m aside",
+                (via.xy() - first.xy()).norm()
+            );
+        }
+        // The plan passes through the waypoint.
+        let out = ObjRetarget::default().plan(&input(&s, &none)).unwrap();
+        assert!(out.plan.targets.iter().any(|q| q == &r.approach_via));
     }
-    // The plan passes through the waypoint.
-    let out = ObjRetarget::default().plan(&input(&s, &none)).unwrap();
-    assert!(out.plan.targets.iter().any(|q| q == &r.approach_via));
 }
 
 #[test]

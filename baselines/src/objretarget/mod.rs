@@ -133,6 +133,14 @@ const SAME_BRANCH: f64 = 0.8;
 const APPROACH_DIP: f64 = 0.01;
 /// Largest position error [m] of the approach waypoint's IK that is still used.
 const VIA_TOLERANCE: f64 = 0.03;
+/// When the waypoint cannot be reached at the first frame's hand orientation, its IK is
+/// retried with the orientation weight scaled by this, and the tilted waypoint is used if
+/// its orientation is within `VIA_MAX_TILT` [rad]. Measured: bimanual_place's right arm
+/// starts with joints 4 and 5 at their limits, where the hand cannot rise 15 cm at the same
+/// orientation (4.7 cm short); without a waypoint the approach came in sideways and low and
+/// knocked the lemon. Scaled by 0.1 it rises to within 2 mm, tilted 0.43 rad.
+const VIA_ROTATION_RELAX: f64 = 0.1;
+const VIA_MAX_TILT: f64 = 0.6;
 /// Points sampled on each object's model surface for the contact detection.
 const SURFACE_POINTS: usize = 2000;
 
@@ -622,30 +630,35 @@ fn lowest_on_move(robot: &RobotModel, side: Side, a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// Sets `side`'s arm in `out` to the configuration whose hand base is `APPROACH_LIFT` above
-/// where `q` puts it (IK from `q`, so on `q`'s branch; kept when within `VIA_TOLERANCE`).
+/// where `q` puts it (IK from `q`, so on `q`'s branch; kept when within `VIA_TOLERANCE`, at
+/// `q`'s hand orientation if possible, otherwise tilted by up to `VIA_MAX_TILT`, see
+/// `VIA_ROTATION_RELAX`). Unchanged (no waypoint) when neither reaches.
 fn lift_arm(robot: &RobotModel, side: Side, q: &[f64], out: &mut [f64]) {
     let c = robot.side(side);
     let mut goal = robot.link_pose(q, c.hand_base);
     goal.translation.vector.z += APPROACH_LIFT;
-    let target = IkTarget {
-        link: c.hand_base,
-        link_t_frame: Isometry3::identity(),
-        world_t_frame: goal,
-        rotation_weight: crate::direct::ROTATION_WEIGHT,
-    };
-    let sol = solve(
-        &robot.kinematics,
-        &c.arm_dofs,
-        q,
-        q,
-        &target,
-        &IkOptions::default(),
-    );
-    // A waypoint need not be exact: within a few centimetres of the lifted pose is enough.
-    if sol.converged || sol.position_error < VIA_TOLERANCE {
-        let (lo, hi) = robot.kinematics.dof_limits();
-        for &d in &c.arm_dofs {
-            out[d] = sol.q[d].clamp(lo[d], hi[d]);
+    for (relax, max_tilt) in [(1.0, f64::INFINITY), (VIA_ROTATION_RELAX, VIA_MAX_TILT)] {
+        let target = IkTarget {
+            link: c.hand_base,
+            link_t_frame: Isometry3::identity(),
+            world_t_frame: goal,
+            rotation_weight: crate::direct::ROTATION_WEIGHT * relax,
+        };
+        let sol = solve(
+            &robot.kinematics,
+            &c.arm_dofs,
+            q,
+            q,
+            &target,
+            &IkOptions::default(),
+        );
+        // A waypoint need not be exact: within a few centimetres of the lifted pose is enough.
+        if sol.converged || (sol.position_error < VIA_TOLERANCE && sol.rotation_error < max_tilt) {
+            let (lo, hi) = robot.kinematics.dof_limits();
+            for &d in &c.arm_dofs {
+                out[d] = sol.q[d].clamp(lo[d], hi[d]);
+            }
+            return;
         }
     }
 }

@@ -57,7 +57,8 @@
 //!    model's events: interaction distance below δ), switching back after release, for every
 //!    event. The robot first moves from home to the first frame in joint space (min-jerk, two
 //!    legs: to the first frame's configuration with the hand bases `config::APPROACH_LIFT`
-//!    higher, then down onto it; together at least `config::APPROACH_TIME`, longer if a joint
+//!    higher (tilted by up to `VIA_MAX_TILT` where the first frame's orientation cannot
+//!    rise), then down onto it; together at least `config::APPROACH_TIME`, longer if a joint
 //!    would exceed its rated speed), then plays
 //!    the frames, uniformly slowed if an arm joint would exceed `SPEED_MARGIN` of its rated
 //!    speed (the [`Reference`] times say so); hand commands are slew-limited at that fraction

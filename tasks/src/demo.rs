@@ -779,17 +779,8 @@ impl Planner<'_> {
     ) -> Vec<Segment> {
         let start = (self.hands[h].wrist, self.hands[h].fingers);
         let leg = |from: &Isometry3<f64>, to: Isometry3<f64>, bulge: bool| Segment {
-            duration: self.move_time(from, &to),
-            wrist: Some(WristMove {
-                to,
-                bulge: if bulge {
-                    self.bulge(from, &to)
-                } else {
-                    Vector3::zeros()
-                },
-            }),
             fingers,
-            ..Segment::hold(0.0, phase)
+            ..self.mv_from(from, to, bulge, phase)
         };
         let margin = |from: (Isometry3<f64>, HandPose), seg: &Segment| {
             seg.wrist.map_or(f64::INFINITY, |m| {
@@ -863,7 +854,7 @@ impl Planner<'_> {
             let mut m = f64::INFINITY;
             let mut segs = vec![];
             for to in &route {
-                let seg = self.mv_from(&from, *to, PhaseKind::Release);
+                let seg = self.mv_from(&from, *to, false, PhaseKind::Release);
                 if let Some(mv) = seg.wrist {
                     m = m.min(self.move_margin(h, (from, fingers), &mv, None));
                 }
@@ -886,13 +877,23 @@ impl Planner<'_> {
         best.expect("at least the direct route").1
     }
 
-    /// A straight move (no bulge) from `from` to `to`.
-    fn mv_from(&self, from: &Isometry3<f64>, to: Isometry3<f64>, phase: PhaseKind) -> Segment {
+    /// A move from `from` to `to` over the profile's move time, with its bulge if `bulge`.
+    fn mv_from(
+        &self,
+        from: &Isometry3<f64>,
+        to: Isometry3<f64>,
+        bulge: bool,
+        phase: PhaseKind,
+    ) -> Segment {
         Segment {
             duration: self.move_time(from, &to),
             wrist: Some(WristMove {
                 to,
-                bulge: Vector3::zeros(),
+                bulge: if bulge {
+                    self.bulge(from, &to)
+                } else {
+                    Vector3::zeros()
+                },
             }),
             ..Segment::hold(0.0, phase)
         }
@@ -912,23 +913,9 @@ impl Planner<'_> {
         (Vector3::z() * 0.7 + side * 0.3).normalize() * (self.demonstrator.path_curvature * l)
     }
 
+    /// A move of hand `h` from where it is to `to` (see [`Self::mv_from`]).
     fn mv(&self, h: usize, to: Isometry3<f64>, bulge: bool, phase: PhaseKind) -> Segment {
-        let from = self.hands[h].wrist;
-        Segment {
-            duration: self.move_time(&from, &to),
-            wrist: Some(WristMove {
-                to,
-                bulge: if bulge {
-                    self.bulge(&from, &to)
-                } else {
-                    Vector3::zeros()
-                },
-            }),
-            fingers: None,
-            event: None,
-            phase,
-            object: None,
-        }
+        self.mv_from(&self.hands[h].wrist, to, bulge, phase)
     }
 
     fn plan_step(&mut self, step: &Step) -> Result<(), DemoError> {

@@ -467,21 +467,31 @@ fn hand_gap(
     poses: &[Isometry3<f64>],
     except: Option<usize>,
 ) -> f64 {
+    object_gaps(model, wrist, fingers, queries, poses)
+        .enumerate()
+        .filter(|(o, _)| Some(*o) != except)
+        .map(|(_, g)| g)
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The gap [m] between a hand (as in [`hand_gap`]) and each object, in order; the hand's
+/// keypoints are computed once.
+fn object_gaps<'a>(
+    model: &'a HandModel,
+    wrist: &Isometry3<f64>,
+    fingers: &HandPose,
+    queries: &'a [ShapeQuery],
+    poses: &'a [Isometry3<f64>],
+) -> impl Iterator<Item = f64> + 'a {
     let kp = model.world_keypoints(wrist, fingers);
     let palm = [kp[0], kp[5], kp[9], kp[13], kp[17], model.palm_centre(&kp)];
-    let mut gap = f64::INFINITY;
-    for (o, (q, at)) in queries.iter().zip(poses).enumerate() {
-        if Some(o) == except {
-            continue;
-        }
-        for d in 0..5 {
-            gap = gap.min(digit_gap(model, &kp, d, q, at));
-        }
-        for p in &palm {
-            gap = gap.min(q.distance(at, p) - PALM_HALF_THICKNESS * model.scale);
-        }
-    }
-    gap
+    queries.iter().zip(poses).map(move |(q, at)| {
+        let digits = (0..5).map(|d| digit_gap(model, &kp, d, q, at));
+        let palm = palm
+            .iter()
+            .map(|p| q.distance(at, p) - PALM_HALF_THICKNESS * model.scale);
+        digits.chain(palm).fold(f64::INFINITY, f64::min)
+    })
 }
 
 /// The rest pose of a hand on the table ([`rest_pose`]), moved outwards in steps of
@@ -746,23 +756,16 @@ impl Planner<'_> {
     /// planned pose (infinite for the object the hand holds).
     fn hand_gaps(&self, h: usize, wrist: &Isometry3<f64>, fingers: &HandPose) -> Vec<f64> {
         let held = self.hands[h].held.map(|(o, _)| o);
-        let model = &self.hands[h].model;
-        (0..self.queries.len())
-            .map(|o| {
-                if Some(o) == held {
-                    f64::INFINITY
-                } else {
-                    hand_gap(
-                        model,
-                        wrist,
-                        fingers,
-                        &self.queries[o..=o],
-                        &self.poses[o..=o],
-                        None,
-                    )
-                }
-            })
-            .collect()
+        object_gaps(
+            &self.hands[h].model,
+            wrist,
+            fingers,
+            &self.queries,
+            &self.poses,
+        )
+        .enumerate()
+        .map(|(o, g)| if Some(o) == held { f64::INFINITY } else { g })
+        .collect()
     }
 
     /// A free-space move of hand `h` to `to` (the fingers going to `fingers` on the way): the

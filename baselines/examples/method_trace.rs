@@ -1,7 +1,7 @@
 //! Development aid: plans one trial with a method, prints the plan's phases (right/left palm
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
-//! mN·s), with `HAND=1` the right hand's commanded and measured actuators, then the health
+//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, then the health
 //! issue and the outcome. `IDEAL=1`: noise-free perception, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
@@ -144,6 +144,26 @@ fn main() {
         let mut line = format!(
             "t={:6.2} plan [{:.3} {:.3} {:.3}] R palm [{:.3} {:.3} {:.3}]",
             f.time, pr.x, pr.y, pr.z, r.x, r.y, r.z,
+        );
+        // The right hand's lowest collision point above the table [mm] and its link.
+        let rc = robot.side(scenes::description::Side::Right);
+        let (low, low_link) = robot
+            .kinematics
+            .links()
+            .iter()
+            .enumerate()
+            .filter(|(l, _)| robot.kinematics.is_ancestor(rc.hand_base, *l))
+            .flat_map(|(l, link)| {
+                let pose = f.links[l];
+                link.collisions
+                    .iter()
+                    .map(move |(o, s)| (-s.reach(&(pose * o), &-nalgebra::Vector3::z()), l))
+            })
+            .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a });
+        line += &format!(
+            " low {:.0} {}",
+            low * 1e3,
+            names[low_link].trim_start_matches("right_")
         );
         // HAND=1: the right hand's commanded / measured actuators.
         if std::env::var_os("HAND").is_some() {

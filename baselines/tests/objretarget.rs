@@ -231,6 +231,7 @@ fn every_ablation_switch_changes_the_plan() {
         &["hand-init", "hand-geometry"],
         &["grip-closure"],
         &["thumb-preshape"],
+        &["approach-clearance"],
     ] {
         let p = plan(sw);
         for other in &seen {
@@ -240,5 +241,175 @@ fn every_ablation_switch_changes_the_plan() {
     }
     // Switches of other methods are ignored.
     assert_eq!(plan(&["some-other-switch"]), full);
+    // The palm clearance has nothing to clear on fruit_place's demo layout (the mango is
+    // grasped from above, the palm clear of it): on sequential_place it changes the plan.
+    let seq = setup("sequential_place");
+    let v = vec!["palm-clearance".to_string()];
+    let none: Vec<String> = vec![];
+    assert_ne!(
+        m.plan(&input(&seq, &v)).unwrap().plan,
+        m.plan(&input(&seq, &none)).unwrap().plan,
+        "palm-clearance changes sequential_place's plan"
+    );
     assert_eq!(m.ablations(), baselines::objretarget::config::ABLATIONS);
+}
+
+/// The hand base's collision shapes (palm box, wrist) placed for a palm-centre pose.
+fn palm_shapes(
+    robot: &RobotModel,
+    side: Side,
+    palm: &nalgebra::Isometry3<f64>,
+) -> Vec<(nalgebra::Isometry3<f64>, scenes::kinematics::Shape)> {
+    let home = robot.home_configuration();
+    let c = robot.side(side);
+    let palm_t_base =
+        robot.link_pose(&home, c.palm_center).inverse() * robot.link_pose(&home, c.hand_base);
+    robot.kinematics.links()[c.hand_base]
+        .collisions
+        .iter()
+        .map(|(o, s)| (palm * palm_t_base * o, *s))
+        .collect()
+}
+
+/// The smallest gap [m] between the robot palm (at each frame's palm pose) and the task
+/// objects at their demo poses over the frames `keep` admits, and the frame.
+fn closest_palm_gap(
+    s: &Setup,
+    palms: &[nalgebra::Isometry3<f64>],
+    keep: impl Fn(usize) -> bool,
+) -> (f64, usize) {
+    let mut worst = (f64::INFINITY, 0);
+    for (k, palm) in palms.iter().enumerate().filter(|(k, _)| keep(*k)) {
+        for (i, o) in s.demo.objects().iter().enumerate() {
+            if o.name().starts_with("distractor") {
+                continue;
+            }
+            let q = scenes::world::ShapeQuery::new(o.shape()).unwrap();
+            let pose = s.demo.frames()[k].objects()[i];
+            for (at, shape) in palm_shapes(&s.robot, Side::Right, palm) {
+                let d = q.primitive_distance(&pose, &at, &shape).unwrap();
+                if d < worst.0 {
+                    worst = (d, k);
+                }
+            }
+        }
+    }
+    worst
+}
+
+/// Palm clearance: the robot palm (39 mm thick, thicker than the human's) placed at the human
+/// palm overlaps the cartons and the tray of sequential_place. Backed off, the free hand (no
+/// contact event) keeps `PALM_CLEARANCE` (less the contact query's f32 round-off) from every
+/// task object; while a carton is carried its shift stays fixed in the hand.
+#[test]
+fn palm_clearance_keeps_the_robot_palm_off_the_objects() {
+    use baselines::objretarget::{adapt::adapt, config::PALM_CLEARANCE};
+    let s = setup("sequential_place");
+    let map = baselines::human_map::ArmMap::new(&s.demo, &s.robot).unwrap();
+    let on = adapt(&s.demo, &s.scene, &s.robot, &map, true).unwrap();
+    let off = adapt(&s.demo, &s.scene, &s.robot, &map, false).unwrap();
+    let events: Vec<_> = s
+        .demo
+        .contacts()
+        .iter()
+        .filter(|e| e.hand == Side::Right)
+        .collect();
+    let free = |k: usize| !events.iter().any(|e| e.start <= k && k <= e.end);
+    let (gap_off, k_off) = closest_palm_gap(&s, &off.robot_palm[1], free);
+    assert!(
+        gap_off == 0.0,
+        "without clearance the free palm overlaps (frame {k_off})"
+    );
+    let (gap_on, k_on) = closest_palm_gap(&s, &on.robot_palm[1], free);
+    assert!(
+        gap_on >= PALM_CLEARANCE - 2e-4,
+        "frame {k_on}: palm {gap_on} m from an object"
+    );
+    let most = on.palm_backoff[1].iter().copied().fold(0.0, f64::max);
+    assert!(
+        most > 0.0 && most < 0.05,
+        "largest backoff {most} m (no runaway)"
+    );
+    // Carrying (the grip window), the robot palm keeps one offset from the human palm.
+    let offset = |k: usize| {
+        (on.human_palm[1][k].inverse() * on.robot_palm[1][k])
+            .translation
+            .vector
+    };
+    for w in (0..s.demo.frames().len())
+        .filter(|&k| on.grip[1][k])
+        .collect::<Vec<_>>()
+        .windows(2)
+        .filter(|w| w[1] == w[0] + 1)
+    {
+        assert!(
+            (offset(w[0]) - offset(w[1])).norm() < 1e-9,
+            "frame {}",
+            w[1]
+        );
+    }
+    // With the switch off the palm is the human's.
+    assert!(off.palm_backoff[1].iter().all(|&b| b == 0.0));
+}
+
+/// Approach clearance: on pour_water's demo layout the plan's fingers (the thumb opposed by
+/// the preshape) went 15 mm into the bottle before the grasp and shoved it. The clearance
+/// opens them by the grip closure's finger model (phalanx polylines swept by the finger
+/// radius against the observed points), an approximation of the links' collision shapes;
+/// judged here by those shapes (parry's contact depth against the bottle's model), the
+/// deepest finger before the grasp frame must go in less than half as far. The bottle is where
+/// the method predicts it: its observed trial pose moved as the demo's bottle moves (it starts
+/// to lift a few frames before the grasp frame), mapped from the grasp's contact event start.
+#[test]
+fn approach_clearance_keeps_the_fingers_out_of_the_object_before_the_grasp() {
+    let s = setup("pour_water");
+    let bottle = s.scene.object("bottle").unwrap();
+    let i = s.demo.object_index("bottle").unwrap();
+    let q = scenes::world::ShapeQuery::new(bottle.shape()).unwrap();
+    let c = s.robot.side(Side::Right);
+    let kin = &s.robot.kinematics;
+    let finger_links: Vec<usize> = (0..kin.links().len())
+        .filter(|&l| l != c.hand_base && kin.is_ancestor(c.hand_base, l))
+        .collect();
+    let deepest = |cfg: &ObjRetargetConfig| {
+        let none: Vec<String> = vec![];
+        let r = retarget(&input(&s, &none), cfg).unwrap();
+        let grasp = r.holds[0];
+        // The method maps the demo's bottle to the trial from the grasp event's first frame.
+        let event = s
+            .demo
+            .contacts()
+            .iter()
+            .find(|e| e.object == "bottle")
+            .unwrap();
+        let demo_start = s.demo.frames()[event.start].objects()[i];
+        let mut worst: (f64, usize) = (0.0, 0);
+        for (k, cq) in r.frames[..grasp].iter().enumerate() {
+            let pose = bottle.pose() * demo_start.inverse() * s.demo.frames()[k].objects()[i];
+            let links = kin.fk(cq);
+            for &l in &finger_links {
+                for (off, shape) in &kin.links()[l].collisions {
+                    if let Some((d, _)) = q.primitive_contact(&pose, &(links[l] * off), shape, 0.0)
+                        && -d > worst.0
+                    {
+                        worst = (-d, k);
+                    }
+                }
+            }
+        }
+        worst
+    };
+    let off = deepest(&ObjRetargetConfig {
+        approach_clearance: false,
+        ..ObjRetargetConfig::default()
+    });
+    assert!(
+        off.0 > 0.01,
+        "without the clearance the fingers reach {off:?} (m, frame) in"
+    );
+    let on = deepest(&ObjRetargetConfig::default());
+    assert!(
+        on.0 < 0.5 * off.0,
+        "with the clearance a finger reaches {on:?} (m, frame) in (without: {off:?})"
+    );
 }

@@ -313,8 +313,9 @@ struct RunArgs {
     /// Method ids, comma-separated, or `all`.
     #[arg(long)]
     method: String,
-    /// Ablation switches, comma-separated (arm-init, hand-init, hand-geometry, arm-plane,
-    /// init-retarget).
+    /// Ablation switches, comma-separated (ObjRetarget: arm-init, hand-init, hand-geometry,
+    /// arm-plane, init-retarget, grip-closure, thumb-preshape, palm-clearance,
+    /// approach-clearance).
     #[arg(long)]
     ablate: Option<String>,
     /// Built-in demonstrator id or the path of a TOML profile.

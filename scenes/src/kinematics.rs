@@ -145,6 +145,25 @@ pub enum Shape {
     Sphere { radius: f64 },
 }
 
+impl Shape {
+    /// The support function: the largest `direction · p` over the points `p` of the shape
+    /// placed at `pose` (world units; `direction` need not be unit length). With `direction`
+    /// = −z it is minus the shape's lowest height, the clearance check of a hand above a table.
+    pub fn reach(&self, pose: &Isometry3<f64>, direction: &Vector3<f64>) -> f64 {
+        let c = pose.translation.vector.dot(direction);
+        // The direction in the shape's frame.
+        let d = pose.rotation.inverse_transform_vector(direction);
+        match *self {
+            Shape::Box { half_extents } => c + d.abs().dot(&half_extents),
+            Shape::Sphere { radius } => c + radius * d.norm(),
+            Shape::Capsule { radius, length } => c + d.z.abs() * length / 2.0 + radius * d.norm(),
+            Shape::Cylinder { radius, length } => {
+                c + d.z.abs() * length / 2.0 + radius * (d.x * d.x + d.y * d.y).sqrt()
+            }
+        }
+    }
+}
+
 /// Mass properties of a link, in its frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Inertial {
@@ -642,7 +661,110 @@ impl KinematicModel {
 mod tests {
     use super::*;
     use crate::description::DEFAULT_URDF;
+    use nalgebra::Point3;
     use rand::{Rng, SeedableRng};
+
+    /// Points on a shape's surface in its frame, on a regular parameter grid.
+    fn surface_samples(shape: &Shape) -> Vec<Vector3<f64>> {
+        let mut out = vec![];
+        let n = 48;
+        for i in 0..=n {
+            for j in 0..=n {
+                let (u, v) = (i as f64 / n as f64, j as f64 / n as f64);
+                let (th, ph) = (u * std::f64::consts::TAU, v * std::f64::consts::PI);
+                match *shape {
+                    Shape::Box { half_extents: h } => {
+                        let a = 2.0 * u - 1.0;
+                        let b = 2.0 * v - 1.0;
+                        for s in [-1.0, 1.0] {
+                            out.push(Vector3::new(s * h.x, a * h.y, b * h.z));
+                            out.push(Vector3::new(a * h.x, s * h.y, b * h.z));
+                            out.push(Vector3::new(a * h.x, b * h.y, s * h.z));
+                        }
+                    }
+                    Shape::Sphere { radius: r } => out
+                        .push(r * Vector3::new(ph.sin() * th.cos(), ph.sin() * th.sin(), ph.cos())),
+                    Shape::Capsule {
+                        radius: r,
+                        length: l,
+                    } => {
+                        let s =
+                            r * Vector3::new(ph.sin() * th.cos(), ph.sin() * th.sin(), ph.cos());
+                        out.push(s + Vector3::z() * l / 2.0);
+                        out.push(s - Vector3::z() * l / 2.0);
+                    }
+                    Shape::Cylinder {
+                        radius: r,
+                        length: l,
+                    } => {
+                        out.push(Vector3::new(r * th.cos(), r * th.sin(), (v - 0.5) * l));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn shape_reach_is_the_support_function() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+        let shapes = [
+            Shape::Box {
+                half_extents: Vector3::new(0.01, 0.02, 0.03),
+            },
+            Shape::Sphere { radius: 0.015 },
+            Shape::Capsule {
+                radius: 0.008,
+                length: 0.04,
+            },
+            Shape::Cylinder {
+                radius: 0.012,
+                length: 0.05,
+            },
+        ];
+        for shape in &shapes {
+            let pts = surface_samples(shape);
+            for _ in 0..20 {
+                let pose = Isometry3::new(
+                    Vector3::new(
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                        0.3,
+                    ),
+                    Vector3::new(
+                        rng.random_range(-2.0..2.0),
+                        rng.random_range(-2.0..2.0),
+                        1.0,
+                    ),
+                );
+                let dir = Vector3::new(
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                ) * 2.0;
+                let reach = shape.reach(&pose, &dir);
+                let best = pts
+                    .iter()
+                    .map(|p| (pose * Point3::from(*p)).coords.dot(&dir))
+                    .fold(f64::NEG_INFINITY, f64::max);
+                // No sample beyond the support; the grid's densest sample within its spacing.
+                assert!(
+                    best <= reach + 1e-12,
+                    "{shape:?}: sample {best} > reach {reach}"
+                );
+                assert!(
+                    best > reach - 2e-3 * dir.norm(),
+                    "{shape:?}: {best} vs {reach}"
+                );
+            }
+        }
+        // A unit cube's top face at z = 1 + 0.5, rotated 45° about z: its lowest point.
+        let cube = Shape::Box {
+            half_extents: Vector3::repeat(0.5),
+        };
+        let pose = Isometry3::new(Vector3::new(0.0, 0.0, 1.0), Vector3::z() * 0.785);
+        assert!((-cube.reach(&pose, &-Vector3::z()) - 0.5).abs() < 1e-12);
+    }
 
     fn model() -> KinematicModel {
         KinematicModel::from_urdf_str(DEFAULT_URDF, "default").unwrap()

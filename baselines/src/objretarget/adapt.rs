@@ -22,16 +22,31 @@
 //!
 //! The robot's hand base is then placed so that the robot's palm centre takes the adapted
 //! human palm pose (the hands share the frame convention; the robot hand is larger, so the
-//! palm rather than the wrist is what matches the object). A side with no contact events in
+//! palm rather than the wrist is what matches the object).
+//!
+//! **Palm clearance (ours, switch `palm-clearance`).** The robot palm is 39 mm thick and
+//! 95 mm long (`scenes::description`), larger than the human palm, so placed at the human
+//! palm it overlaps what the human palm only touched (sequential_place: the cartons and the
+//! tray wall; drawer_close: the cabinet while the box goes into the drawer). Before the
+//! blend, each frame's human palm pose is translated by the shortest move (iterated along
+//! parry's contact normals) that keeps the hand base's collision shapes
+//! `config::PALM_CLEARANCE` off the objects' tracked models at their demo poses (a rigid
+//! map Δ preserves the gap, so the trial's adapted palm clears them too): a free hand clears
+//! every task object; in a carried object's contact event the hand clears that object only
+//! until the lift and then keeps the lift frame's shift in its own frame (the object rides
+//! in the hand; clearing the tray then would move where the carton is put); a pushing hand
+//! is not shifted (its palm is meant to press). A side with no contact events in
 //! the demonstration is not adapted: its reference is the shoulder-mapped demonstration.
 //! Distractors (`distractor_*`) differ between layouts and are never anchors.
 
 use super::config::{
     ANCHOR_POWER, ANCHOR_SOFTENING, CARRY_MOTION, FREE_SPACE_DISTANCE, LIFT_MOTION,
+    PALM_BACKOFF_ITERATIONS, PALM_BACKOFF_TOLERANCE, PALM_CLEARANCE,
 };
 use crate::human_map::{ArmMap, SIDES, hand_frame, side_index};
 use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use scenes::description::Side;
+use scenes::kinematics::Shape;
 use scenes::robot::RobotModel;
 use scenes::world::ShapeQuery;
 use tasks::perception::{ObservedDemo, ObservedScene};
@@ -44,6 +59,12 @@ pub struct Adapted {
     pub keypoints: [Vec<Vec<Point3<f64>>>; 2],
     /// Human palm pose per frame: hand-frame rotation at the palm centre (demo world).
     pub human_palm: [Vec<Isometry3<f64>>; 2],
+    /// The pose the robot's palm centre takes for the human palm per frame (demo world): the
+    /// human palm pose translated by the palm clearance (module doc); the human palm pose
+    /// itself with the switch off.
+    pub robot_palm: [Vec<Isometry3<f64>>; 2],
+    /// Length of that translation per side and frame [m].
+    pub palm_backoff: [Vec<f64>; 2],
     /// Adapted reference of the robot's hand base per frame (trial world): x_w^ref.
     pub base_ref: [Vec<Isometry3<f64>>; 2],
     /// Shoulder-mapped demonstration wrist (hand-frame) pose per frame, the initialization's
@@ -109,11 +130,15 @@ fn shepard(d: f64) -> f64 {
 }
 
 /// Adapts the demonstration to the trial's observed scene.
+///
+/// `palm_clearance`: back the robot palm off the objects (see the module doc); off, the robot
+/// palm centre takes the human palm pose exactly.
 pub fn adapt(
     demo: &ObservedDemo,
     scene: &ObservedScene,
     robot: &RobotModel,
     map: &ArmMap,
+    palm_clearance: bool,
 ) -> Result<Adapted, AdaptError> {
     let frames = demo.frames();
     let n = frames.len();
@@ -121,6 +146,8 @@ pub fn adapt(
     let mut out = Adapted {
         keypoints: [vec![], vec![]],
         human_palm: [vec![], vec![]],
+        robot_palm: [vec![], vec![]],
+        palm_backoff: [vec![], vec![]],
         base_ref: [vec![], vec![]],
         mapped_wrist: [vec![], vec![]],
         contact: [vec![None; n], vec![None; n]],
@@ -221,6 +248,45 @@ pub fn adapt(
     }
     out.holds.sort_unstable();
     out.holds.dedup();
+    // The robot palm for the human palm (palm clearance): translated off the objects it
+    // would overlap. A free hand clears every object; in a carried object's contact event
+    // the hand clears that object only until the lift, then keeps the lift frame's shift in
+    // its own frame (the object travels in the hand: clearing other objects then would move
+    // where it is put); a pushing hand is not shifted (its palm is meant to press).
+    for side in SIDES {
+        let h = side_index(side);
+        let shapes: Vec<(Isometry3<f64>, Shape)> = robot.kinematics.links()
+            [robot.side(side).hand_base]
+            .collisions
+            .iter()
+            .map(|(o, s)| (palm_t_base[h] * o, *s))
+            .collect();
+        // The last carried-grasp shift, in the palm frame.
+        let mut held: Vector3<f64> = Vector3::zeros();
+        for (k, frame) in frames.iter().enumerate() {
+            let hp = out.human_palm[h][k];
+            let ev = events
+                .iter()
+                .find(|e| e.side == h && e.start <= k && k <= e.end);
+            let against: Vec<usize> = match ev {
+                _ if !palm_clearance => vec![],
+                None => (0..objects.len()).collect(),
+                Some(e) if !e.carried => vec![],
+                Some(e) if out.grip[h][k] || (k == e.end && k > e.start && out.grip[h][k - 1]) => {
+                    // Carrying: the grasp's shift, fixed in the hand.
+                    let shift = hp.rotation * held;
+                    out.robot_palm[h].push(Translation3::from(shift) * hp);
+                    out.palm_backoff[h].push(shift.norm());
+                    continue;
+                }
+                Some(e) => e.slot.into_iter().collect(),
+            };
+            let shift = palm_shift(&hp, &shapes, &objects, &against, frame.objects());
+            held = hp.rotation.inverse() * shift;
+            out.robot_palm[h].push(Translation3::from(shift) * hp);
+            out.palm_backoff[h].push(shift.norm());
+        }
+    }
     let mut predicted: Vec<Isometry3<f64>> = objects.iter().map(|o| o.1).collect();
     let mut grasp_anchor: [Option<GraspAnchor>; 2] = [None, None];
     for (k, frame) in frames.iter().enumerate() {
@@ -230,7 +296,7 @@ pub fn adapt(
         let mut carrying: [Option<usize>; 2] = [None, None];
         for side in SIDES {
             let h = side_index(side);
-            let hp = out.human_palm[h][k];
+            let hp = out.robot_palm[h][k];
             if !out.active[h] {
                 out.base_ref[h].push(out.mapped_wrist[h][k]);
                 continue;
@@ -250,8 +316,9 @@ pub fn adapt(
             // The shoulder-mapped demonstration is a candidate too, at a fixed distance: far
             // from every object the hand follows the demonstration in the robot's frame.
             let kp = &out.keypoints[h][k];
+            let backoff = hp.translation.vector - out.human_palm[h][k].translation.vector;
             let mapped = Isometry3::from_parts(
-                Translation3::from(map.point(side, &palm_centre(kp)).coords),
+                Translation3::from(map.point(side, &palm_centre(kp)).coords + backoff),
                 hp.rotation,
             );
             let mut cands: Vec<(Isometry3<f64>, f64)> =
@@ -279,7 +346,7 @@ pub fn adapt(
         // Carried objects follow the adapted palms.
         for h in 0..2 {
             if let Some(s) = carrying[h] {
-                predicted[s] = palms[h] * out.human_palm[h][k].inverse() * demo_pose(s);
+                predicted[s] = palms[h] * out.robot_palm[h][k].inverse() * demo_pose(s);
             }
         }
         for e in &events {
@@ -292,6 +359,41 @@ pub fn adapt(
         }
     }
     Ok(out)
+}
+
+/// The translation that keeps the hand-base `shapes` (placed relative to the palm pose `palm`)
+/// `PALM_CLEARANCE` off the objects `against` (slots of `objects`, at their demo poses
+/// `demo_poses[objects[slot].0]`): repeatedly moves the palm along the deepest contact's
+/// normal by its shortfall, at most `PALM_BACKOFF_ITERATIONS` times.
+fn palm_shift(
+    palm: &Isometry3<f64>,
+    shapes: &[(Isometry3<f64>, Shape)],
+    objects: &[(usize, Isometry3<f64>, ShapeQuery)],
+    against: &[usize],
+    demo_poses: &[Isometry3<f64>],
+) -> Vector3<f64> {
+    let mut shift = Vector3::zeros();
+    for _ in 0..PALM_BACKOFF_ITERATIONS {
+        let at = Translation3::from(shift) * palm;
+        let deepest = against
+            .iter()
+            .flat_map(|&s| {
+                let (i, _, q) = &objects[s];
+                let pose = demo_poses[*i];
+                shapes.iter().filter_map(move |(off, shape)| {
+                    q.primitive_contact(&pose, &(at * off), shape, PALM_CLEARANCE)
+                })
+            })
+            .filter(|c| c.0 < PALM_CLEARANCE)
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        match deepest {
+            Some((d, n)) if PALM_CLEARANCE - d > PALM_BACKOFF_TOLERANCE => {
+                shift += n * (PALM_CLEARANCE - d)
+            }
+            _ => break,
+        }
+    }
+    shift
 }
 
 /// The side of an index (the inverse of [`side_index`]).

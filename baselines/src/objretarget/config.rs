@@ -6,10 +6,11 @@ use crate::solver::LmOptions;
 use crate::vector_hand::VectorHandConfig;
 
 /// Ablation switch ids (the CLI's `--ablate`), as the issue defines them.
-/// `grip-closure` and `thumb-preshape` turn off our two additions (`super::grip`, the thumb
-/// preshape of the module doc), which are not the paper's, so their contribution can be
-/// measured.
-pub const ABLATIONS: [&str; 7] = [
+/// `grip-closure`, `thumb-preshape`, `palm-clearance` and `approach-clearance` turn off our
+/// four additions (`super::grip`, the thumb preshape and the approach clearance of the
+/// module doc, `super::adapt`'s palm clearance), which are not the paper's, so their
+/// contribution can be measured.
+pub const ABLATIONS: [&str; 9] = [
     "arm-init",
     "hand-init",
     "hand-geometry",
@@ -17,6 +18,8 @@ pub const ABLATIONS: [&str; 7] = [
     "init-retarget",
     "grip-closure",
     "thumb-preshape",
+    "palm-clearance",
+    "approach-clearance",
 ];
 
 /// λ_ori of L_ref [m²/rad²]: an orientation error of 0.2 rad weighs like 4 cm of position
@@ -78,6 +81,20 @@ pub const CARRY_MOTION: f64 = 0.03;
 /// and fingertips at the step-2 hand command): 1 cm, the order of the physics' contact
 /// skin and the finger pads' thickness, so a resting hand hovers instead of pressing.
 pub const TABLE_CLEARANCE: f64 = 0.01;
+/// Palm clearance (ours, `super::adapt`): the gap [m] the robot's palm and wrist (the hand
+/// base's collision shapes) keep from the objects' models where the human palm would put
+/// them inside (the robot palm is 39 mm thick and 95 mm long, `scenes::description`; the
+/// human palm 26 mm thick, `scenes::human::PALM_HALF_THICKNESS`). 2 mm: the palm ends at
+/// the surface rather than pressing on it.
+pub const PALM_CLEARANCE: f64 = 0.002;
+/// At most this many corrections per frame (see `adapt`).
+pub const PALM_BACKOFF_ITERATIONS: usize = 4;
+/// A correction shorter than this [m] ends the iteration.
+pub const PALM_BACKOFF_TOLERANCE: f64 = 1e-4;
+/// Approach clearance (ours, see the `super` module doc): before a grasp the grasped object's
+/// observed points may reach this far [m] into a finger (the grip closure's finger model,
+/// `super::grip`): the finger on the object's surface, not through it.
+pub const APPROACH_PENETRATION: f64 = 0.002;
 /// Grip: fraction of a contacting finger's rated effort (URDF) its command asks for once the
 /// object stops it, through the finger servo's stiffness (`scenes::config::PhysicsConfig`:
 /// the robot's hand controller gain, not an observation of the trial). Half the rating: a
@@ -130,6 +147,12 @@ pub struct ObjRetargetConfig {
     /// Set the thumb's yaw to its value at each hold from the end of the previous hold
     /// (ours, off: the yaw follows the hand modules throughout).
     pub thumb_preshape: bool,
+    /// Back the robot palm off the objects where the human palm would put it inside them
+    /// (ours, `adapt`; off: the robot palm centre at the human palm centre).
+    pub palm_clearance: bool,
+    /// Open fingers that the plan puts into the grasped object before the grasp (ours,
+    /// `super` module doc; off: the hand modules' commands).
+    pub approach_clearance: bool,
     pub lambda_ori: f64,
     pub lambda_tip: f64,
     pub lambda_warm: f64,
@@ -155,6 +178,8 @@ impl Default for ObjRetargetConfig {
             arm_plane: true,
             grip_closure: true,
             thumb_preshape: true,
+            palm_clearance: true,
+            approach_clearance: true,
             lambda_ori: LAMBDA_ORI,
             lambda_tip: LAMBDA_TIP,
             lambda_warm: LAMBDA_WARM,
@@ -204,6 +229,8 @@ impl ObjRetargetConfig {
                 "arm-plane" => c.arm_plane = false,
                 "grip-closure" => c.grip_closure = false,
                 "thumb-preshape" => c.thumb_preshape = false,
+                "palm-clearance" => c.palm_clearance = false,
+                "approach-clearance" => c.approach_clearance = false,
                 "init-retarget" => {
                     c.arm_init = false;
                     c.hand_init = false;
@@ -241,6 +268,7 @@ mod tests {
         assert!(!g.grip_closure && g.arm_init && g.hand_init && g.hand_geometry && g.arm_plane);
         assert!(full.grip_closure && full.thumb_preshape);
         assert!(!s(&["thumb-preshape"]).unwrap().thumb_preshape);
+        assert!(full.palm_clearance && !s(&["palm-clearance"]).unwrap().palm_clearance);
         assert!(s(&["nope"]).unwrap_err().contains("'nope'"));
     }
 }

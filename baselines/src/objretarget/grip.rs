@@ -128,6 +128,50 @@ impl FingerGeometry {
             .any(|p| cloud.iter().any(|q| (q - p).norm_squared() <= r2))
     }
 
+    /// How deep [m] the object points of `cloud` reach into finger `f` at actuators `a`: the
+    /// largest `FINGER_RADIUS − distance` from a point to the finger's polyline (exact
+    /// point–segment distances); ≤ 0 when no point is within the finger's surface.
+    pub fn penetration(
+        &self,
+        robot: &RobotModel,
+        a: &[f64],
+        f: usize,
+        cloud: &[Point3<f64>],
+    ) -> f64 {
+        let p = self.poses(robot, a);
+        let v: Vec<Point3<f64>> = self.links[f]
+            .iter()
+            .map(|&l| Point3::from(p.poses[l].translation.vector))
+            .collect();
+        let mut nearest = f64::INFINITY;
+        for q in cloud {
+            for w in v.windows(2) {
+                let d = w[1] - w[0];
+                let u = ((q - w[0]).dot(&d) / d.norm_squared().max(1e-18)).clamp(0.0, 1.0);
+                nearest = nearest.min((q - (w[0] + d * u)).norm());
+            }
+        }
+        FINGER_RADIUS - nearest
+    }
+
+    /// The largest value ≤ `a[actuator]` (in `CLOSURE_STEP`s, down to `lower`) of `actuator`
+    /// at which `cloud` reaches at most `depth` into finger `f` (`lower` if deeper even there).
+    pub fn open_clear(
+        &self,
+        robot: &RobotModel,
+        a: &[f64],
+        (f, actuator): (usize, usize),
+        lower: f64,
+        depth: f64,
+        cloud: &[Point3<f64>],
+    ) -> f64 {
+        let mut x = a.to_vec();
+        while x[actuator] > lower && self.penetration(robot, &x, f, cloud) > depth {
+            x[actuator] = (x[actuator] - CLOSURE_STEP).max(lower);
+        }
+        x[actuator]
+    }
+
     /// The smallest value ≥ `a[actuator]` (in `CLOSURE_STEP`s, up to `upper`) of `actuator`
     /// at which finger `f` meets `cloud`; `None` if it does not within the limit.
     pub fn close_onto(
@@ -182,6 +226,35 @@ mod tests {
             o[4] = 1.0;
             g.finger_points(&robot, &o, 1)
         });
+    }
+
+    #[test]
+    fn penetration_is_the_depth_of_the_deepest_point_and_open_clear_backs_out_of_it() {
+        let (robot, g, open) = setup();
+        let mut bent = open.clone();
+        bent[2] = 0.6;
+        // A point on the index polyline's mid-segment (between samples): depth = the radius.
+        let pts = g.finger_points(&robot, &bent, 1);
+        let mid = pts[1] + (pts[2] - pts[1]) * 0.5;
+        let depth = g.penetration(&robot, &bent, 1, &[mid]);
+        assert!((depth - FINGER_RADIUS).abs() < 1e-9, "depth {depth}");
+        // 3 mm beyond the surface sideways (the finger bends in the hand's x–z plane).
+        let away = mid + nalgebra::Vector3::new(0.0, FINGER_RADIUS + 0.003, 0.0);
+        assert!(g.penetration(&robot, &bent, 1, &[away]) < 0.0);
+        // Opening backs the finger out until the point is at most 2 mm deep; a finger the
+        // point does not reach stays where it is.
+        let x = g.open_clear(&robot, &bent, (1, 2), 0.0, 0.002, &[mid]);
+        assert!(x < 0.6, "opened to {x}");
+        let mut at = bent.clone();
+        at[2] = x;
+        assert!(g.penetration(&robot, &at, 1, &[mid]) <= 0.002);
+        at[2] = x + CLOSURE_STEP;
+        assert!(
+            g.penetration(&robot, &at, 1, &[mid]) > 0.002,
+            "not the largest clear value"
+        );
+        let far = [Point3::new(2.0, 2.0, 2.0)];
+        assert_eq!(g.open_clear(&robot, &bent, (1, 2), 0.0, 0.002, &far), 0.6);
     }
 
     #[test]

@@ -4,7 +4,9 @@
 //! Pipeline, per arm and hand, on the demonstration's frames (30 Hz):
 //! 1. [`adapt`]: object-pose adaptation. The demonstrated palm path is re-expressed in the
 //!    frames of the objects approached or carried, at the trial's observed poses, blending
-//!    between objects in free space: the reference x_w^ref(t) of the robot's hand base.
+//!    between objects in free space: the reference x_w^ref(t) of the robot's hand base;
+//!    the robot palm is first backed off the objects the human palm would put it into
+//!    (palm clearance, ours, see [`adapt`]).
 //! 2. Hand initial retargeting ([`crate::vector_hand`], dex-retargeting's vector method):
 //!    wrist → fingertip and thumb → fingertip vectors, scale 1.15, Huber β = 2 cm, previous
 //!    frame pull, joint limits, warm-started.
@@ -70,16 +72,26 @@
 //!    what closes it on the object) takes its value at each grasp from `config::PRESHAPE_LEAD`
 //!    before the grasp's contact event begins: swung while the object is already between the digits, the Inspire thumb shoved the
 //!    mango 2 cm aside (the oracle's grips preshape the yaw for the same reason).
+//!    **Addition (approach clearance):** from `config::PRESHAPE_LEAD` before a grasp's
+//!    contact event to its grasp frame, each finger the plan puts more than
+//!    `config::APPROACH_PENETRATION` into the grasped object's observed points (the cloud
+//!    and model surface the grip closure uses, at the planned palm) is opened in
+//!    `grip::CLOSURE_STEP`s until it is not (the thumb's pitch first, then its yaw); the hand
+//!    closes onto the object during the grasp's hold. The robot's fingers are longer and
+//!    thicker than the human's: following the human's preshape, the opposed thumb went
+//!    1 cm and more into the bottle (pour_water) before the grasp and shoved it 2–3 cm.
 //!
-//! Both additions are ours, not the paper's, and switchable (`grip-closure`,
-//! `thumb-preshape`) so their contribution can be measured: on fruit_place's noise-free demo
-//! layout the full method completes the task and either switch off fails it.
+//! The additions are ours, not the paper's, and switchable (`grip-closure`,
+//! `thumb-preshape`, `approach-clearance`, and `palm-clearance` of [`adapt`]) so their
+//! contribution can be measured: on fruit_place's noise-free demo layout the full method
+//! completes the task and `grip-closure` or `thumb-preshape` off fails it.
 //!
 //! Ablations ([`config::ABLATIONS`]): `arm-init` (refinement starts from the home
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the
 //! polytope solve's start), `hand-geometry` (step 2 throughout), `arm-plane` (λ_p = 0),
-//! `init-retarget` (= `arm-init` + `hand-init`), and our additions' `grip-closure` and
-//! `thumb-preshape`. Switches of other methods are ignored.
+//! `init-retarget` (= `arm-init` + `hand-init`), and our additions' `grip-closure`,
+//! `thumb-preshape`, `palm-clearance` and `approach-clearance`. Switches of other methods
+//! are ignored.
 //!
 //! The reference returned for the metrics: the adapted hand-base path x_w^ref (wrists) and
 //! the shoulder-mapped human shoulder, elbow and wrist (arm keypoints), at the plan times of
@@ -97,8 +109,8 @@ use crate::solver::{LmReport, Smoothing, minimize_dense, minimize_trajectory};
 use crate::vector_hand::{HandKinematics, HandPoint, VectorHand};
 use arm::{ArmKinematics, InitProblem, RefineProblem, plane_weights};
 use config::{
-    ABLATIONS, APPROACH_LIFT, APPROACH_TIME, HOLD_SETTLE, HOLD_TOLERANCE, ObjRetargetConfig,
-    PRESHAPE_LEAD, SPEED_MARGIN, TABLE_CLEARANCE,
+    ABLATIONS, APPROACH_LIFT, APPROACH_PENETRATION, APPROACH_TIME, HOLD_SETTLE, HOLD_TOLERANCE,
+    ObjRetargetConfig, PRESHAPE_LEAD, SPEED_MARGIN, TABLE_CLEARANCE,
 };
 use nalgebra::{Isometry3, Point3};
 use polytope::{ADJACENT, PolytopeProblem, Tetrahedron, detect_contacts};
@@ -107,6 +119,7 @@ use scenes::executor::{Phase, RobotPlan};
 use scenes::human::{FINGERTIPS, shoulder_index};
 use scenes::ik::{IkOptions, IkTarget, solve};
 use scenes::robot::RobotModel;
+use scenes::world::ShapeQuery;
 
 const ID: &str = "objretarget";
 /// Seeds tried for each key frame's IK branches.
@@ -194,7 +207,8 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
     }
     let n = frames.len();
     let map = ArmMap::new(demo, robot).ok_or_else(|| missing("arm keypoints"))?;
-    let mut adapted = adapt::adapt(demo, input.scene, robot, &map).map_err(|e| missing(&e.0))?;
+    let mut adapted = adapt::adapt(demo, input.scene, robot, &map, cfg.palm_clearance)
+        .map_err(|e| missing(&e.0))?;
     let home = robot.home_configuration();
     let dt = 1.0 / demo.rate();
     let vh = VectorHand::new(robot, cfg.vector_hand.clone());
@@ -203,7 +217,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         .objects()
         .iter()
         .map(|o| {
-            scenes::world::ShapeQuery::new(o.shape())
+            ShapeQuery::new(o.shape())
                 .map(|q| q.surface_points(SURFACE_POINTS))
                 .unwrap_or_default()
         })
@@ -584,6 +598,61 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 } else {
                     k += 1;
                 }
+            }
+        }
+        // Approach clearance (ours): before each grasp the fingers stay out of the object
+        // (the grip closure's finger and object model, see the module doc).
+        if cfg.approach_clearance {
+            let lead = (PRESHAPE_LEAD / dt).round() as usize;
+            let mut from = 0;
+            for g in 0..n {
+                if !adapted.grip[h][g] || (g > 0 && adapted.grip[h][g - 1]) {
+                    continue;
+                }
+                let mut start = g;
+                while start > from && adapted.contact[h][start - 1].is_some() {
+                    start -= 1;
+                }
+                let Some((o, delta)) = adapted.contact[h][start] else {
+                    continue;
+                };
+                let obj = &demo.objects()[o];
+                for k in start.saturating_sub(lead).max(from)..g {
+                    let carry = frames[k].objects()[o] * obj.pose().inverse();
+                    let arm_q: Vec<f64> = rep.x[6 * k..6 * k + 6].to_vec();
+                    let base = arm.base_pose(&arm.poses(robot, &home, &arm_q));
+                    let to_base = base.inverse() * delta;
+                    let cloud: Vec<Point3<f64>> = obj
+                        .cloud()
+                        .iter()
+                        .map(|p| to_base * (carry * p))
+                        .chain(
+                            surfaces[o]
+                                .iter()
+                                .map(|p| to_base * (frames[k].objects()[o] * p)),
+                        )
+                        .collect();
+                    let cloud = fingers.near_palm(robot, &cloud);
+                    let mut cmd: Vec<f64> = c.hand_dofs.iter().map(|&d| out_frames[k][d]).collect();
+                    for f in 0..5 {
+                        // The thumb opens its pitch first, then swings its yaw back.
+                        let actuators: &[usize] = if f == 0 { &[1, 0] } else { &[f + 1] };
+                        for &a in actuators {
+                            cmd[a] = fingers.open_clear(
+                                robot,
+                                &cmd,
+                                (f, a),
+                                hand.lower[a],
+                                APPROACH_PENETRATION,
+                                &cloud,
+                            );
+                        }
+                    }
+                    for (i, &d) in c.hand_dofs.iter().enumerate() {
+                        out_frames[k][d] = cmd[i];
+                    }
+                }
+                from = g;
             }
         }
         init_all[h] = init;

@@ -209,6 +209,14 @@ fn collider_for(shape: &Shape) -> ColliderBuilder {
     }
 }
 
+/// A robot collision primitive as the world builds it, and its parry pose for `world_t_shape`.
+fn primitive_collider(world_t_shape: &Isometry3<f64>, shape: &Shape) -> (Collider, Pose) {
+    (
+        collider_for(shape).build(),
+        pose32(&(world_t_shape * shape_frame(shape))),
+    )
+}
+
 /// Rapier cylinders lie along y; URDF cylinders along z.
 fn shape_frame(shape: &Shape) -> Isometry3<f64> {
     match shape {
@@ -319,8 +327,7 @@ impl ShapeQuery {
         world_t_primitive: &Isometry3<f64>,
         primitive: &Shape,
     ) -> Option<f64> {
-        let collider = collider_for(primitive).build();
-        let pose = pose32(&(world_t_primitive * shape_frame(primitive)));
+        let (collider, pose) = primitive_collider(world_t_primitive, primitive);
         rapier3d::parry::query::distance(
             &pose32(world_t_object),
             self.shape.as_ref(),
@@ -344,8 +351,7 @@ impl ShapeQuery {
         primitive: &Shape,
         prediction: f64,
     ) -> Option<(f64, Vector3<f64>)> {
-        let collider = collider_for(primitive).build();
-        let pose = pose32(&(world_t_primitive * shape_frame(primitive)));
+        let (collider, pose) = primitive_collider(world_t_primitive, primitive);
         rapier3d::parry::query::contact(
             &pose32(world_t_object),
             self.shape.as_ref(),

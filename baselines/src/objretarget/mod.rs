@@ -478,6 +478,20 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 q[d] = rep.x[6 * k + i];
             }
         }
+        // The demo object `o`'s observed points at frame k (demo world): the camera's cloud
+        // carried along its track plus the tracked model's surface.
+        let object_points = |k: usize, o: usize| -> Vec<Point3<f64>> {
+            let obj = &demo.objects()[o];
+            let carry = frames[k].objects()[o] * obj.pose().inverse();
+            let mut cloud: Vec<Point3<f64>> = obj.cloud().iter().map(|p| carry * p).collect();
+            cloud.extend(surfaces[o].iter().map(|p| frames[k].objects()[o] * p));
+            cloud
+        };
+        // Demo world → the planned hand base at frame k, through a contact map `delta`.
+        let to_hand_base = |k: usize, delta: &Isometry3<f64>| -> Isometry3<f64> {
+            let arm_q: Vec<f64> = rep.x[6 * k..6 * k + 6].to_vec();
+            arm.base_pose(&arm.poses(robot, &home, &arm_q)).inverse() * delta
+        };
         // Step 5 + scheduler: hand commands.
         let finger_stiffness = scenes::config::PhysicsConfig::default().finger.stiffness;
         let squeeze: Vec<f64> = c
@@ -499,15 +513,10 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             ]);
             let mut cmd = init_hand[k].clone();
             if let Some((o, delta)) = adapted.contact[h][k] {
-                let obj = &demo.objects()[o];
-                let carry = frames[k].objects()[o] * obj.pose().inverse();
-                let mut cloud: Vec<Point3<f64>> = obj.cloud().iter().map(|p| carry * p).collect();
-                cloud.extend(surfaces[o].iter().map(|p| frames[k].objects()[o] * p));
+                let cloud = object_points(k, o);
                 let kp = &kps[k];
                 let contacts = detect_contacts(kp, &cloud, demo.contact_threshold());
-                let arm_q: Vec<f64> = rep.x[6 * k..6 * k + 6].to_vec();
-                let base = arm.base_pose(&arm.poses(robot, &home, &arm_q));
-                let to_base = base.inverse() * delta;
+                let to_base = to_hand_base(k, &delta);
                 let p0 = to_base * adapt::palm_centre(kp);
                 let tetrahedra: Vec<Tetrahedron> = contacts
                     .iter()
@@ -616,24 +625,13 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 let Some((o, delta)) = adapted.contact[h][start] else {
                     continue;
                 };
-                let obj = &demo.objects()[o];
-                for k in start.saturating_sub(lead).max(from)..g {
-                    let carry = frames[k].objects()[o] * obj.pose().inverse();
-                    let arm_q: Vec<f64> = rep.x[6 * k..6 * k + 6].to_vec();
-                    let base = arm.base_pose(&arm.poses(robot, &home, &arm_q));
-                    let to_base = base.inverse() * delta;
-                    let cloud: Vec<Point3<f64>> = obj
-                        .cloud()
-                        .iter()
-                        .map(|p| to_base * (carry * p))
-                        .chain(
-                            surfaces[o]
-                                .iter()
-                                .map(|p| to_base * (frames[k].objects()[o] * p)),
-                        )
-                        .collect();
+                let begin = start.saturating_sub(lead).max(from);
+                for (k, q) in out_frames.iter_mut().enumerate().take(g).skip(begin) {
+                    let to_base = to_hand_base(k, &delta);
+                    let cloud: Vec<Point3<f64>> =
+                        object_points(k, o).iter().map(|p| to_base * p).collect();
                     let cloud = fingers.near_palm(robot, &cloud);
-                    let mut cmd: Vec<f64> = c.hand_dofs.iter().map(|&d| out_frames[k][d]).collect();
+                    let mut cmd: Vec<f64> = c.hand_dofs.iter().map(|&d| q[d]).collect();
                     for f in 0..5 {
                         // The thumb opens its pitch first, then swings its yaw back.
                         let actuators: &[usize] = if f == 0 { &[1, 0] } else { &[f + 1] };
@@ -649,7 +647,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                         }
                     }
                     for (i, &d) in c.hand_dofs.iter().enumerate() {
-                        out_frames[k][d] = cmd[i];
+                        q[d] = cmd[i];
                     }
                 }
                 from = g;

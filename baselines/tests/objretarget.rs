@@ -325,7 +325,14 @@ fn palm_clearance_keeps_the_robot_palm_off_the_objects() {
         gap_on >= PALM_CLEARANCE - 2e-4,
         "frame {k_on}: palm {gap_on} m from an object"
     );
-    let most = on.palm_backoff[1].iter().copied().fold(0.0, f64::max);
+    let backoff = |a: &baselines::objretarget::adapt::Adapted| -> Vec<f64> {
+        a.robot_palm[1]
+            .iter()
+            .zip(&a.human_palm[1])
+            .map(|(r, h)| (r.translation.vector - h.translation.vector).norm())
+            .collect()
+    };
+    let most = backoff(&on).into_iter().fold(0.0, f64::max);
     assert!(
         most > 0.0 && most < 0.05,
         "largest backoff {most} m (no runaway)"
@@ -349,7 +356,7 @@ fn palm_clearance_keeps_the_robot_palm_off_the_objects() {
         );
     }
     // With the switch off the palm is the human's.
-    assert!(off.palm_backoff[1].iter().all(|&b| b == 0.0));
+    assert!(backoff(&off).iter().all(|&b| b == 0.0));
 }
 
 /// Approach clearance: on pour_water's demo layout the plan's fingers (the thumb opposed by

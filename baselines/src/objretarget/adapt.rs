@@ -63,8 +63,6 @@ pub struct Adapted {
     /// human palm pose translated by the palm clearance (module doc); the human palm pose
     /// itself with the switch off.
     pub robot_palm: [Vec<Isometry3<f64>>; 2],
-    /// Length of that translation per side and frame [m].
-    pub palm_backoff: [Vec<f64>; 2],
     /// Adapted reference of the robot's hand base per frame (trial world): x_w^ref.
     pub base_ref: [Vec<Isometry3<f64>>; 2],
     /// Shoulder-mapped demonstration wrist (hand-frame) pose per frame, the initialization's
@@ -147,7 +145,6 @@ pub fn adapt(
         keypoints: [vec![], vec![]],
         human_palm: [vec![], vec![]],
         robot_palm: [vec![], vec![]],
-        palm_backoff: [vec![], vec![]],
         base_ref: [vec![], vec![]],
         mapped_wrist: [vec![], vec![]],
         contact: [vec![None; n], vec![None; n]],
@@ -276,7 +273,6 @@ pub fn adapt(
                     // Carrying: the grasp's shift, fixed in the hand.
                     let shift = hp.rotation * held;
                     out.robot_palm[h].push(Translation3::from(shift) * hp);
-                    out.palm_backoff[h].push(shift.norm());
                     continue;
                 }
                 Some(e) => e.slot.into_iter().collect(),
@@ -284,7 +280,6 @@ pub fn adapt(
             let shift = palm_shift(&hp, &shapes, &objects, &against, frame.objects());
             held = hp.rotation.inverse() * shift;
             out.robot_palm[h].push(Translation3::from(shift) * hp);
-            out.palm_backoff[h].push(shift.norm());
         }
     }
     let mut predicted: Vec<Isometry3<f64>> = objects.iter().map(|o| o.1).collect();

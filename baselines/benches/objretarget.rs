@@ -114,6 +114,8 @@ fn arm_refinement_300_frames(b: divan::Bencher) {
             plane: &plane,
             lambda_r: cfg.lambda_r,
             lambda_p: cfg.lambda_p,
+            lambda_table: cfg.lambda_table,
+            table_margin: cfg.table_margin,
         };
         minimize_trajectory(&p, &smoothing, &x0, &arm.lower, &arm.upper, &opts)
     });

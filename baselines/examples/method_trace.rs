@@ -1,7 +1,7 @@
 //! Development aid: plans one trial with a method, prints the plan's phases (right/left palm
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
-//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, then the health
+//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, then the health
 //! issue and the outcome. `IDEAL=1`: noise-free perception, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
@@ -165,6 +165,38 @@ fn main() {
             low * 1e3,
             names[low_link].trim_start_matches("right_")
         );
+        // ARM=1: the right arm's commanded − measured joints [rad].
+        if std::env::var_os("ARM").is_some() {
+            let e: Vec<String> = robot
+                .side(scenes::description::Side::Right)
+                .arm_dofs
+                .iter()
+                .map(|&d| format!("{:+.2}", f.commanded[d] - f.measured[d]))
+                .collect();
+            line += &format!(" arm err [{}]", e.join(" "));
+            // The right arm's lowest collision point above the table outside the hand [mm].
+            let base = robot
+                .kinematics
+                .dof_joint(robot.side(scenes::description::Side::Right).arm_dofs[0])
+                .parent;
+            let (alow, alink) = robot
+                .kinematics
+                .links()
+                .iter()
+                .enumerate()
+                .filter(|(l, _)| {
+                    robot.kinematics.is_ancestor(base, *l)
+                        && !robot.kinematics.is_ancestor(rc.hand_base, *l)
+                })
+                .flat_map(|(l, link)| {
+                    let pose = f.links[l];
+                    link.collisions
+                        .iter()
+                        .map(move |(o, s)| (-s.reach(&(pose * o), &-nalgebra::Vector3::z()), l))
+                })
+                .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a });
+            line += &format!(" arm low {:.0} {}", alow * 1e3, names[alink]);
+        }
         // HAND=1: the right hand's commanded / measured actuators.
         if std::env::var_os("HAND").is_some() {
             let hd = &robot.side(scenes::description::Side::Right).hand_dofs;

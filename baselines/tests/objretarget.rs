@@ -251,6 +251,15 @@ fn every_ablation_switch_changes_the_plan() {
         m.plan(&input(&seq, &none)).unwrap().plan,
         "palm-clearance changes sequential_place's plan"
     );
+    // The table clearance: fruit_place's plan keeps its arm above the table without it (the
+    // same plan either way); drawer_close's push does not (see `table_clearance_keeps_the_planned_arm_above_the_table`).
+    let drawer = setup("drawer_close");
+    let v = vec!["table-clearance".to_string()];
+    assert_ne!(
+        m.plan(&input(&drawer, &v)).unwrap().plan,
+        m.plan(&input(&drawer, &none)).unwrap().plan,
+        "table-clearance changes drawer_close's plan"
+    );
     assert_eq!(m.ablations(), baselines::objretarget::config::ABLATIONS);
 }
 
@@ -418,5 +427,37 @@ fn approach_clearance_keeps_the_fingers_out_of_the_object_before_the_grasp() {
     assert!(
         on.0 < 0.5 * off.0,
         "with the clearance a finger reaches {on:?} (m, frame) in (without: {off:?})"
+    );
+}
+
+/// The table clearance (ours): on drawer_close's demo layout the plain refinement plans the
+/// right arm's wrist link through the table on the way to the fingers-up push (the robot's
+/// 144 mm flange behind the palm); with the clearance every planned arm link outside the
+/// hand stays above the table (the penalty allows millimetres below the 1 cm margin).
+#[test]
+fn table_clearance_keeps_the_planned_arm_above_the_table() {
+    let s = setup("drawer_close");
+    let m = ObjRetarget::default();
+    let arm = baselines::objretarget::arm::ArmKinematics::new(&s.robot, Side::Right);
+    let lowest = |abl: &[String]| {
+        let plan = m.plan(&input(&s, abl)).unwrap().plan;
+        plan.targets
+            .iter()
+            .flat_map(|q| {
+                let p = arm.chain.poses(&s.robot.kinematics, q);
+                arm.lowest_points(&p).into_iter().map(|(_, pt)| pt.z)
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let with = lowest(&[]);
+    let without = lowest(&["table-clearance".to_string()]);
+    eprintln!("lowest planned arm point: with {with:.4} m, without {without:.4} m");
+    assert!(
+        without < -0.01,
+        "the test case plans the arm into the table: {without}"
+    );
+    assert!(
+        with > 0.0,
+        "with the clearance the arm stays above the table: {with}"
     );
 }

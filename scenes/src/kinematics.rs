@@ -6,7 +6,9 @@
 //! A mimic joint's value is `multiplier · q[source] + offset`; its motion is accumulated into the
 //! source joint's Jacobian column, scaled by the multiplier.
 
-use nalgebra::{Isometry3, Matrix3, Matrix6xX, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{
+    Isometry3, Matrix3, Matrix6xX, Point3, Translation3, Unit, UnitQuaternion, Vector3,
+};
 use std::collections::HashMap;
 
 /// A URDF that cannot be turned into a kinematic model. Each variant names the element at fault.
@@ -161,6 +163,36 @@ impl Shape {
                 c + d.z.abs() * length / 2.0 + radius * (d.x * d.x + d.y * d.y).sqrt()
             }
         }
+    }
+
+    /// A point of the shape placed at `pose` where [`Shape::reach`] is attained (world
+    /// frame): `direction · support_point = reach`. Where the support is a face or an edge
+    /// (a component of the direction is zero in the shape's frame) it picks one of its points
+    /// (the `+` side). Its velocity along `direction` is the rate of change of `reach`, which
+    /// makes it the point a clearance gradient differentiates.
+    pub fn support_point(&self, pose: &Isometry3<f64>, direction: &Vector3<f64>) -> Point3<f64> {
+        let d = pose.rotation.inverse_transform_vector(direction);
+        let sign = |v: f64| if v < 0.0 { -1.0 } else { 1.0 };
+        let unit = |v: Vector3<f64>| {
+            let n = v.norm();
+            if n > 0.0 { v / n } else { Vector3::zeros() }
+        };
+        let local = match *self {
+            Shape::Box { half_extents } => Vector3::new(
+                sign(d.x) * half_extents.x,
+                sign(d.y) * half_extents.y,
+                sign(d.z) * half_extents.z,
+            ),
+            Shape::Sphere { radius } => radius * unit(d),
+            Shape::Capsule { radius, length } => {
+                Vector3::new(0.0, 0.0, sign(d.z) * length / 2.0) + radius * unit(d)
+            }
+            Shape::Cylinder { radius, length } => {
+                Vector3::new(0.0, 0.0, sign(d.z) * length / 2.0)
+                    + radius * unit(Vector3::new(d.x, d.y, 0.0))
+            }
+        };
+        pose * Point3::from(local)
     }
 }
 
@@ -743,6 +775,22 @@ mod tests {
                     rng.random_range(-1.0..1.0),
                 ) * 2.0;
                 let reach = shape.reach(&pose, &dir);
+                // The support point attains it.
+                let sp = shape.support_point(&pose, &dir);
+                assert!(
+                    (sp.coords.dot(&dir) - reach).abs() < 1e-12,
+                    "{shape:?}: support point {} vs reach {reach}",
+                    sp.coords.dot(&dir)
+                );
+                // And lies on the shape (within the samples' spacing).
+                let near = pts
+                    .iter()
+                    .map(|p| (pose * Point3::from(*p) - sp).norm())
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    near < 3e-3,
+                    "{shape:?}: support point {near} m off the surface"
+                );
                 let best = pts
                     .iter()
                     .map(|p| (pose * Point3::from(*p)).coords.dot(&dir))

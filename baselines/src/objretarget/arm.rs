@@ -14,7 +14,12 @@
 //!   `λ_s Σ‖q_t − q_{t−1}‖²` as the solver's smoothing term. n is the shoulder–elbow–wrist
 //!   normal of the robot; n_ref = (p_w − p_s) × ṗ_w is evaluated on the reference hand-base
 //!   path (the wrist the robot is asked to follow) and the robot's shoulder, so it is fixed
-//!   per frame and the problem stays block-banded. w(t) is [`plane_weights`]'s law.
+//!   per frame and the problem stays block-banded. w(t) is [`plane_weights`]'s law. Ours, not
+//!   the paper's (switch `table-clearance`): `λ_table Σ_links max(0, h − z_low)²` keeps the
+//!   arm's links outside the hand `h` above the table plane (z_low a link's lowest collision
+//!   point, `scenes::kinematics::Shape::support_point`); the robot's 144 mm flange behind
+//!   the palm goes where the human's short wrist did not (drawer_close's fingers-up push
+//!   planned the wrist link 7.5 cm into the table).
 //!
 //! Jacobians are analytic: point Jacobians from [`crate::chain`], the SO(3) log through the
 //! inverse right Jacobian, the plane normal through the cross product and normalisation
@@ -25,6 +30,7 @@ use crate::chain::{Chain, ChainPoses};
 use crate::solver::{DenseProblem, TrajectoryProblem};
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Matrix3xX, Point3, Vector3};
 use scenes::description::Side;
+use scenes::kinematics::Shape;
 use scenes::robot::RobotModel;
 
 /// Chain targets of an arm: shoulder, elbow, wrist, hand base, then the five fingertips.
@@ -33,6 +39,9 @@ const ELBOW: usize = 1;
 const WRIST: usize = 2;
 const BASE: usize = 3;
 const TIP0: usize = 4;
+
+/// A link's collision shapes (origin in the link frame, shape).
+pub type LinkShapes = Vec<(Isometry3<f64>, Shape)>;
 
 /// One arm's kinematics from the world root over its 6 joints.
 #[derive(Debug, Clone)]
@@ -47,6 +56,9 @@ pub struct ArmKinematics {
     pub lower: Vec<f64>,
     /// See `lower`.
     pub upper: Vec<f64>,
+    /// The arm's links with collision shapes between its first joint and the hand base (the
+    /// hand excluded): chain target index and the link's shapes, for the table clearance.
+    pub clearance: Vec<(usize, LinkShapes)>,
 }
 
 impl ArmKinematics {
@@ -61,13 +73,27 @@ impl ArmKinematics {
             .expect("a tree has a root");
         let mut targets = vec![c.shoulder, c.elbow, c.wrist, c.hand_base];
         targets.extend(&c.fingertips);
-        let (lo, hi) = robot.kinematics.dof_limits();
+        let kin = &robot.kinematics;
+        let arm_base = kin.dof_joint(c.arm_dofs[0]).parent;
+        let mut clearance = vec![];
+        for (l, link) in kin.links().iter().enumerate() {
+            if l != arm_base
+                && kin.is_ancestor(arm_base, l)
+                && !kin.is_ancestor(c.hand_base, l)
+                && !link.collisions.is_empty()
+            {
+                clearance.push((targets.len(), link.collisions.clone()));
+                targets.push(l);
+            }
+        }
+        let (lo, hi) = kin.dof_limits();
         Self {
             side,
-            chain: Chain::new(&robot.kinematics, root, &targets, &c.arm_dofs),
+            chain: Chain::new(kin, root, &targets, &c.arm_dofs),
             dofs: c.arm_dofs.clone(),
             lower: c.arm_dofs.iter().map(|&d| lo[d]).collect(),
             upper: c.arm_dofs.iter().map(|&d| hi[d]).collect(),
+            clearance,
         }
     }
 
@@ -96,6 +122,27 @@ impl ArmKinematics {
     /// The hand-base pose.
     pub fn base_pose(&self, p: &ChainPoses) -> Isometry3<f64> {
         *self.chain.target_pose(p, BASE)
+    }
+
+    /// Per clearance link: its lowest collision point (the support point along −z) and the
+    /// chain target carrying it.
+    pub fn lowest_points(&self, p: &ChainPoses) -> Vec<(usize, Point3<f64>)> {
+        let down = -Vector3::z();
+        self.clearance
+            .iter()
+            .map(|(k, shapes)| {
+                let pose = self.chain.target_pose(p, *k);
+                let low = shapes
+                    .iter()
+                    .map(|(o, s)| s.support_point(&(pose * o), &down))
+                    .fold(None::<Point3<f64>>, |a, b| match a {
+                        Some(a) if a.z <= b.z => Some(a),
+                        _ => Some(b),
+                    })
+                    .expect("clearance links have shapes");
+                (*k, low)
+            })
+            .collect()
     }
 }
 
@@ -273,9 +320,25 @@ pub struct RefineProblem<'a> {
     pub plane: &'a [(Vector3<f64>, f64)],
     pub lambda_r: f64,
     pub lambda_p: f64,
+    /// Weight of the table clearance (ours): `λ_table Σ_links max(0, h − z_low)²` over the
+    /// arm's links outside the hand, z_low a link's lowest collision point above the table
+    /// plane (the world's z = 0); 0 switches it off.
+    pub lambda_table: f64,
+    /// h: the height [m] the links keep above the table.
+    pub table_margin: f64,
 }
 
 impl RefineProblem<'_> {
+    /// The frame's table clearance term Σ_links max(0, h − z_low)² (unweighted).
+    pub fn table_term(&self, q: &[f64]) -> f64 {
+        let p = self.arm.poses(self.robot, self.template, q);
+        self.arm
+            .lowest_points(&p)
+            .iter()
+            .map(|(_, pt)| (self.table_margin - pt.z).max(0.0).powi(2))
+            .sum()
+    }
+
     /// The frame's terms separately: (L_task position, L_task rotation, L_plane = w(1 − n·n_ref)).
     pub fn terms(&self, t: usize, q: &[f64]) -> (f64, f64, f64) {
         let p = self.arm.poses(self.robot, self.template, q);
@@ -298,7 +361,7 @@ impl TrajectoryProblem for RefineProblem<'_> {
         6
     }
     fn residual_len(&self) -> usize {
-        9
+        9 + self.arm.clearance.len()
     }
     fn evaluate_frame(
         &self,
@@ -336,6 +399,20 @@ impl TrajectoryProblem for RefineProblem<'_> {
                 put(r, &mut j, 6, s, &(n - nr), &jn);
             }
             None => put(r, &mut j, 6, 0.0, &Vector3::zeros(), &Matrix3xX::zeros(6)),
+        }
+        // Table clearance: one hinge residual √(2λ) max(0, h − z_low) per link; its gradient
+        // is the support point's velocity (the lowest point moves with its link).
+        let s = (2.0 * self.lambda_table).sqrt();
+        for (i, (k, pt)) in self.arm.lowest_points(&p).into_iter().enumerate() {
+            let gap = self.table_margin - pt.z;
+            let active = s > 0.0 && gap > 0.0;
+            r[9 + i] = if active { s * gap } else { 0.0 };
+            if let (true, Some(j)) = (active, j.as_deref_mut()) {
+                let (jl, _) = self.arm.chain.jacobian(kin, &p, k, &pt);
+                for c in 0..6 {
+                    j[(9 + i, c)] = -s * jl[(2, c)];
+                }
+            }
         }
         0.5 * r.norm_squared()
     }
@@ -463,23 +540,29 @@ mod tests {
         fd_check(&mut f, &x);
         let reference = [target];
         let plane = [(Vector3::new(0.2, 0.3, 0.9).normalize(), 0.8)];
-        let mut g = |q: &[f64], j: Option<&mut DMatrix<f64>>| {
-            let p = RefineProblem {
-                robot: &robot,
-                arm: &arm,
-                template: &home,
-                reference: &reference,
-                plane: &plane,
-                lambda_r: 0.04,
-                lambda_p: 0.5,
+        // Without the table term, and with it active on every link (a 2 m margin).
+        for table in [(0.0, 0.0), (3.0, 2.0)] {
+            let mut g = |q: &[f64], j: Option<&mut DMatrix<f64>>| {
+                let p = RefineProblem {
+                    robot: &robot,
+                    arm: &arm,
+                    template: &home,
+                    reference: &reference,
+                    plane: &plane,
+                    lambda_r: 0.04,
+                    lambda_p: 0.5,
+                    lambda_table: table.0,
+                    table_margin: table.1,
+                };
+                let mut r = DVector::zeros(p.residual_len());
+                let c = p.evaluate_frame(0, q, &mut r, j);
+                let (pos, rot, pl) = p.terms(0, q);
+                let tt = p.table_term(q);
+                assert!((c - (pos + 0.04 * rot + 0.5 * pl + table.0 * tt)).abs() < 1e-12);
+                (c, r)
             };
-            let mut r = DVector::zeros(9);
-            let c = p.evaluate_frame(0, q, &mut r, j);
-            let (pos, rot, pl) = p.terms(0, q);
-            assert!((c - (pos + 0.04 * rot + 0.5 * pl)).abs() < 1e-12);
-            (c, r)
-        };
-        fd_check(&mut g, &x);
+            fd_check(&mut g, &x);
+        }
     }
 
     /// A straight sideways wrist path tracked in position only (the arm has three spare
@@ -596,6 +679,8 @@ mod tests {
                 plane: &plane,
                 lambda_r: 0.0,
                 lambda_p,
+                lambda_table: 0.0,
+                table_margin: 0.0,
             };
             let rep = minimize_trajectory(&p, &smoothing, &x0, &arm.lower, &arm.upper, &opts);
             for (i, v) in rep.x.iter().enumerate() {

@@ -10,7 +10,7 @@ use crate::vector_hand::VectorHandConfig;
 /// four additions (`super::grip`, the thumb preshape and the approach clearance of the
 /// module doc, `super::adapt`'s palm clearance), which are not the paper's, so their
 /// contribution can be measured.
-pub const ABLATIONS: [&str; 9] = [
+pub const ABLATIONS: [&str; 10] = [
     "arm-init",
     "hand-init",
     "hand-geometry",
@@ -20,6 +20,7 @@ pub const ABLATIONS: [&str; 9] = [
     "thumb-preshape",
     "palm-clearance",
     "approach-clearance",
+    "table-clearance",
 ];
 
 /// λ_ori of L_ref [m²/rad²]: an orientation error of 0.2 rad weighs like 4 cm of position
@@ -91,6 +92,16 @@ pub const PALM_CLEARANCE: f64 = 0.002;
 pub const PALM_BACKOFF_ITERATIONS: usize = 4;
 /// A correction shorter than this [m] ends the iteration.
 pub const PALM_BACKOFF_TOLERANCE: f64 = 1e-4;
+/// Table clearance (ours, `super::arm::RefineProblem`): the height [m] the arm's links
+/// outside the hand keep above the table plane in the refinement. 1 cm, as
+/// [`TABLE_CLEARANCE`] (the contact skin): the links pass over the table, not along it.
+pub const ARM_TABLE_CLEARANCE: f64 = 0.01;
+/// Weight of the table clearance's squared intrusion [1]: 100, so a link 1 cm too low costs
+/// what a 10 cm miss of the reference does; the table is an obstacle the arm cannot pass
+/// through (measured: drawer_close's demo layout put the right wrist link 5 cm into the
+/// table for the fingers-up push, where the human's short wrist stays above it), not a
+/// preference to trade against centimetres of tracking.
+pub const LAMBDA_TABLE: f64 = 100.0;
 /// Approach clearance (ours, see the `super` module doc): before a grasp the grasped object's
 /// observed points may reach this far [m] into a finger (the grip closure's finger model,
 /// `super::grip`): the finger on the object's surface, not through it.
@@ -153,11 +164,16 @@ pub struct ObjRetargetConfig {
     /// Open fingers that the plan puts into the grasped object before the grasp (ours,
     /// `super` module doc; off: the hand modules' commands).
     pub approach_clearance: bool,
+    /// Keep the arm's links above the table in the refinement (ours, `super::arm`; off:
+    /// λ_table = 0, the paper's refinement).
+    pub table_clearance: bool,
     pub lambda_ori: f64,
     pub lambda_tip: f64,
     pub lambda_warm: f64,
     pub lambda_r: f64,
     pub lambda_p: f64,
+    pub lambda_table: f64,
+    pub table_margin: f64,
     pub lambda_s: f64,
     pub lambda_pose: f64,
     pub finger_weights: [f64; 5],
@@ -180,11 +196,14 @@ impl Default for ObjRetargetConfig {
             thumb_preshape: true,
             palm_clearance: true,
             approach_clearance: true,
+            table_clearance: true,
             lambda_ori: LAMBDA_ORI,
             lambda_tip: LAMBDA_TIP,
             lambda_warm: LAMBDA_WARM,
             lambda_r: LAMBDA_R,
             lambda_p: LAMBDA_P,
+            lambda_table: LAMBDA_TABLE,
+            table_margin: ARM_TABLE_CLEARANCE,
             lambda_s: LAMBDA_S,
             lambda_pose: LAMBDA_POSE,
             finger_weights: FINGER_WEIGHTS,
@@ -231,6 +250,7 @@ impl ObjRetargetConfig {
                 "thumb-preshape" => c.thumb_preshape = false,
                 "palm-clearance" => c.palm_clearance = false,
                 "approach-clearance" => c.approach_clearance = false,
+                "table-clearance" => c.table_clearance = false,
                 "init-retarget" => {
                     c.arm_init = false;
                     c.hand_init = false;
@@ -269,6 +289,7 @@ mod tests {
         assert!(full.grip_closure && full.thumb_preshape);
         assert!(!s(&["thumb-preshape"]).unwrap().thumb_preshape);
         assert!(full.palm_clearance && !s(&["palm-clearance"]).unwrap().palm_clearance);
+        assert!(full.table_clearance && !s(&["table-clearance"]).unwrap().table_clearance);
         assert!(s(&["nope"]).unwrap_err().contains("'nope'"));
     }
 }

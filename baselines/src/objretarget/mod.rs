@@ -82,7 +82,8 @@
 //!    1 cm and more into the bottle (pour_water) before the grasp and shoved it 2–3 cm.
 //!
 //! The additions are ours, not the paper's, and switchable (`grip-closure`,
-//! `thumb-preshape`, `approach-clearance`, and `palm-clearance` of [`adapt`]) so their
+//! `thumb-preshape`, `approach-clearance`, `palm-clearance` of [`adapt`] and
+//! `table-clearance` of [`arm`]) so their
 //! contribution can be measured: on fruit_place's noise-free demo layout the full method
 //! completes the task and `grip-closure` or `thumb-preshape` off fails it.
 //!
@@ -90,8 +91,8 @@
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the
 //! polytope solve's start), `hand-geometry` (step 2 throughout), `arm-plane` (λ_p = 0),
 //! `init-retarget` (= `arm-init` + `hand-init`), and our additions' `grip-closure`,
-//! `thumb-preshape`, `palm-clearance` and `approach-clearance`. Switches of other methods
-//! are ignored.
+//! `thumb-preshape`, `palm-clearance`, `approach-clearance` and `table-clearance`.
+//! Switches of other methods are ignored.
 //!
 //! The reference returned for the metrics: the adapted hand-base path x_w^ref (wrists) and
 //! the shoulder-mapped human shoulder, elbow and wrist (arm keypoints), at the plan times of
@@ -380,6 +381,12 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             plane: &plane,
             lambda_r: cfg.lambda_r,
             lambda_p: if cfg.arm_plane { cfg.lambda_p } else { 0.0 },
+            lambda_table: if cfg.table_clearance {
+                cfg.lambda_table
+            } else {
+                0.0
+            },
+            table_margin: cfg.table_margin,
         };
         let smoothing = Smoothing {
             velocity: cfg.lambda_s,

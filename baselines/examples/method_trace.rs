@@ -147,19 +147,23 @@ fn main() {
         );
         // The right hand's lowest collision point above the table [mm] and its link.
         let rc = robot.side(scenes::description::Side::Right);
-        let (low, low_link) = robot
-            .kinematics
-            .links()
-            .iter()
-            .enumerate()
-            .filter(|(l, _)| robot.kinematics.is_ancestor(rc.hand_base, *l))
-            .flat_map(|(l, link)| {
-                let pose = f.links[l];
-                link.collisions
-                    .iter()
-                    .map(move |(o, s)| (-s.reach(&(pose * o), &-nalgebra::Vector3::z()), l))
-            })
-            .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a });
+        // The lowest collision point above the table [m] of the links `keep` accepts, and its link.
+        let lowest = |keep: &dyn Fn(usize) -> bool| {
+            robot
+                .kinematics
+                .links()
+                .iter()
+                .enumerate()
+                .filter(|(l, _)| keep(*l))
+                .flat_map(|(l, link)| {
+                    let pose = f.links[l];
+                    link.collisions
+                        .iter()
+                        .map(move |(o, s)| (-s.reach(&(pose * o), &-nalgebra::Vector3::z()), l))
+                })
+                .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a })
+        };
+        let (low, low_link) = lowest(&|l| robot.kinematics.is_ancestor(rc.hand_base, l));
         line += &format!(
             " low {:.0} {}",
             low * 1e3,
@@ -179,22 +183,10 @@ fn main() {
                 .kinematics
                 .dof_joint(robot.side(scenes::description::Side::Right).arm_dofs[0])
                 .parent;
-            let (alow, alink) = robot
-                .kinematics
-                .links()
-                .iter()
-                .enumerate()
-                .filter(|(l, _)| {
-                    robot.kinematics.is_ancestor(base, *l)
-                        && !robot.kinematics.is_ancestor(rc.hand_base, *l)
-                })
-                .flat_map(|(l, link)| {
-                    let pose = f.links[l];
-                    link.collisions
-                        .iter()
-                        .map(move |(o, s)| (-s.reach(&(pose * o), &-nalgebra::Vector3::z()), l))
-                })
-                .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a });
+            let (alow, alink) = lowest(&|l| {
+                robot.kinematics.is_ancestor(base, l)
+                    && !robot.kinematics.is_ancestor(rc.hand_base, l)
+            });
             line += &format!(" arm low {:.0} {}", alow * 1e3, names[alink]);
         }
         // HAND=1: the right hand's commanded / measured actuators.

@@ -135,10 +135,7 @@ impl ArmKinematics {
                 let low = shapes
                     .iter()
                     .map(|(o, s)| s.support_point(&(pose * o), &down))
-                    .fold(None::<Point3<f64>>, |a, b| match a {
-                        Some(a) if a.z <= b.z => Some(a),
-                        _ => Some(b),
-                    })
+                    .min_by(|a, b| a.z.total_cmp(&b.z))
                     .expect("clearance links have shapes");
                 (*k, low)
             })

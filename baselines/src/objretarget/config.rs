@@ -6,10 +6,10 @@ use crate::solver::LmOptions;
 use crate::vector_hand::VectorHandConfig;
 
 /// Ablation switch ids (the CLI's `--ablate`), as the issue defines them.
-/// `grip-closure`, `thumb-preshape`, `palm-clearance` and `approach-clearance` turn off our
-/// four additions (`super::grip`, the thumb preshape and the approach clearance of the
-/// module doc, `super::adapt`'s palm clearance), which are not the paper's, so their
-/// contribution can be measured.
+/// `grip-closure`, `thumb-preshape`, `palm-clearance`, `approach-clearance` and
+/// `table-clearance` turn off our five additions (`super::grip`, the thumb preshape and the
+/// approach clearance of the module doc, `super::adapt`'s palm clearance, `super::arm`'s
+/// table clearance), which are not the paper's, so their contribution can be measured.
 pub const ABLATIONS: [&str; 10] = [
     "arm-init",
     "hand-init",
@@ -98,7 +98,7 @@ pub const PALM_BACKOFF_TOLERANCE: f64 = 1e-4;
 pub const ARM_TABLE_CLEARANCE: f64 = 0.01;
 /// Weight of the table clearance's squared intrusion [1]: 100, so a link 1 cm too low costs
 /// what a 10 cm miss of the reference does; the table is an obstacle the arm cannot pass
-/// through (measured: drawer_close's demo layout put the right wrist link 5 cm into the
+/// through (measured: drawer_close's demo layout put the right wrist link 7.5 cm into the
 /// table for the fingers-up push, where the human's short wrist stays above it), not a
 /// preference to trade against centimetres of tracking.
 pub const LAMBDA_TABLE: f64 = 100.0;

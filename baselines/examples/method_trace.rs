@@ -1,7 +1,7 @@
 //! Development aid: plans one trial with a method, prints the plan's phases (right/left palm
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
-//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, then the health
+//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), then the health
 //! issue and the outcome. `IDEAL=1`: noise-free perception, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
@@ -218,6 +218,11 @@ fn main() {
             let side = if p.y < 0.0 { &robot.right } else { &robot.left };
             let h = f.links[side.palm_center].inverse() * f.objects[*i];
             let v = h.translation.vector * 1e3;
+            if let Ok(z) = std::env::var("TIP") {
+                let z: f64 = z.parse().expect("TIP: a height in metres");
+                let t = f.objects[*i] * nalgebra::Point3::new(0.0, 0.0, z);
+                line += &format!(" tip [{:.3} {:.3} {:.3}]", t.x, t.y, t.z);
+            }
             line += &format!(
                 " | {role} [{:.3} {:.3} {:.3}] in palm [{:.0} {:.0} {:.0}] {}",
                 p.x,

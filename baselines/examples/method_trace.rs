@@ -1,7 +1,7 @@
 //! Development aid: plans one trial with a method, prints the plan's phases (right/left palm
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
-//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), then the health
+//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
 //! issue and the outcome. `IDEAL=1`: noise-free perception, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
@@ -212,7 +212,18 @@ fn main() {
                     let n = names[c.link]
                         .trim_start_matches("right_")
                         .trim_start_matches("left_");
-                    format!("{n}:{:.0}", c.normal_impulse * 1e3)
+                    if std::env::var("CONTACT").is_ok() {
+                        let d = (c.point - p) * 1e3;
+                        format!(
+                            "{n}:{:.0}@[{:.0} {:.0} {:.0}]",
+                            c.normal_impulse * 1e3,
+                            d.x,
+                            d.y,
+                            d.z
+                        )
+                    } else {
+                        format!("{n}:{:.0}", c.normal_impulse * 1e3)
+                    }
                 })
                 .collect();
             let side = if p.y < 0.0 { &robot.right } else { &robot.left };

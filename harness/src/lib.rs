@@ -16,4 +16,5 @@ pub mod report;
 pub mod run;
 pub mod scene;
 pub mod selfcheck;
+pub mod source_hash;
 pub mod trial;

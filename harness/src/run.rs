@@ -382,6 +382,14 @@ pub struct Provenance {
     pub cargo_lock_fnv1a: String,
     pub rustc: String,
     pub features: Vec<String>,
+    /// Fingerprint of the sources the binary was built from ([`crate::source_hash`]).
+    #[serde(default)]
+    pub sources_fnv1a: String,
+    /// Whether the checkout the run started in has exactly those sources (`None`: no
+    /// checkout where the binary was built). `false`: `git_commit` and `git_dirty` describe
+    /// the tree, not the code that ran (a stale or experimental build).
+    #[serde(default)]
+    pub binary_matches_tree: Option<bool>,
 }
 
 pub fn provenance() -> Provenance {
@@ -407,6 +415,11 @@ pub fn provenance() -> Provenance {
         cargo_lock_fnv1a: format!("{h:016x}"),
         rustc: env!("OBJR_RUSTC").into(),
         features: vec!["scenes/enhanced-determinism".into()],
+        sources_fnv1a: env!("OBJR_SOURCES_FNV1A").into(),
+        binary_matches_tree: std::path::Path::new(dir)
+            .parent()
+            .and_then(|root| crate::source_hash::sources_fnv1a(root).ok())
+            .map(|tree| tree == env!("OBJR_SOURCES_FNV1A")),
     }
 }
 
@@ -544,6 +557,14 @@ pub fn execute(
         .collect();
     write_atomic(&opts.out.join("config.toml"), config_text.as_bytes())?;
     let prov_record = provenance();
+    if prov_record.binary_matches_tree == Some(false) {
+        eprintln!(
+            "warning: this binary was built from other sources than the checkout at {} \
+             (provenance.json records binary_matches_tree = false): rebuild before a run \
+             whose results are meant to be the commit's",
+            prov_record.git_commit
+        );
+    }
     let prov = serde_json::to_string_pretty(&prov_record).map_err(|e| io(&opts.out, e))?;
     write_atomic(&opts.out.join("provenance.json"), prov.as_bytes())?;
 
@@ -636,6 +657,21 @@ pub fn execute(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn provenance_fingerprints_the_sources_and_checks_them_against_the_tree() {
+        let p = provenance();
+        assert_eq!(p.sources_fnv1a.len(), 16, "{}", p.sources_fnv1a);
+        assert!(p.sources_fnv1a.chars().all(|c| c.is_ascii_hexdigit()));
+        // This test binary was built from the checkout it runs in.
+        assert_eq!(p.binary_matches_tree, Some(true));
+        // A provenance record written before these fields existed still reads.
+        let old = r#"{"crate_version":"0.1.0","git_commit":"x","git_dirty":false,
+            "cargo_lock_fnv1a":"0","rustc":"r","features":[]}"#;
+        let o: Provenance = serde_json::from_str(old).unwrap();
+        assert_eq!(o.binary_matches_tree, None);
+        assert!(o.sources_fnv1a.is_empty());
+    }
 
     #[test]
     fn ablation_switches_are_the_methods_own_and_must_apply_to_a_selected_method() {

@@ -505,7 +505,9 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
 }
 
 /// Runs `keys` (skipping those already done with `--resume`), writing `trials.csv` (rows in
-/// key order), `config.toml` (`config_text`) and `provenance.json` into `opts.out`.
+/// key order), `config.toml` (`config_text`) and `provenance.json` into `opts.out`. A resume
+/// into a directory whose `provenance.json` names other sources than this binary's
+/// (`sources_fnv1a`) is refused.
 pub fn execute(
     keys: &[TrialKey],
     demos: &Demos,
@@ -530,7 +532,30 @@ pub fn execute(
     let csv_path = opts.out.join("trials.csv");
     let journal_path = opts.out.join("trials.journal.jsonl");
     let mut done: BTreeMap<TrialKey, Row> = BTreeMap::new();
+    let prov_record = provenance();
     if opts.resume {
+        // The trials already there must come from a build of the same sources: a resumed
+        // directory is one run, and its provenance is rewritten below.
+        let prov_path = opts.out.join("provenance.json");
+        if let Ok(text) = std::fs::read_to_string(&prov_path) {
+            let before: Provenance = serde_json::from_str(&text).map_err(|e| {
+                RunError::BadInput(format!(
+                    "{}: not a provenance record: {e}",
+                    prov_path.display()
+                ))
+            })?;
+            if !before.sources_fnv1a.is_empty() && before.sources_fnv1a != prov_record.sources_fnv1a
+            {
+                return Err(RunError::BadInput(format!(
+                    "{}: field sources_fnv1a is {}, but this binary was built from sources {}: \
+                     its trials were run by another build; resume with that build or run into \
+                     a fresh directory",
+                    prov_path.display(),
+                    before.sources_fnv1a,
+                    prov_record.sources_fnv1a
+                )));
+            }
+        }
         if csv_path.exists() {
             for r in read_csv(&csv_path)? {
                 done.insert(r.key().expect("checked"), r);
@@ -556,7 +581,6 @@ pub fn execute(
         .cloned()
         .collect();
     write_atomic(&opts.out.join("config.toml"), config_text.as_bytes())?;
-    let prov_record = provenance();
     if prov_record.binary_matches_tree == Some(false) {
         eprintln!(
             "warning: this binary was built from other sources than the checkout at {} \

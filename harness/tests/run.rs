@@ -75,6 +75,17 @@ fn thread_count_resume_and_shards_do_not_change_results() {
     let r = run(&c, &opts(&resumed, 2, true)).unwrap();
     assert_eq!((r.ran, r.skipped), (2, 1));
     assert_eq!(stable(&r.rows), stable(&a.rows), "resumed");
+    // Resuming trials another build ran is refused, naming the file and the field.
+    let prov_path = resumed.join("provenance.json");
+    let text = std::fs::read_to_string(&prov_path).unwrap();
+    let mut prov: serde_json::Value = serde_json::from_str(&text).unwrap();
+    prov["sources_fnv1a"] = "0123456789abcdef".into();
+    std::fs::write(&prov_path, prov.to_string()).unwrap();
+    let e = run(&c, &opts(&resumed, 1, true)).unwrap_err().to_string();
+    assert!(
+        e.contains("provenance.json") && e.contains("sources_fnv1a"),
+        "{e}"
+    );
 
     // Two shards together are the whole run, each a deterministic slice; `merge` writes
     // the unsharded run's trials.csv and config.

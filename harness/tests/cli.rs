@@ -92,4 +92,6 @@ fn demo_writes_a_readable_file_and_rejects_bad_profiles() {
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.contains("bad.toml"), "{err}");
     assert!(!dir.join("x.mcap").exists(), "nothing written on bad input");
+    // Passed: remove the scratch output (a failing test leaves it to inspect).
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -73,6 +73,8 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
     assert_eq!(topics["/trial"], 1);
     let summary = mcap::Summary::read(&b).unwrap().unwrap();
     assert!(!summary.channels.is_empty());
+    // Passed: remove the scratch output (a failing test leaves it to inspect).
+    let _ = std::fs::remove_dir_all(&out);
 }
 
 #[test]

@@ -140,6 +140,8 @@ fn tables_hold_counts_intervals_and_paper_values() {
     let png = std::fs::read(d.join("fig5.png")).unwrap();
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
     assert!(!d.join("fig5.partial.png").exists());
+    // Passed: remove the scratch output (a failing test leaves it to inspect).
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]
@@ -160,4 +162,6 @@ fn a_bad_cell_is_refused_with_its_row_and_column() {
         !d.join("table1.md").exists(),
         "nothing written on bad input"
     );
+    // Passed: remove the scratch output (a failing test leaves it to inspect).
+    let _ = std::fs::remove_dir_all(&d);
 }

@@ -23,9 +23,17 @@ fn config(trials: u64) -> RunConfig {
     }
 }
 
-fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("objr-run-{}-{name}", std::process::id()));
+/// Test `test`'s scratch root: every directory it writes is under it, and a passing test
+/// removes it at its end (a failing one leaves its output to inspect).
+fn root(test: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("objr-run-{}-{test}", std::process::id()))
+}
+
+/// An empty (not yet created) output directory `name` under test `test`'s root.
+fn dir(test: &str, name: &str) -> PathBuf {
+    let d = root(test).join(name);
     let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(root(test)).unwrap();
     d
 }
 
@@ -45,9 +53,10 @@ fn stable(rows: &[Row]) -> Vec<Vec<String>> {
 
 #[test]
 fn thread_count_resume_and_shards_do_not_change_results() {
+    const T: &str = "determinism";
     let c = config(3);
-    let one = dir("one");
-    let two = dir("two");
+    let one = dir(T, "one");
+    let two = dir(T, "two");
     let a = run(&c, &opts(&one, 1, false)).unwrap();
     let b = run(&c, &opts(&two, 2, false)).unwrap();
     assert_eq!(a.rows.len(), 3);
@@ -63,7 +72,7 @@ fn thread_count_resume_and_shards_do_not_change_results() {
 
     // Interrupted after one trial (its journal line written, a second line cut short), then
     // resumed: the same rows as the uninterrupted run.
-    let resumed = dir("resumed");
+    let resumed = dir(T, "resumed");
     let first = run(&config(1), &opts(&resumed, 1, false)).unwrap();
     std::fs::remove_file(resumed.join("trials.csv")).unwrap();
     let line = serde_json::to_string(&first.rows[0]).unwrap();
@@ -90,7 +99,7 @@ fn thread_count_resume_and_shards_do_not_change_results() {
     // Two shards together are the whole run, each a deterministic slice; `merge` writes
     // the unsharded run's trials.csv and config.
     let mut rows = vec![];
-    let shard_dirs: Vec<PathBuf> = (0..2).map(|i| dir(&format!("shard{i}"))).collect();
+    let shard_dirs: Vec<PathBuf> = (0..2).map(|i| dir(T, &format!("shard{i}"))).collect();
     for (i, d) in shard_dirs.iter().enumerate() {
         let mut ci = c.clone();
         ci.shard = (i as u64, 2);
@@ -98,7 +107,7 @@ fn thread_count_resume_and_shards_do_not_change_results() {
     }
     rows.sort_by_key(|r| r.key());
     assert_eq!(stable(&rows), stable(&a.rows), "shards");
-    let merged = dir("merged");
+    let merged = dir(T, "merged");
     let m = merge(&shard_dirs, &merged).unwrap();
     assert_eq!((m.rows, m.duplicates), (3, 0));
     assert_eq!(
@@ -117,12 +126,12 @@ fn thread_count_resume_and_shards_do_not_change_results() {
         shard_dirs[1].clone(),
         shard_dirs[0].clone(),
     ];
-    assert_eq!(merge(&again, &dir("again")).unwrap().duplicates, 2);
-    let e = merge(&shard_dirs[..1], &dir("half"))
+    assert_eq!(merge(&again, &dir(T, "again")).unwrap().duplicates, 2);
+    let e = merge(&shard_dirs[..1], &dir(T, "half"))
         .unwrap_err()
         .to_string();
     assert!(e.contains("expected all of 0/2"), "{e}");
-    let doctored = dir("doctored");
+    let doctored = dir(T, "doctored");
     std::fs::create_dir_all(&doctored).unwrap();
     for f in ["config.toml", "provenance.json"] {
         std::fs::copy(shard_dirs[0].join(f), doctored.join(f)).unwrap();
@@ -141,7 +150,7 @@ fn thread_count_resume_and_shards_do_not_change_results() {
             shard_dirs[1].clone(),
             doctored.clone(),
         ],
-        &dir("bad-merge"),
+        &dir(T, "bad-merge"),
     )
     .unwrap_err()
     .to_string();
@@ -157,16 +166,19 @@ fn thread_count_resume_and_shards_do_not_change_results() {
         &read_csv(&shard_dirs[0].join("trials.csv")).unwrap(),
     )
     .unwrap();
-    let e = merge(&[doctored.clone(), shard_dirs[1].clone()], &dir("bad-prov"))
-        .unwrap_err()
-        .to_string();
+    let e = merge(
+        &[doctored.clone(), shard_dirs[1].clone()],
+        &dir(T, "bad-prov"),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("provenance"), "{e}");
 
     // `check`: the 2-thread run matches the 1-thread run exactly; a doctored reference (one
     // outcome flipped, one trial the run lacks) fails with both named.
     let ok = check(&one, &two).unwrap();
     assert!(ok.passed() && ok.compared == 3, "{ok:?}");
-    let reference = dir("reference");
+    let reference = dir(T, "reference");
     std::fs::create_dir_all(&reference).unwrap();
     let mut rs = read_csv(&one.join("trials.csv")).unwrap();
     rs[1].0[6] = if rs[1].0[6] == "true" {
@@ -201,11 +213,12 @@ fn thread_count_resume_and_shards_do_not_change_results() {
     assert_eq!(f.floors.len(), 1);
     assert_eq!(f.floors[0].required, Some(3));
     assert_eq!(f.passed(), successes == 3);
+    let _ = std::fs::remove_dir_all(root(T));
 }
 
 #[test]
 fn the_cli_refuses_bad_input_with_one_line() {
-    let out = dir("cli");
+    let out = dir("cli", "out");
     let o = out.to_str().unwrap();
     for args in [
         vec!["--task", "juggling", "--method", "all"],
@@ -283,4 +296,5 @@ fn the_cli_refuses_bad_input_with_one_line() {
     let err = String::from_utf8_lossy(&r.stderr);
     assert_eq!(r.status.code(), Some(2), "{err}");
     assert!(err.contains("bad.mcap"), "{err}");
+    let _ = std::fs::remove_dir_all(root("cli"));
 }

@@ -12,8 +12,9 @@ fn demo() -> HumanDemo {
     synthesize(task.as_ref(), &Demonstrator::built_in("2"), 0).unwrap()
 }
 
-fn dir() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("objr-demo-file-{}", std::process::id()));
+/// Test `test`'s scratch directory (the tests run in parallel: one each).
+fn dir(test: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("objr-demo-file-{}-{test}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     d
 }
@@ -21,7 +22,7 @@ fn dir() -> PathBuf {
 #[test]
 fn a_written_demo_reads_back_identical() {
     let demo = demo();
-    let path = dir().join("round_trip.mcap");
+    let path = dir("round_trip").join("round_trip.mcap");
     demo_file::write(&path, &demo).unwrap();
     assert!(!path.with_extension("mcap.partial").exists());
     let back = demo_file::read(&path).unwrap();
@@ -53,6 +54,8 @@ fn a_written_demo_reads_back_identical() {
         }
     }
     assert_eq!(scene, demo.frames.len());
+    // Passed: remove the scratch output (a failing test leaves it to inspect).
+    let _ = std::fs::remove_dir_all(path.parent().unwrap());
 }
 
 /// A malformed variant of a good file: its name, how to doctor the messages, and the words
@@ -63,7 +66,7 @@ type Doctor = fn(&mut Option<Value>, &mut Option<Vec<Value>>);
 fn malformed_files_each_get_their_own_error() {
     let demo = demo();
     let (info, frames) = json_messages(&demo);
-    let d = dir();
+    let d = dir("malformed");
     let cases: Vec<(&str, Doctor, &[&str])> = vec![
         ("no_info", |i, _| *i = None, &["/demo/info", "missing"]),
         ("no_frames", |_, f| *f = None, &["/demo/frame", "missing"]),
@@ -199,4 +202,6 @@ fn malformed_files_each_get_their_own_error() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("absent.mcap"), "{e}");
+    // Passed: remove the scratch output (a failing test leaves it to inspect).
+    let _ = std::fs::remove_dir_all(&d);
 }

@@ -60,4 +60,6 @@ fn the_reference_suite_reproduces_exactly() {
         summary.rows.len(),
         "the reference lacks some suite trials"
     );
+    // Passed: remove the scratch output (a failing test leaves it to inspect).
+    let _ = std::fs::remove_dir_all(&out);
 }

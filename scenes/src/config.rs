@@ -5,7 +5,8 @@
 //! objects), contact softness 120 Hz (the 30 Hz default
 //! lets fingers sink 8–9 mm), finger motors force-based with torque limits from the URDF, stiff
 //! acceleration-based arm motors with gravity compensation, contact recycling off (recycled
-//! manifolds report stale distances on curved objects).
+//! manifolds report stale distances on curved objects), contact clustering off (with it a
+//! composite bottle lying on the table sank into it).
 
 use serde::{Deserialize, Serialize};
 
@@ -58,6 +59,14 @@ pub struct PhysicsConfig {
     /// Reuse contact manifolds between steps (Rapier default on). Off: exact contact geometry,
     /// and a drawer does not jam on stale manifolds.
     pub contact_recycling: bool,
+    /// Merge a composite shape's per-part contact manifolds into at most four points per
+    /// contact plane before solving (Rapier `contact_clustering`, default on). Off: measured
+    /// (`scenes/tests/physics.rs`, `a_bottle_lying_on_its_side_rests_on_the_table`), with
+    /// clustering on and recycling off, the bottle (16 wall plates and a floor disc) laid on
+    /// its side sank 22 mm into the table within 0.5 s and kept rocking (0.12 m/s) instead of
+    /// resting; with clustering off it rests with no penetration. Only composite objects
+    /// (containers, the cabinet) are affected; fruit, boxes and links are single shapes.
+    pub contact_clustering: bool,
     /// Rapier `length_unit` [m]: sets its internal tolerances; 1 = scene in metres.
     pub length_unit: f64,
     /// Friction coefficient of finger and palm surfaces (rubber-like pads: 0.8–1.0).
@@ -100,6 +109,7 @@ impl Default for PhysicsConfig {
             contact_damping_ratio: 10.0,
             static_contact_hz: 240.0,
             contact_recycling: false,
+            contact_clustering: false,
             length_unit: 1.0,
             finger_friction: 1.0,
             arm_friction: 0.5,

@@ -229,7 +229,9 @@ pub const DRAWER_CAVITY: Cavity = Cavity::Box {
 /// Bottle inside (see [`bottle`]). Its floor is 10 mm thick: a PET bottle's base is a thick
 /// moulded punt, and a 3 mm floor let the full bottle sink 2 cm into the table when the hand
 /// squeezed it (the contact solver cannot hold a plate thinner than the penetration it lets
-/// build up; measured with the pour-water oracle).
+/// build up; measured with the pour-water oracle, with Rapier's contact clustering on, which
+/// also sank the 3 mm walls of a lying bottle: `PhysicsConfig::contact_clustering`; the thin
+/// floor was not re-measured with clustering off).
 pub const BOTTLE_CAVITY: Cavity = Cavity::Cylinder {
     radius: 0.030,
     floor: 0.010,

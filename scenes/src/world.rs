@@ -475,6 +475,7 @@ impl World {
                 config.contact_damping_ratio as f32,
             );
             p.contact_recycling = config.contact_recycling;
+            p.contact_clustering = config.contact_clustering;
             p.length_unit = config.length_unit as f32;
         }
         // Table and floor.

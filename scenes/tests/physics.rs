@@ -122,6 +122,57 @@ fn dropped_box_settles_without_energy_gain() {
     }
 }
 
+/// The bottle (a composite: 16 wall plates and a floor disc) laid on its side on the table,
+/// one of the rolls at which it sank: the deepest bottle–table contact over 3 s and whether it
+/// is at rest at the end. A knocked-over bottle lies like this in pour_water.
+fn lying_bottle(config: PhysicsConfig) -> (f64, f64, f64) {
+    use nalgebra::{Translation3, UnitQuaternion};
+    use scenes::world::Tag;
+    let mut w = World::with_default_robot(config).unwrap();
+    let lying = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+    // Resting on a wall plate: its outer face (30 mm inner radius + 3 mm wall) 4 mm up.
+    let pose = Isometry3::from_parts(Translation3::new(0.6, 0.3, 0.037), lying);
+    let b = w.add_object(scenes::library::bottle(pose)).unwrap();
+    let mut deepest: f64 = 0.0;
+    for _ in 0..1500 {
+        w.step();
+        for c in w.contacts() {
+            if (c.a, c.b) == (Tag::Table, Tag::Object(b))
+                || (c.a, c.b) == (Tag::Object(b), Tag::Table)
+            {
+                deepest = deepest.max(-c.points.iter().map(|p| p.distance).fold(0.0, f64::min));
+            }
+        }
+    }
+    let (v, omega) = w.object_velocity(b);
+    (deepest, v.norm(), omega.norm())
+}
+
+#[test]
+fn a_bottle_lying_on_its_side_rests_on_the_table() {
+    let (deepest, speed, spin) = lying_bottle(PhysicsConfig::default());
+    assert!(
+        deepest < 2e-3,
+        "the bottle sank {:.1} mm into the table",
+        deepest * 1e3
+    );
+    assert!(
+        speed < 1e-3 && spin < 1e-2,
+        "still moving: {speed} m/s, {spin} rad/s"
+    );
+    // Why `contact_clustering` is off: with Rapier's default (on) the same bottle sinks.
+    let clustered = PhysicsConfig {
+        contact_clustering: true,
+        ..PhysicsConfig::default()
+    };
+    let (deepest, _, _) = lying_bottle(clustered);
+    assert!(
+        deepest > 0.01,
+        "with clustering the bottle sank only {:.1} mm",
+        deepest * 1e3
+    );
+}
+
 #[test]
 fn reruns_are_bit_identical() {
     let a = run_grasp(&GraspScenario::new(Grasp::Power)).unwrap();

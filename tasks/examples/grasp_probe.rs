@@ -55,6 +55,7 @@ fn main() {
         }),
         reach_window: None,
         carry_turn: 0.0,
+        upright: false,
         close_time: 0.8,
         release: preshape,
         style,

@@ -154,6 +154,12 @@ pub struct Grip {
     /// How far a carry may turn the object about the vertical [rad], in 15° steps, where the
     /// grasp's carries are out of reach without a turn (0: the hand keeps its orientation).
     pub carry_turn: f64,
+    /// Carries set the object down upright: the hand turns about the object's origin by the
+    /// tilt the object was read back with (its z axis off the vertical), so a bottle that
+    /// tilted in the hand during the pour stands on its floor instead of its rim (measured on
+    /// pour_water trial 0: 0.15 rad in the hand after the pour; set down that way it stood on
+    /// its rim and rocked against the opening fingers, which then still touched it).
+    pub upright: bool,
     /// Closing time [s].
     pub close_time: f64,
     /// Posture the hand opens to on release.
@@ -179,6 +185,7 @@ impl Grip {
             approach_from: None,
             reach_window: None,
             carry_turn: 0.0,
+            upright: false,
             close_time: 0.8,
             release: OPEN,
         }
@@ -218,6 +225,7 @@ impl Grip {
             approach_from: Some(OPPOSED_APPROACH),
             reach_window: None,
             carry_turn: 0.0,
+            upright: false,
             close_time: 0.8,
             release: [1.308, 0.05, 0.0, 0.0, 0.0, 0.0],
         }
@@ -553,14 +561,23 @@ fn wrap_angle(a: f64) -> f64 {
 }
 
 /// A carry's hand pose: the hand at grasp `hand` (object then at `object`) moved with the object
-/// to `to`'s position and turned by `turn` about the vertical through the object's frame.
+/// to `to`'s position and turned by `turn` about the vertical through the object's frame; with
+/// `upright`, first turned about the object's origin so the object's z axis is vertical (see
+/// [`Grip::upright`]).
 pub fn carried_hand(
     hand: &Isometry3<f64>,
     object: &Isometry3<f64>,
     to: &Isometry3<f64>,
     turn: f64,
+    upright: bool,
 ) -> Isometry3<f64> {
-    let r = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), turn);
+    let mut r = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), turn);
+    if upright
+        && let Some(fix) =
+            UnitQuaternion::rotation_between(&(object.rotation * Vector3::z()), &Vector3::z())
+    {
+        r *= fix;
+    }
     Isometry3::from_parts(
         Translation3::from(
             to.translation.vector + r * (hand.translation.vector - object.translation.vector),
@@ -606,7 +623,7 @@ fn continuation(
     for l in later {
         match l {
             Later::At(to) => {
-                let moved = carried_hand(&g, object, to, turn);
+                let moved = carried_hand(&g, object, to, turn, false);
                 chain.push(up(&moved, CHECK_LIFT));
                 chain.push(moved);
             }
@@ -664,6 +681,8 @@ pub struct Held {
     /// The grip's approach offset (hand frame, mirrored for the side): the release backs out
     /// along it; `None`: up off the support, then back along the palm normal.
     pub back_out: Option<Vector3<f64>>,
+    /// The grip's [`Grip::upright`].
+    pub upright: bool,
 }
 
 impl Held {
@@ -1015,6 +1034,7 @@ impl<'a> Oracle<'a> {
             open: grip.release,
             turn: 0.0,
             back_out: grip.approach_from.map(|a| mirror(side, a)),
+            upright: grip.upright,
         })
     }
 
@@ -1077,7 +1097,7 @@ impl<'a> Oracle<'a> {
             };
             let across = nalgebra::Vector2::new(-back.y, back.x);
             let d = back * shift[0] + across * shift[1];
-            let carried = carried_hand(&held.hand, &held.object, to, held.turn);
+            let carried = carried_hand(&held.hand, &held.object, to, held.turn, held.upright);
             let target = Isometry3::from_parts(
                 Translation3::from(
                     carried.translation.vector + Vector3::new(d.x, d.y, -PLACE_PRESS),
@@ -1501,3 +1521,36 @@ const POUR_TIME: f64 = 2.0;
 
 /// Peak carrying speed of the oracle [m/s] (a calm human pace; the grasp tests carry at 0.31).
 pub const CARRY_SPEED: f64 = 0.25;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_upright_carry_takes_out_the_objects_tilt() {
+        // The object tilted 0.15 rad about x in the hand, its origin 5 cm below the hand base.
+        let object = Isometry3::from_parts(
+            Translation3::new(0.4, -0.3, 0.05),
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 0.15),
+        );
+        let hand = Isometry3::from_parts(
+            Translation3::new(0.42, -0.3, 0.10),
+            UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 0.4),
+        );
+        let to = Isometry3::translation(0.5, -0.2, 0.0);
+        for turn in [0.0, 0.5] {
+            for upright in [false, true] {
+                let moved = carried_hand(&hand, &object, &to, turn, upright);
+                // Where the object arrives: the hand's motion applied to it.
+                let arrived = moved * hand.inverse() * object;
+                assert!((arrived.translation.vector - to.translation.vector).norm() < 1e-12);
+                let tilt = (arrived.rotation * Vector3::z()).angle(&Vector3::z());
+                if upright {
+                    assert!(tilt < 1e-9, "still tilted {tilt} rad");
+                } else {
+                    assert!((tilt - 0.15).abs() < 1e-9, "tilt {tilt} rad changed");
+                }
+            }
+        }
+    }
+}

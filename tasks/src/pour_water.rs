@@ -54,6 +54,8 @@ pub fn bottle_grip() -> Grip {
     let mut g = Grip::opposed(Style::Side, BOTTLE_DIAMETER, 0.07, Some(Vector3::x()));
     g.signed = true;
     g.axis_tolerance = 0.0;
+    // The stage asks for the bottle back upright (see `Grip::upright`).
+    g.upright = true;
     g
 }
 

@@ -434,6 +434,55 @@ pub fn push_poses(
     ]
 }
 
+/// Half the robot palm's thickness [m]: the palm centre lies this far behind the palm face
+/// (the 39 mm palm of `scenes::description`).
+pub const PALM_HALF_THICKNESS: f64 = 0.0195;
+
+/// Hand-base poses of a flat-palm push (the push the human demonstrations show): the palm
+/// face on `contact`, its normal along the horizontal push direction, the fingers level and
+/// pointing to the hand's `finger_sign` side of it (+1: to the left of the push direction);
+/// before (8 cm back), at and after the push, as [`push_poses`].
+pub fn palm_push_poses(
+    robot: &RobotModel,
+    side: Side,
+    contact: &Vector3<f64>,
+    direction: &Vector3<f64>,
+    distance: f64,
+    finger_sign: f64,
+) -> [Isometry3<f64>; 3] {
+    let d = Vector3::new(direction.x, direction.y, 0.0).normalize();
+    let z = Vector3::z().cross(&d) * finger_sign;
+    let rot = frame(d, z.cross(&d), z);
+    let palm_t_base = base_t_palm(robot, side).inverse();
+    let base_at = |touch: Vector3<f64>| {
+        Isometry3::from_parts(Translation3::from(touch - d * PALM_HALF_THICKNESS), rot)
+            * palm_t_base
+    };
+    [
+        base_at(*contact - d * 0.08),
+        base_at(*contact - d * 0.01),
+        base_at(*contact + d * distance),
+    ]
+}
+
+/// Whether a flat-palm push ([`palm_push_poses`], the fingers to either side) can be made
+/// through the whole `distance`, as [`chain_reachable`] judges.
+pub fn palm_push_reachable(
+    robot: &RobotModel,
+    side: Side,
+    contact: &Vector3<f64>,
+    direction: &Vector3<f64>,
+    distance: f64,
+) -> bool {
+    [1.0, -1.0].iter().any(|&s| {
+        chain_reachable(
+            robot,
+            side,
+            &palm_push_poses(robot, side, contact, direction, distance, s),
+        )
+    })
+}
+
 /// Whether the arm can go through `poses` (hand-base poses) the way the oracle plans: the
 /// first by a free-space IK solve with room to the limits, each next one by a local solve from
 /// the previous solution (as the straight segments do), so an arm that would have to switch IK
@@ -1551,6 +1600,32 @@ mod tests {
                     assert!((tilt - 0.15).abs() < 1e-9, "tilt {tilt} rad changed");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn a_palm_push_puts_the_palm_face_on_the_contact() {
+        let robot = RobotModel::project_default();
+        let contact = Vector3::new(0.45, -0.15, 0.07);
+        let dir = Vector3::new(1.0, 0.2, 0.3);
+        let d = Vector3::new(1.0, 0.2, 0.0).normalize();
+        let b2p = base_t_palm(&robot, Side::Right);
+        for sign in [1.0, -1.0] {
+            let [before, at, after] =
+                palm_push_poses(&robot, Side::Right, &contact, &dir, 0.15, sign);
+            let palm = |b: &Isometry3<f64>| *b * b2p;
+            let p = palm(&at);
+            // Palm normal along the level push direction, fingers level and across it.
+            assert!((p.rotation * Vector3::x() - d).norm() < 1e-9);
+            let fingers = p.rotation * Vector3::z();
+            assert!(fingers.z.abs() < 1e-9 && fingers.dot(&d).abs() < 1e-9);
+            assert!((fingers - Vector3::z().cross(&d) * sign).norm() < 1e-9);
+            // The palm face (half a palm thickness in front of its centre) 1 cm before the
+            // contact, 8 cm before it at the start and the push distance past it at the end.
+            let face = |b: &Isometry3<f64>| palm(b).translation.vector + d * PALM_HALF_THICKNESS;
+            assert!((face(&at) - (contact - d * 0.01)).norm() < 1e-9);
+            assert!((face(&before) - (contact - d * 0.08)).norm() < 1e-9);
+            assert!((face(&after) - (contact + d * 0.15)).norm() < 1e-9);
         }
     }
 }

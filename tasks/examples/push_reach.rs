@@ -1,0 +1,36 @@
+//! Development aid: for drawer_close's cabinet centre at x (2 cm steps) and y, yaw 0, opening
+//! 0.15 m, whether the oracle's fist push (`F`) and a flat-palm push (`P`, the gesture the
+//! demonstrations show, fingers level to either side) can close the drawer with the right
+//! arm, as the layout's reach check judges (`oracle::chain_reachable`). `cargo run --release
+//! -p tasks --example push_reach`.
+use nalgebra::{Point3, Vector3};
+use scenes::description::Side;
+use tasks::oracle;
+
+fn main() {
+    let robot = scenes::robot::RobotModel::project_default();
+    let opening = 0.15;
+    for y in [-0.24, -0.20, -0.16, -0.12, -0.08, -0.04, 0.0] {
+        let mut line = format!("y {y:+.2}:");
+        for i in 0..=16 {
+            let x = 0.40 + 0.02 * i as f64;
+            // The drawer front's outer face, mid-height (drawer_close's `push`).
+            let front = x - 0.015 - opening - 0.135;
+            let contact = Point3::new(front, y, 0.013 + 0.06).coords;
+            let dir = Vector3::x();
+            let fist = oracle::chain_reachable(
+                &robot,
+                Side::Right,
+                &oracle::push_poses(Side::Right, &contact, &dir, opening + 0.005),
+            );
+            let palm =
+                oracle::palm_push_reachable(&robot, Side::Right, &contact, &dir, opening + 0.005);
+            line += &format!(
+                " {x:.2}:{}{}",
+                if fist { "F" } else { "-" },
+                if palm { "P" } else { "-" }
+            );
+        }
+        println!("{line}");
+    }
+}

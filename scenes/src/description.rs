@@ -164,7 +164,7 @@ const PALM_MASS: f64 = 0.33;
 const FINGER_MASS: (f64, f64) = (0.02, 0.015);
 const THUMB_MASS: [f64; 4] = [0.02, 0.02, 0.015, 0.01];
 /// Palm collision box (thickness x, width y, length z) [m] and its z start; wrist cylinder.
-const PALM_BOX: [f64; 3] = [0.039, 0.081, 0.095];
+pub const PALM_BOX: [f64; 3] = [0.039, 0.081, 0.095];
 const PALM_BOX_Z0: f64 = 0.030;
 const WRIST_RADIUS: f64 = 0.028;
 const WRIST_LEN: f64 = 0.0278;

@@ -435,8 +435,8 @@ pub fn push_poses(
 }
 
 /// Half the robot palm's thickness [m]: the palm centre lies this far behind the palm face
-/// (the 39 mm palm of `scenes::description`).
-pub const PALM_HALF_THICKNESS: f64 = 0.0195;
+/// (the palm collision box of `scenes::description`, 39 mm thick).
+pub const PALM_HALF_THICKNESS: f64 = scenes::description::PALM_BOX[0] * 0.5;
 
 /// Hand-base poses of a flat-palm push (the push the human demonstrations show): the palm
 /// face on `contact`, its normal along the horizontal push direction, the fingers level and

@@ -134,14 +134,14 @@ fn grip_closure_only_closes_held_fingers() {
 }
 
 /// Executed in the simulator on the noise-free demonstration's own layout, ObjRetarget puts
-/// both cartons on the tray (`cargo run --release -p baselines --example method_trace
-/// objretarget sequential_place 1000000` with `IDEAL=1` shows the episode). The other tasks'
-/// demo layouts do not succeed yet (fruit_place did until contact clustering was switched
-/// off: its grasp is marginal, see the README, "Methods").
-#[test]
-fn completes_sequential_place_on_the_demo_layout() {
-    let task = tasks::task::by_id("sequential_place").unwrap();
-    let s = setup("sequential_place");
+/// both cartons on the tray and puts the medicine box in the drawer and pushes it shut
+/// (`cargo run --release -p baselines --example method_trace objretarget TASK 1000000` with
+/// `IDEAL=1` shows an episode). The other tasks' demo layouts do not succeed yet (fruit_place
+/// did until contact clustering was switched off: its grasp is marginal, see the README,
+/// "Methods").
+fn completes_on_the_demo_layout(task_id: &str) {
+    let task = tasks::task::by_id(task_id).unwrap();
+    let s = setup(task_id);
     let none: Vec<String> = vec![];
     let out = ObjRetarget::default().plan(&input(&s, &none)).unwrap();
     let physics = scenes::config::PhysicsConfig::default();
@@ -152,7 +152,17 @@ fn completes_sequential_place_on_the_demo_layout() {
     let log = tasks::task::play(task.as_ref(), &mut scene, &out.plan).unwrap();
     assert_eq!(log.health, None);
     let outcome = task.evaluate(&scene, &log);
-    assert!(outcome.success, "{outcome:?}");
+    assert!(outcome.success, "{task_id}: {outcome:?}");
+}
+
+#[test]
+fn completes_sequential_place_on_the_demo_layout() {
+    completes_on_the_demo_layout("sequential_place");
+}
+
+#[test]
+fn completes_drawer_close_on_the_demo_layout() {
+    completes_on_the_demo_layout("drawer_close");
 }
 
 /// The approach from home ends with a descent onto the first frame: the hands pass through

@@ -719,18 +719,30 @@ impl Planner<'_> {
     /// required of it. The move must keep [`MOVE_CLEARANCE`] from an object, or, from one the
     /// hand is already closer to at the start or must come closer to at the end (a withdrawal
     /// from a released object, a pre-push pose by the drawer), not come closer than that
-    /// (within [`CLEARANCE_SLACK`]). Non-negative: the move clears.
+    /// (within [`CLEARANCE_SLACK`]). Non-negative: the move clears. `relax[0]`, `relax[1]`:
+    /// whether the start, the end is a pose the hand must take (then its gap may lower the
+    /// requirement) rather than a waypoint the planner chose: a waypoint near an object does
+    /// not excuse the move to it (measured: a reach's rise from the rest pose ended with the
+    /// thumb 3 mm from an open drawer, and the demonstrator's tremor took it 2 mm into it).
     fn move_margin(
         &self,
         h: usize,
         from: (Isometry3<f64>, HandPose),
         to: &WristMove,
         fingers: Option<HandPose>,
+        relax: [bool; 2],
     ) -> f64 {
         let (a, f0) = from;
         let f1 = fingers.unwrap_or(f0);
-        let gaps_start = self.hand_gaps(h, &a, &f0);
-        let gaps_end = self.hand_gaps(h, &to.to, &f1);
+        let gaps = |w: &Isometry3<f64>, f: &HandPose, relax: bool| -> Vec<f64> {
+            if relax {
+                self.hand_gaps(h, w, f)
+            } else {
+                vec![f64::INFINITY; self.queries.len()]
+            }
+        };
+        let gaps_start = gaps(&a, &f0, relax[0]);
+        let gaps_end = gaps(&to.to, &f1, relax[1]);
         let required: Vec<f64> = gaps_start
             .iter()
             .zip(&gaps_end)
@@ -785,13 +797,13 @@ impl Planner<'_> {
             fingers,
             ..self.mv_from(from, to, bulge, phase)
         };
-        let margin = |from: (Isometry3<f64>, HandPose), seg: &Segment| {
+        let margin = |from: (Isometry3<f64>, HandPose), seg: &Segment, relax: [bool; 2]| {
             seg.wrist.map_or(f64::INFINITY, |m| {
-                self.move_margin(h, from, &m, seg.fingers)
+                self.move_margin(h, from, &m, seg.fingers, relax)
             })
         };
         let direct = leg(&start.0, to, true);
-        let m = margin(start, &direct);
+        let m = margin(start, &direct, [true, true]);
         if m >= 0.0 {
             return vec![direct];
         }
@@ -807,9 +819,10 @@ impl Planner<'_> {
             legs[1].fingers = None;
             legs[2].fingers = None;
             let after = fingers.unwrap_or(start.1);
-            let m = margin(start, &legs[0])
-                .min(margin((rise, after), &legs[1]))
-                .min(margin((over, after), &legs[2]));
+            // The waypoints above the start and the goal do not relax the clearance.
+            let m = margin(start, &legs[0], [true, false])
+                .min(margin((rise, after), &legs[1], [false, false]))
+                .min(margin((over, after), &legs[2], [false, true]));
             if m > best.0 {
                 best = (m, legs);
             }
@@ -859,7 +872,7 @@ impl Planner<'_> {
             for to in &route {
                 let seg = self.mv_from(&from, *to, false, PhaseKind::Release);
                 if let Some(mv) = seg.wrist {
-                    m = m.min(self.move_margin(h, (from, fingers), &mv, None));
+                    m = m.min(self.move_margin(h, (from, fingers), &mv, None, [true, true]));
                 }
                 from = *to;
                 segs.push(seg);

@@ -3,11 +3,15 @@
 //! *Task.* The right hand puts a medicine box into the open drawer of a small cabinet, then
 //! pushes the drawer shut with the flat palm.
 //!
-//! *Randomizations (per trial, seeded by task and trial).* Cabinet centre x ∈ [0.66, 0.72] m,
-//! y ∈ [−0.20, −0.12] m, yaw ±0.15 rad (front towards the robot); drawer opening ∈
-//! [0.13, 0.17] m; medicine box x ∈ [0.28, 0.38] m, y ∈ [−0.46, −0.32] m, yaw 90° ± 20°; two
-//! distractors. The cabinet is kept only if the push that closes its drawer is reachable, the
-//! box only if its grasp and its place in the drawer are.
+//! *Randomizations (per trial, seeded by task and trial).* Cabinet centre x ∈ [0.46, 0.51] m,
+//! y ∈ [−0.16, −0.08] m, yaw ±0.15 rad (front towards the robot); drawer opening ∈
+//! [0.13, 0.17] m; medicine box x ∈ [0.28, 0.38] m, y ∈ [−0.48, −0.38] m, yaw 90° ± 20°; two
+//! distractors. The cabinet is kept only if the push that closes its drawer is reachable both
+//! as the oracle makes it (a fist) and as the demonstrations show it (a flat palm), the box
+//! only if its grasp and its place in the drawer are. Why so near: measured with the
+//! `push_reach` example, a flat-palm push reaches the closed drawer only for cabinets at
+//! x ≤ 0.48–0.52 m (the right shoulder is 0.37 m above the table); the box's range keeps it
+//! clear of the cabinet and the open drawer.
 //!
 //! *Success (after a 1 s settle).* Stage 1 "box in drawer": the box's bottom (1 cm up its
 //! axis) lies inside the drawer's cavity, released, at rest. Stage 2 "drawer closed": the
@@ -44,13 +48,20 @@ pub fn box_grip() -> Grip {
     Grip::side(MEDICINE_BOX_SIZE[0], 0.04, Some(Vector3::x()))
 }
 
-/// Where the box goes: the middle of the drawer's exposed part, on its floor.
+/// Where along the drawer's exposed part (0 = its inner front, 1 = the cabinet front) the box
+/// is put. Not the middle (0.5): with the cabinet within palm reach, carrying the box that
+/// near the torso at the carry's lift height needs the right elbow past its limit, and the
+/// oracle's joint-space fallback sagged the box onto the drawer's wall (oracle 10/20 at 0.5,
+/// 15/20 at 0.75, trials 0–19).
+const PLACE_ALONG: f64 = 0.75;
+
+/// Where the box goes: `PLACE_ALONG` the drawer's exposed part, on its floor.
 fn target(cabinet: &Isometry3<f64>, opening: f64, boxp: &Isometry3<f64>) -> Isometry3<f64> {
     let (inner_front, floor) = match DRAWER_CAVITY {
         library::Cavity::Box { half, floor, .. } => (DRAWER_CLOSED_X - opening - half[0], floor),
         library::Cavity::Cylinder { .. } => unreachable!("the drawer is a box"),
     };
-    let x = 0.5 * (inner_front + (-CABINET_HALF_DEPTH));
+    let x = inner_front + PLACE_ALONG * (-CABINET_HALF_DEPTH - inner_front);
     let p = cabinet * Point3::new(x, 0.0, DRAWER_Z + floor);
     Isometry3::from_parts(p.coords.into(), boxp.rotation)
 }
@@ -78,17 +89,24 @@ impl Task for DrawerClose {
                 &[PlacementRequest {
                     name: "cabinet".into(),
                     radius: 0.23,
-                    x: [0.66, 0.72],
-                    y: [-0.20, -0.12],
+                    x: [0.46, 0.51],
+                    y: [-0.16, -0.08],
                     yaw: [-0.15, 0.15],
                 }],
                 &|_, p| {
-                    // The fist push that closes the drawer must be reachable.
+                    // The push that closes the drawer must be reachable both as the oracle
+                    // makes it (a fist) and as the demonstrations show it (a flat palm).
                     let (contact, dir) = push(&p.pose, opening);
                     oracle::chain_reachable(
                         robot,
                         Side::Right,
                         &oracle::push_poses(Side::Right, &contact.coords, &dir, opening + 0.005),
+                    ) && oracle::palm_push_reachable(
+                        robot,
+                        Side::Right,
+                        &contact.coords,
+                        &dir,
+                        opening + 0.005,
                     )
                 },
             )?;
@@ -116,7 +134,7 @@ impl Task for DrawerClose {
                     name: "medicine_box".into(),
                     radius: task::GRASP_CLEARANCE,
                     x: [0.28, 0.38],
-                    y: [-0.46, -0.32],
+                    y: [-0.48, -0.38],
                     yaw: [90f64.to_radians() - 0.35, 90f64.to_radians() + 0.35],
                 }],
                 &reach,

@@ -84,8 +84,13 @@
 //! The additions are ours, not the paper's, and switchable (`grip-closure`,
 //! `thumb-preshape`, `approach-clearance`, `palm-clearance` of [`adapt`] and
 //! `table-clearance` of [`arm`]) so their
-//! contribution can be measured: on fruit_place's noise-free demo layout the full method
-//! completes the task and `grip-closure` or `thumb-preshape` off fails it.
+//! contribution can be measured. On drawer_close's noise-free demo layout the full method
+//! completes the task; with `approach-clearance` off the box is not grasped, with
+//! `palm-clearance` off the drawer is not closed, with `table-clearance` off the trial ends
+//! physics-invalid, while `grip-closure` or `thumb-preshape` off still completes it
+//! (`IDEAL=1 ABLATE=… method_trace objretarget drawer_close 1000000`). On fruit_place's,
+//! `grip-closure` or `thumb-preshape` off failed a task the full method completed, before
+//! contact clustering was switched off; its grasp no longer holds since (see the README).
 //!
 //! Ablations ([`config::ABLATIONS`]): `arm-init` (refinement starts from the home
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the

@@ -3,9 +3,9 @@
 //! demonstrations show, fingers level to either side) can close the drawer with the right
 //! arm, as the layout's reach check judges (`oracle::chain_reachable`). `cargo run --release
 //! -p tasks --example push_reach`.
-use nalgebra::{Point3, Vector3};
+use nalgebra::Isometry3;
 use scenes::description::Side;
-use tasks::oracle;
+use tasks::{drawer_close, oracle};
 
 fn main() {
     let robot = scenes::robot::RobotModel::project_default();
@@ -14,17 +14,26 @@ fn main() {
         let mut line = format!("y {y:+.2}:");
         for i in 0..=16 {
             let x = 0.40 + 0.02 * i as f64;
-            // The drawer front's outer face, mid-height (drawer_close's `push`).
-            let front = x - 0.015 - opening - 0.135;
-            let contact = Point3::new(front, y, 0.013 + 0.06).coords;
-            let dir = Vector3::x();
+            let cabinet = Isometry3::translation(x, y, 0.0);
+            let (contact, dir) = drawer_close::push(&cabinet, opening);
+            let contact = contact.coords;
             let fist = oracle::chain_reachable(
                 &robot,
                 Side::Right,
-                &oracle::push_poses(Side::Right, &contact, &dir, opening + 0.005),
+                &oracle::push_poses(
+                    Side::Right,
+                    &contact,
+                    &dir,
+                    opening + drawer_close::PUSH_PAST_STOP,
+                ),
             );
-            let palm =
-                oracle::palm_push_reachable(&robot, Side::Right, &contact, &dir, opening + 0.005);
+            let palm = oracle::palm_push_reachable(
+                &robot,
+                Side::Right,
+                &contact,
+                &dir,
+                opening + drawer_close::PUSH_PAST_STOP,
+            );
             line += &format!(
                 " {x:.2}:{}{}",
                 if fist { "F" } else { "-" },

@@ -35,6 +35,9 @@ pub struct DrawerClose;
 
 /// The drawer counts as closed within this distance of its stop [m].
 pub const CLOSED_WITHIN: f64 = 0.01;
+/// How far the push goes past the drawer's travel [m]: to the stop and 5 mm on (the cabinet
+/// front then takes the push).
+pub const PUSH_PAST_STOP: f64 = 0.005;
 /// Lift over the drawer's rim (cabinet floor 12 mm + 1 mm + 100 mm walls) with margin [m].
 const LIFT: f64 = 0.16;
 /// Cabinet half depth [m] (its front is this far towards −x from its centre).
@@ -66,8 +69,9 @@ fn target(cabinet: &Isometry3<f64>, opening: f64, boxp: &Isometry3<f64>) -> Isom
     Isometry3::from_parts(p.coords.into(), boxp.rotation)
 }
 
-/// Where the palm meets the drawer front (its outer face, mid-height) and the push direction.
-fn push(cabinet: &Isometry3<f64>, opening: f64) -> (Point3<f64>, Vector3<f64>) {
+/// Where the palm meets the drawer front (its outer face, mid-height) and the push direction,
+/// for a cabinet at `cabinet` with its drawer `opening` [m] open.
+pub fn push(cabinet: &Isometry3<f64>, opening: f64) -> (Point3<f64>, Vector3<f64>) {
     let front = DRAWER_CLOSED_X - opening - 0.135;
     (
         cabinet * Point3::new(front, 0.0, DRAWER_Z + 0.06),
@@ -100,13 +104,18 @@ impl Task for DrawerClose {
                     oracle::chain_reachable(
                         robot,
                         Side::Right,
-                        &oracle::push_poses(Side::Right, &contact.coords, &dir, opening + 0.005),
+                        &oracle::push_poses(
+                            Side::Right,
+                            &contact.coords,
+                            &dir,
+                            opening + PUSH_PAST_STOP,
+                        ),
                     ) && oracle::palm_push_reachable(
                         robot,
                         Side::Right,
                         &contact.coords,
                         &dir,
-                        opening + 0.005,
+                        opening + PUSH_PAST_STOP,
                     )
                 },
             )?;
@@ -189,8 +198,7 @@ impl Task for DrawerClose {
                 object: "drawer".into(),
                 contact,
                 direction,
-                // To the stop and 5 mm on (the cabinet front then takes the push).
-                distance: opening + 0.005,
+                distance: opening + PUSH_PAST_STOP,
             },
         ]
     }

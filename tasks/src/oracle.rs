@@ -412,6 +412,24 @@ pub fn pregrasp(pose: &Isometry3<f64>, standoff: f64, rise: f64) -> Isometry3<f6
     )
 }
 
+/// Where a push starts (its hand this far [m] back from the contact), touches (this far back)
+/// and ends (the push distance past the contact), from the hand-base pose for a touch point.
+const PUSH_START_BACK: f64 = 0.08;
+const PUSH_TOUCH_BACK: f64 = 0.01;
+
+fn push_path(
+    base_at: impl Fn(Vector3<f64>) -> Isometry3<f64>,
+    contact: &Vector3<f64>,
+    d: &Vector3<f64>,
+    distance: f64,
+) -> [Isometry3<f64>; 3] {
+    [
+        base_at(*contact - d * PUSH_START_BACK),
+        base_at(*contact - d * PUSH_TOUCH_BACK),
+        base_at(*contact + d * distance),
+    ]
+}
+
 /// Hand-base poses of a fist push (see [`Oracle::push`]): before, at and after the push.
 pub fn push_poses(
     side: Side,
@@ -427,11 +445,7 @@ pub fn push_poses(
             rot,
         )
     };
-    [
-        base_at(*contact - d * 0.08),
-        base_at(*contact - d * 0.01),
-        base_at(*contact + d * distance),
-    ]
+    push_path(base_at, contact, &d, distance)
 }
 
 /// Half the robot palm's thickness [m]: the palm centre lies this far behind the palm face
@@ -441,7 +455,7 @@ pub const PALM_HALF_THICKNESS: f64 = scenes::description::PALM_BOX[0] * 0.5;
 /// Hand-base poses of a flat-palm push (the push the human demonstrations show): the palm
 /// face on `contact`, its normal along the horizontal push direction, the fingers level and
 /// pointing to the hand's `finger_sign` side of it (+1: to the left of the push direction);
-/// before (8 cm back), at and after the push, as [`push_poses`].
+/// before, at and after the push, as [`push_poses`].
 pub fn palm_push_poses(
     robot: &RobotModel,
     side: Side,
@@ -458,11 +472,7 @@ pub fn palm_push_poses(
         Isometry3::from_parts(Translation3::from(touch - d * PALM_HALF_THICKNESS), rot)
             * palm_t_base
     };
-    [
-        base_at(*contact - d * 0.08),
-        base_at(*contact - d * 0.01),
-        base_at(*contact + d * distance),
-    ]
+    push_path(base_at, contact, &d, distance)
 }
 
 /// Whether a flat-palm push ([`palm_push_poses`], the fingers to either side) can be made

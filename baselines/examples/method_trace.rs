@@ -2,7 +2,7 @@
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
 //! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
-//! issue and the outcome. `IDEAL=1`: noise-free perception, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
+//! issue and the outcome. `IDEAL=1`: noise-free perception, `PERCEPTION=default|ideal|file.toml`: as `objr run --perception`, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off (`ZERO_IN=demo` or `scene`: in that observation only), `OBJ_T=m OBJ_R=rad`: the object tracking deviations, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
 use baselines::MethodInput;
@@ -21,11 +21,12 @@ fn main() {
     let mut scene = task
         .build(robot.clone(), physics.clone(), &layout)
         .expect("scene");
-    let mut pc = if std::env::var("IDEAL").is_ok() {
-        PerceptionConfig::ideal()
-    } else {
-        PerceptionConfig::default()
+    let base = || match std::env::var("PERCEPTION") {
+        Ok(spec) => PerceptionConfig::load(&spec).unwrap_or_else(|e| panic!("PERCEPTION: {e}")),
+        Err(_) if std::env::var("IDEAL").is_ok() => PerceptionConfig::ideal(),
+        Err(_) => PerceptionConfig::default(),
     };
+    let mut pc = base();
     // ZERO=a,b: these noise sources off (to see what each does): hand_offset, keypoint,
     // body, drop, object, depth.
     for z in std::env::var("ZERO").unwrap_or_default().split(',') {
@@ -46,8 +47,34 @@ fn main() {
             other => panic!("ZERO: unknown noise source {other}"),
         }
     }
-    let od = observe_demo(&demo, trial, &pc);
-    let os = observe_scene(task.as_ref(), &scene, "1", &pc);
+    // OBJ_T=m, OBJ_R=rad: the object tracking error's per-axis deviations.
+    if let Ok(v) = std::env::var("OBJ_T") {
+        pc.object_translation_sigma = v.parse().expect("OBJ_T [m]");
+    }
+    if let Ok(v) = std::env::var("OBJ_R") {
+        pc.object_rotation_sigma = v.parse().expect("OBJ_R [rad]");
+    }
+    // ZERO_IN=demo|scene: apply ZERO to that observation only (the other keeps every source).
+    let full = base();
+    let (pd, ps) = match std::env::var("ZERO_IN").as_deref() {
+        Ok("demo") => (pc.clone(), full),
+        Ok("scene") => (full, pc.clone()),
+        Ok(other) => panic!("ZERO_IN: demo or scene, not {other}"),
+        Err(_) => (pc.clone(), pc.clone()),
+    };
+    let od = observe_demo(&demo, trial, &pd);
+    let os = observe_scene(task.as_ref(), &scene, "1", &ps);
+    for e in od.contacts() {
+        println!(
+            "contact event {:?} {} frames {}..={} (t {:.2}..{:.2})",
+            e.hand,
+            e.object,
+            e.start,
+            e.end,
+            od.frames()[e.start].t(),
+            od.frames()[e.end].t()
+        );
+    }
     for o in os.objects() {
         let c = o.centroid();
         println!(

@@ -324,7 +324,8 @@ struct RunArgs {
     /// A demo file to use instead of the synthetic demonstration (one task per file).
     #[arg(long)]
     demo: Option<std::path::PathBuf>,
-    /// `default` (noise as documented) or `ideal` (no noise).
+    /// `default` (noise as documented), `ideal` (no noise), or the path of a TOML file with
+    /// noise fields (missing ones default) or a run's config.toml (its [perception] table).
     #[arg(long, default_value = "default")]
     perception: String,
     /// Number of trials per task and method.
@@ -356,15 +357,8 @@ fn run(a: RunArgs) -> ExitCode {
         let tasks = resolve_ids(&a.task, &tasks::task::ids(), "task")?;
         let methods = resolve_ids(&a.method, &baselines::ids(), "method")?;
         let ablate = resolve_ablations(a.ablate.as_deref(), &methods)?;
-        let perception = match a.perception.as_str() {
-            "default" => tasks::perception::PerceptionConfig::default(),
-            "ideal" => tasks::perception::PerceptionConfig::ideal(),
-            other => {
-                return Err(RunError::BadInput(format!(
-                    "--perception '{other}': expected default or ideal"
-                )));
-            }
-        };
+        let perception = tasks::perception::PerceptionConfig::load(&a.perception)
+            .map_err(|e| RunError::BadInput(format!("--perception: {e}")))?;
         if a.trials == 0 {
             return Err(RunError::BadInput("--trials 0: expected at least 1".into()));
         }

@@ -504,6 +504,31 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
     execute(&keys, &demos, &config.perception, &config_text, opts)
 }
 
+/// The first field in which two perception configurations differ, as `field: a vs b`.
+fn perception_difference(a: &PerceptionConfig, b: &PerceptionConfig) -> String {
+    let flat = |c: &PerceptionConfig| -> Vec<(String, String)> {
+        let mut out = vec![];
+        let table = toml::Table::try_from(c).expect("a perception config serializes");
+        for (k, v) in table {
+            match v {
+                toml::Value::Table(t) => out.extend(
+                    t.into_iter()
+                        .map(|(k2, v2)| (format!("{k}.{k2}"), v2.to_string())),
+                ),
+                v => out.push((k, v.to_string())),
+            }
+        }
+        out
+    };
+    flat(a)
+        .into_iter()
+        .zip(flat(b))
+        .find(|(x, y)| x != y)
+        .map_or_else(String::new, |((k, x), (_, y))| {
+            format!("{k}: {x} there, {y} now")
+        })
+}
+
 /// Runs `keys` (skipping those already done with `--resume`), writing `trials.csv` (rows in
 /// key order), `config.toml` (`config_text`) and `provenance.json` into `opts.out`. A resume
 /// into a directory whose `provenance.json` names other sources than this binary's
@@ -553,6 +578,22 @@ pub fn execute(
                     prov_path.display(),
                     before.sources_fnv1a,
                     prov_record.sources_fnv1a
+                )));
+            }
+        }
+        // … and from the same perception model (the trial keys do not name it).
+        let config_path = opts.out.join("config.toml");
+        if (csv_path.exists() || journal_path.exists())
+            && let Ok(text) = std::fs::read_to_string(&config_path)
+        {
+            let origin = config_path.display().to_string();
+            let before = PerceptionConfig::parse(&text, &origin)
+                .map_err(|e| RunError::BadInput(e.to_string()))?;
+            if before != *perception {
+                return Err(RunError::BadInput(format!(
+                    "{origin}: its [perception] table differs from this run's --perception \
+                     ({}); resume with the same perception or run into a fresh directory",
+                    perception_difference(&before, perception)
                 )));
             }
         }

@@ -84,6 +84,16 @@ fn thread_count_resume_and_shards_do_not_change_results() {
     let r = run(&c, &opts(&resumed, 2, true)).unwrap();
     assert_eq!((r.ran, r.skipped), (2, 1));
     assert_eq!(stable(&r.rows), stable(&a.rows), "resumed");
+    // Resuming with another perception model is refused, naming the file and the field.
+    let mut ideal = c.clone();
+    ideal.perception = PerceptionConfig::ideal();
+    let e = run(&ideal, &opts(&resumed, 1, true))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("config.toml") && e.contains("ideal: false there, true now"),
+        "{e}"
+    );
     // Resuming trials another build ran is refused, naming the file and the field.
     let prov_path = resumed.join("provenance.json");
     let text = std::fs::read_to_string(&prov_path).unwrap();
@@ -284,6 +294,44 @@ fn the_cli_refuses_bad_input_with_one_line() {
         .output()
         .unwrap();
     assert_eq!(r.status.code(), Some(2));
+    // A perception file: a bad field is refused naming the file and the field; a good one
+    // is the run's perception, recorded in its config.toml.
+    std::fs::create_dir_all(&out).unwrap();
+    let noise = out.join("noise.toml");
+    std::fs::write(&noise, "object_tau = -0.5\n").unwrap();
+    let r = std::process::Command::new(env!("CARGO_BIN_EXE_objr"))
+        .args(["run", "--task", "fruit_place", "--method", "direct"])
+        .arg("--perception")
+        .arg(&noise)
+        .args(["--trials", "1", "--out", o])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("noise.toml") && err.contains("object_tau"),
+        "{err}"
+    );
+    std::fs::write(&noise, "object_translation_sigma = 0.003\n").unwrap();
+    let ran = out.join("sweep");
+    let r = std::process::Command::new(env!("CARGO_BIN_EXE_objr"))
+        .args(["run", "--task", "fruit_place", "--method", "direct"])
+        .arg("--perception")
+        .arg(&noise)
+        .args(["--trials", "1", "--out"])
+        .arg(&ran)
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let recorded = PerceptionConfig::load(ran.join("config.toml").to_str().unwrap()).unwrap();
+    assert_eq!(
+        recorded,
+        PerceptionConfig {
+            object_translation_sigma: 0.003,
+            ..PerceptionConfig::default()
+        }
+    );
     let bad = out.join("bad.mcap");
     std::fs::create_dir_all(&out).unwrap();
     std::fs::write(&bad, "not an mcap").unwrap();

@@ -85,8 +85,10 @@ impl Intrinsics {
     }
 }
 
-/// Stereo depth noise: σ_z = z² · subpixel / (focal_native · baseline).
+/// Stereo depth noise: σ_z = z² · subpixel / (focal_native · baseline). In a TOML table a
+/// missing field keeps its default and an unknown one is an error.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct DepthNoise {
     /// Stereo baseline [m] (D435i: 50 mm).
     pub baseline: f64,

@@ -504,7 +504,8 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
     execute(&keys, &demos, &config.perception, &config_text, opts)
 }
 
-/// The first field in which two perception configurations differ, as `field: a vs b`.
+/// The first field in which two perception configurations differ, as
+/// `field: <a's value> there, <b's value> now`.
 fn perception_difference(a: &PerceptionConfig, b: &PerceptionConfig) -> String {
     let flat = |c: &PerceptionConfig| -> Vec<(String, String)> {
         let mut out = vec![];
@@ -532,7 +533,8 @@ fn perception_difference(a: &PerceptionConfig, b: &PerceptionConfig) -> String {
 /// Runs `keys` (skipping those already done with `--resume`), writing `trials.csv` (rows in
 /// key order), `config.toml` (`config_text`) and `provenance.json` into `opts.out`. A resume
 /// into a directory whose `provenance.json` names other sources than this binary's
-/// (`sources_fnv1a`) is refused.
+/// (`sources_fnv1a`), or whose `config.toml` has another `[perception]` table than
+/// `perception`, is refused.
 pub fn execute(
     keys: &[TrialKey],
     demos: &Demos,

@@ -1,7 +1,7 @@
 //! Development aid: plans one trial with a method, prints the plan's phases (right/left palm
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
-//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
+//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `JOINTS=1` its measured joints, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
 //! issue and the outcome. `IDEAL=1`: noise-free perception, `PERCEPTION=default|ideal|file.toml`: as `objr run --perception`, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off (`ZERO_IN=demo` or `scene`: in that observation only), `OBJ_T=m OBJ_R=rad`: the object tracking deviations, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
@@ -215,6 +215,16 @@ fn main() {
                     && !robot.kinematics.is_ancestor(rc.hand_base, l)
             });
             line += &format!(" arm low {:.0} {}", alow * 1e3, names[alink]);
+        }
+        // JOINTS=1: the right arm's measured joints [rad].
+        if std::env::var_os("JOINTS").is_some() {
+            let q: Vec<String> = robot
+                .side(scenes::description::Side::Right)
+                .arm_dofs
+                .iter()
+                .map(|&d| format!("{:+.2}", f.measured[d]))
+                .collect();
+            line += &format!(" arm q [{}]", q.join(" "));
         }
         // HAND=1: the right hand's commanded / measured actuators.
         if std::env::var_os("HAND").is_some() {

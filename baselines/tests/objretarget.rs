@@ -223,6 +223,42 @@ fn plan_respects_limits_and_rated_speeds_and_is_deterministic() {
     assert!(*a.reference.times.last().unwrap() <= a.plan.duration() + 1e-9);
 }
 
+/// Each reference sample's plan time is when the plan is at that frame, holds included (the
+/// metrics compare the executed robot with the reference at these times; before, the holds
+/// for grasps and releases were left out and every later sample was compared with the robot
+/// a hold earlier).
+#[test]
+fn reference_times_are_when_the_plan_is_at_the_frame() {
+    let s = setup("fruit_place");
+    let none: Vec<String> = vec![];
+    let inp = input(&s, &none);
+    let r = retarget(&inp, &ObjRetargetConfig::default()).unwrap();
+    assert!(!r.holds.is_empty(), "fruit_place's carry has holds");
+    let out = baselines::objretarget::schedule(&inp, &r);
+    let t = &out.plan.targets;
+    let arms: Vec<usize> = [Side::Left, Side::Right]
+        .iter()
+        .flat_map(|&side| s.robot.side(side).arm_dofs.clone())
+        .collect();
+    // The largest arm move in one tick bounds the error of rounding a time to a tick.
+    let step = t
+        .windows(2)
+        .flat_map(|w| arms.iter().map(|&d| (w[1][d] - w[0][d]).abs()))
+        .fold(0.0, f64::max);
+    for (k, &tau) in out.reference.times.iter().enumerate() {
+        let tick = ((tau / s.dt).round() as usize).min(t.len() - 1);
+        for &d in &arms {
+            let e = (t[tick][d] - r.frames[k][d]).abs();
+            assert!(
+                e <= step + 1e-9,
+                "frame {k} at {tau:.3} s, dof {d}: plan {:.4}, frame {:.4} (tick step {step:.4})",
+                t[tick][d],
+                r.frames[k][d]
+            );
+        }
+    }
+}
+
 #[test]
 fn every_ablation_switch_changes_the_plan() {
     let s = setup("fruit_place");

@@ -845,10 +845,15 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
     }
     let approach_s = approach_ticks as f64 * dt;
     let reference = Reference {
+        // The plan time a frame is reached: its scaled demo time plus every hold before it
+        // (a hold at the frame itself starts when the frame is reached; `to_demo`'s inverse).
         times: r
             .times
             .iter()
-            .map(|t| approach_s + (t - t0) * scale)
+            .map(|&t| {
+                let held: f64 = holds.iter().filter(|h| h.0 < t).map(|h| h.1).sum();
+                approach_s + (t - t0) * scale + held
+            })
             .collect(),
         demo_frames: (0..n).collect(),
         wrists: r.base_ref.clone(),

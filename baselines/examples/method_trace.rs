@@ -1,7 +1,7 @@
 //! Development aid: plans one trial with a method, prints the plan's phases (right/left palm
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
-//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `JOINTS=1` its measured joints, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
+//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `JOINTS=1` its measured joints, with `DEMO=1` the demonstration's task objects at the frame the plan follows, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
 //! issue and the outcome. `IDEAL=1`: noise-free perception, `PERCEPTION=default|ideal|file.toml`: as `objr run --perception`, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off (`ZERO_IN=demo` or `scene`: in that observation only), `OBJ_T=m OBJ_R=rad`: the object tracking deviations, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
@@ -88,6 +88,25 @@ fn main() {
     let ablations: Vec<String> = std::env::var("ABLATE")
         .map(|v| v.split(',').map(str::to_string).collect())
         .unwrap_or_default();
+    if args[1] == "objretarget" {
+        let r = baselines::objretarget::retarget(
+            &MethodInput {
+                demo: &od,
+                scene: &os,
+                robot: &robot,
+                control_dt: physics.control_dt(),
+                ablations: &[],
+            },
+            &baselines::objretarget::config::ObjRetargetConfig::default(),
+        )
+        .expect("retarget");
+        println!(
+            "objretarget joins at frame {} (t {:.2}), approach route {} waypoints",
+            r.start,
+            r.times[r.start],
+            r.approach_route.len()
+        );
+    }
     let out = method
         .plan(&MethodInput {
             demo: &od,
@@ -281,6 +300,37 @@ fn main() {
                 v.z,
                 touch.join(",")
             );
+        }
+        // DEMO=1: the demonstration's objects (true poses; with TIP, their point at z) at the
+        // frame the plan follows now.
+        if std::env::var_os("DEMO").is_some() {
+            let rt = &out.reference.times;
+            let k = rt.partition_point(|&x| x <= f.time).saturating_sub(1);
+            let j = out.reference.demo_frames[k].min(demo.frames.len() - 1);
+            line += &format!("\n    demo frame {j}:");
+            for (o, obj) in demo.objects.iter().enumerate() {
+                if obj.name.starts_with("distractor") {
+                    continue;
+                }
+                let x = demo.frames[j].objects[o];
+                let p = x.translation.vector;
+                line += &format!(" {} [{:.3} {:.3} {:.3}]", obj.name, p.x, p.y, p.z);
+                if let Ok(z) = std::env::var("TIP") {
+                    let t = x * nalgebra::Point3::new(0.0, 0.0, z.parse::<f64>().unwrap());
+                    line += &format!(" tip [{:.3} {:.3} {:.3}]", t.x, t.y, t.z);
+                }
+                // The object in the right hand frame, robot (hand base) against human
+                // (wrist): the rotation between the two [deg].
+                if let Some((_, i)) = roles.iter().find(|(r, _)| r == &obj.name) {
+                    let rh = robot.side(scenes::description::Side::Right).hand_base;
+                    let r = f.links[rh].inverse() * f.objects[*i];
+                    let hm = demo.frames[j].wrists[1].inverse() * x;
+                    line += &format!(
+                        " in-hand rot diff {:.1} deg",
+                        r.rotation.angle_to(&hm.rotation).to_degrees()
+                    );
+                }
+            }
         }
         println!("{line}");
     }

@@ -1,8 +1,9 @@
 //! ObjRetarget end to end on noise-free observations (`PerceptionConfig::ideal()`) of a task's
 //! demonstration, with the trial scene at the demonstration's own layout: the refined wrist
 //! tracks the object-adapted reference, the plan stays within joint limits and rated speeds,
-//! is deterministic, every ablation switch changes it, and on sequential_place the plan completes
-//! the task in the simulator (the runs over many trials are `objr run`: see the README).
+//! is deterministic, every ablation switch changes it, and on sequential_place, drawer_close and
+//! soft_place the plan completes the task in the simulator (the runs over many trials are
+//! `objr run`: see the README).
 
 use baselines::objretarget::{ObjRetarget, config::ObjRetargetConfig, retarget};
 use baselines::{MethodInput, Retargeter};
@@ -81,30 +82,28 @@ fn wrist_tracks_the_adapted_reference_on_the_demo_layout() {
     );
 }
 
-/// At the grasp the hand must be where the reference says: the start configurations include
-/// the IK branches of the grasp and release frames (soft_place's grasp was 12 cm off on the
-/// branch nearest home, joint 2 at its limit). The releases are not asserted: on both demo
-/// layouts the branch that also reaches the release (6–12 cm off otherwise, joint 1 at its
-/// limit) is only reached by a swing from home that sweeps the table, which the ranking
-/// refuses (see the README).
+/// At the grasps and releases the hand must be where the reference says: the start
+/// configurations include the IK branches of the grasp and release frames (soft_place's grasp
+/// was 12 cm off on the branch nearest home, joint 2 at its limit; on both demo layouts the
+/// home branch released 7–11 cm off, joint 1 at its limit, and the branch that reaches the
+/// release is now taken through the raised-arm route).
 #[test]
-fn wrist_reaches_the_reference_at_the_grasp() {
+fn wrist_reaches_the_reference_at_the_grasp_and_release() {
     for task in ["soft_place", "fruit_place"] {
         let s = setup(task);
         let none: Vec<String> = vec![];
         let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
         let c = s.robot.side(Side::Right);
-        let k = *r
-            .holds
-            .first()
-            .expect("the demonstration carries an object");
-        let e = (s.robot.link_position(&r.frames[k], c.hand_base)
-            - r.base_ref[1][k].translation.vector)
-            .norm();
-        assert!(
-            e < 0.02,
-            "{task} grasp frame {k}: {e:.3} m off the reference"
-        );
+        assert!(!r.holds.is_empty(), "the demonstration carries an object");
+        for &k in &r.holds {
+            let e = (s.robot.link_position(&r.frames[k], c.hand_base)
+                - r.base_ref[1][k].translation.vector)
+                .norm();
+            assert!(
+                e < 0.02,
+                "{task} hold frame {k}: {e:.3} m off the reference"
+            );
+        }
     }
 }
 
@@ -134,11 +133,11 @@ fn grip_closure_only_closes_held_fingers() {
 }
 
 /// Executed in the simulator on the noise-free demonstration's own layout, ObjRetarget puts
-/// both cartons on the tray and puts the medicine box in the drawer and pushes it shut
-/// (`cargo run --release -p baselines --example method_trace objretarget TASK 1000000` with
-/// `IDEAL=1` shows an episode). The other tasks' demo layouts do not succeed yet (fruit_place
-/// did until contact clustering was switched off: its grasp is marginal, see the README,
-/// "Methods").
+/// both cartons on the tray, puts the medicine box in the drawer and pushes it shut, and puts
+/// the toy in the basket (`cargo run --release -p baselines --example method_trace
+/// objretarget TASK 1000000` with `IDEAL=1` shows an episode). The other tasks' demo layouts
+/// do not succeed yet (fruit_place: the mango slips out after the lift, its grasp is
+/// marginal, see the README, "Methods").
 fn completes_on_the_demo_layout(task_id: &str) {
     let task = tasks::task::by_id(task_id).unwrap();
     let s = setup(task_id);
@@ -165,21 +164,93 @@ fn completes_drawer_close_on_the_demo_layout() {
     completes_on_the_demo_layout("drawer_close");
 }
 
-/// The approach from home ends with a descent onto the first frame: the hands pass through
+/// soft_place needs the IK branch with joint 1 near zero (on the home branch joint 1 sits at
+/// its limit and the toy was released 11 cm short of the basket), reached through the
+/// raised-arm route, and joins the demonstration after its resting frames.
+#[test]
+fn completes_soft_place_on_the_demo_layout() {
+    completes_on_the_demo_layout("soft_place");
+}
+
+/// The lowest point [m] of `side`'s arm (elbow, wrist, hand base, palm centre, fingertips)
+/// at configuration `q`.
+fn arm_low(robot: &RobotModel, side: Side, q: &[f64]) -> f64 {
+    let c = robot.side(side);
+    let poses = robot.kinematics.fk(q);
+    [c.elbow, c.wrist, c.hand_base, c.palm_center]
+        .into_iter()
+        .chain(c.fingertips.iter().copied())
+        .map(|l| poses[l].translation.vector.z)
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The approach from home to the waypoint above the join frame never takes an arm lower than
+/// the lower of those two ends by more than 1 cm (`APPROACH_DIP`) plus 5 mm for the
+/// route check's sampling: on soft_place the right arm changes IK branch and the straight
+/// joint-space swing went below the table top; its route through the raised arm stays up.
+/// The plan joins the demonstration at a frame where the refined hand base is within 2 cm of
+/// the reference, after the resting frames the branch cannot take.
+#[test]
+fn approach_keeps_the_arms_up_and_joins_where_the_arm_tracks() {
+    let s = setup("soft_place");
+    let none: Vec<String> = vec![];
+    let inp = input(&s, &none);
+    let r = retarget(&inp, &ObjRetargetConfig::default()).unwrap();
+    assert!(
+        !r.approach_route.is_empty(),
+        "soft_place's approach takes the route"
+    );
+    let out = baselines::objretarget::schedule(&inp, &r);
+    let follow = out.plan.phases[1].start_tick;
+    let via = out
+        .plan
+        .targets
+        .iter()
+        .position(|q| q == &r.approach_via)
+        .expect("the approach passes the waypoint");
+    let home = s.robot.home_configuration();
+    for side in [Side::Left, Side::Right] {
+        let floor = arm_low(&s.robot, side, &home).min(arm_low(&s.robot, side, &r.approach_via));
+        // Up to the waypoint; the last leg is the descent onto the join frame.
+        let low = out.plan.targets[..=via]
+            .iter()
+            .map(|q| arm_low(&s.robot, side, q))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            low >= floor - 0.015,
+            "{side:?}: the approach goes to {low:.3} m, its ends to {floor:.3} m"
+        );
+    }
+    assert!(r.start > 0, "the resting frames are skipped");
+    let c = s.robot.side(Side::Right);
+    let e = (s.robot.link_position(&r.frames[r.start], c.hand_base)
+        - r.base_ref[1][r.start].translation.vector)
+        .norm();
+    assert!(e <= 0.02, "join frame {}: {e:.3} m off", r.start);
+    assert_eq!(out.plan.targets[follow - 1], r.frames[r.start]);
+}
+
+/// The approach from home ends with a descent onto the join frame: the hands pass through
 /// the waypoint `APPROACH_LIFT` above it (within the waypoint's IK tolerance), so a branch
 /// change on the way does not sweep across the table.
 #[test]
-fn approach_descends_onto_the_first_frame() {
+fn approach_descends_onto_the_join_frame() {
     use baselines::objretarget::config::APPROACH_LIFT;
     // bimanual_place: the right arm starts with two joints at their limits, where the hand
     // can only rise 15 cm tilted (the waypoint was missing and the approach came in low).
-    for task in ["fruit_place", "bimanual_place"] {
+    // bimanual_place's left hand joins in the air (palm 19 cm up, the plan joins at the frame
+    // the right arm tracks from), where it cannot rise further at its orientation: its approach
+    // ends without the descent, kept off the table by the route check alone.
+    for (task, sides) in [
+        ("fruit_place", &[Side::Left, Side::Right][..]),
+        ("bimanual_place", &[Side::Right][..]),
+    ] {
         let s = setup(task);
         let none: Vec<String> = vec![];
         let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
-        for side in [Side::Left, Side::Right] {
+        for &side in sides {
             let c = s.robot.side(side);
-            let first = s.robot.link_position(&r.frames[0], c.hand_base);
+            let first = s.robot.link_position(&r.frames[r.start], c.hand_base);
             let via = s.robot.link_position(&r.approach_via, c.hand_base);
             let rise = via.z - first.z;
             assert!(
@@ -245,7 +316,13 @@ fn reference_times_are_when_the_plan_is_at_the_frame() {
         .windows(2)
         .flat_map(|w| arms.iter().map(|&d| (w[1][d] - w[0][d]).abs()))
         .fold(0.0, f64::max);
+    let follow = out.reference.times[r.start];
     for (k, &tau) in out.reference.times.iter().enumerate() {
+        if k < r.start {
+            // Skipped frames (before the join frame) are sampled when the plan joins.
+            assert_eq!(tau, follow, "frame {k} before the join frame {}", r.start);
+            continue;
+        }
         let tick = ((tau / s.dt).round() as usize).min(t.len() - 1);
         for &d in &arms {
             let e = (t[tick][d] - r.frames[k][d]).abs();

@@ -20,10 +20,15 @@
 //!    and backwards from it: home at the first frame and the IK branches at the grasp and
 //!    release frames and four spread frames (on soft_place the branch nearest home could not
 //!    reach the grasp within joint 2's limit). Step 4 refines each and keeps, in order: the
-//!    smallest miss of the worst grasp/release frame beyond `config::HOLD_TOLERANCE`, a
-//!    trajectory on the home start's branch, the lowest cost; a trajectory on another branch
-//!    only if the straight joint-space approach to it keeps every arm point above the lower of
-//!    the move's ends (a reconfiguring swing otherwise sweeps the table).
+//!    smallest miss of the worst grasp/release frame beyond `config::HOLD_TOLERANCE` (misses
+//!    within `HOLD_TOLERANCE` of the smallest count as equal), a trajectory on the home
+//!    start's branch, the lowest cost; a trajectory on another branch only if the approach
+//!    to it keeps every arm point above the lower of the move's ends (a reconfiguring swing
+//!    otherwise sweeps the table): the straight joint-space move, or else the route through
+//!    the raised arm (`approach_route`). Measured on soft_place's demo layout: the home
+//!    branch holds joint 1 at its +3.1 rad limit through the carry and released the toy 11 cm
+//!    short of the basket (wrong region); the branch with joint 1 near zero reaches both the
+//!    grasp and the release at a lower cost, and its straight approach dipped below the table.
 //! 4. [`arm`] trajectory refinement of all frames of each arm: `Σ_t [L_task + λ_p w(t) L_plane +
 //!    λ_s ‖Δq‖²]`, joint limits as a box, solved by the banded projected Gauss–Newton/LM of
 //!    [`crate::solver`] from step 3's trajectory. **Choices the paper leaves open:** n_ref is
@@ -57,11 +62,15 @@
 //! 6. Scheduler: one clock for both arms and hands. Arms follow step 4. Each hand follows
 //!    step 2 outside contact and step 5 inside each contact event of the demo (the perception
 //!    model's events: interaction distance below δ), switching back after release, for every
-//!    event. The robot first moves from home to the first frame in joint space (min-jerk, two
-//!    legs: to the first frame's configuration with the hand bases `config::APPROACH_LIFT`
-//!    higher (tilted by up to `VIA_MAX_TILT` where the first frame's orientation cannot
-//!    rise), then down onto it; together at least `config::APPROACH_TIME`, longer if a joint
-//!    would exceed its rated speed), then plays
+//!    event. The plan joins the demonstration at the first frame where each used arm's
+//!    refined hand base is within `JOIN_TOLERANCE` of the reference (`join_frame`; frame 0
+//!    whenever the robot can take the human's resting pose; never after the first contact
+//!    event): the frames before it are skipped. The robot first moves from home to the join
+//!    frame in joint space (min-jerk legs: through the raised-arm route where a side needs
+//!    one, to the join frame's configuration with the hand bases `config::APPROACH_LIFT`
+//!    higher (tilted by up to `VIA_MAX_TILT` where its orientation cannot rise), then down
+//!    onto it; together at least `config::APPROACH_TIME`, longer if a joint would exceed its
+//!    rated speed), then plays
 //!    the frames, uniformly slowed if an arm joint would exceed `SPEED_MARGIN` of its rated
 //!    speed (the [`Reference`] times say so); hand commands are slew-limited at that fraction
 //!    of their rated speed. At each grasp (the frame a carried object starts to move) and
@@ -151,6 +160,9 @@ const SAME_BRANCH: f64 = 0.8;
 /// The approach's straight joint-space move counts as sweeping low when an arm point goes
 /// this much [m] below the lowest point of both its ends.
 const APPROACH_DIP: f64 = 0.01;
+/// Hand-base distance [m] from the reference within which a refined trajectory has joined
+/// the demonstration (`join_frame`).
+const JOIN_TOLERANCE: f64 = 0.02;
 /// Largest position error [m] of the approach waypoint's IK that is still used.
 const VIA_TOLERANCE: f64 = 0.03;
 /// When the waypoint cannot be reached at the first frame's hand orientation, its IK is
@@ -191,9 +203,15 @@ pub struct Retargeted {
     pub holds: Vec<usize>,
     /// Table-clearance lift of the reference per side and frame [m].
     pub lift: [Vec<f64>; 2],
-    /// The approach's waypoint: the first frame's configuration with each hand base
+    /// The approach's waypoint: the join frame's (`start`) configuration with each hand base
     /// `config::APPROACH_LIFT` higher (same IK branch).
     pub approach_via: Vec<f64>,
+    /// Configurations the approach passes from home before `approach_via`: the raised-arm
+    /// route of a side whose straight move there would sweep low (`approach_route`).
+    pub approach_route: Vec<Vec<f64>>,
+    /// The frame the plan joins the demonstration at (see `join_frame`); the plan follows
+    /// the frames from here.
+    pub start: usize,
 }
 
 fn missing(what: &str) -> MethodError {
@@ -234,6 +252,11 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
     let mut poly_frames: [Vec<usize>; 2] = [vec![], vec![]];
     let mut arm_keypoints: [Vec<[Point3<f64>; 3]>; 2] = [vec![], vec![]];
     let mut lift: [Vec<f64>; 2] = [vec![], vec![]];
+    // The first frame either hand is in a contact event (the latest a plan may join).
+    let first_contact = (0..n)
+        .find(|&k| adapted.contact.iter().any(|c| c[k].is_some()))
+        .unwrap_or(0);
+    let mut start = 0;
     for side in SIDES {
         let h = side_index(side);
         let c = robot.side(side);
@@ -453,20 +476,32 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                 > SAME_BRANCH
         };
         // A candidate on another branch is admissible only when the approach to it (home →
-        // above its first frame, a straight joint-space move) keeps every arm point above the
-        // lower of the move's ends (less `APPROACH_DIP`): a reconfiguring swing that sweeps
-        // the table knocked objects off it (ObjRetarget's paper run at 38c7f64: 40 of 120
-        // trials physics-invalid, 19 with `arm-init` off).
-        let home_low = lowest_on_move(robot, side, &home, &home);
+        // above its join frame, straight in joint space or through the raised arm) keeps
+        // every arm point above the lower of the move's ends (less `APPROACH_DIP`): a
+        // reconfiguring swing that sweeps the table knocked objects off it (ObjRetarget's
+        // paper run at 38c7f64: 40 of 120 trials physics-invalid, 19 with `arm-init` off).
+        // The frame the robot joins the demonstration at (see `join_frame`).
+        let join = |x: &[f64]| -> usize {
+            let err = |k: usize| {
+                let mut q = home.clone();
+                for (i, &d) in c.arm_dofs.iter().enumerate() {
+                    q[d] = x[6 * k + i];
+                }
+                (robot.link_position(&q, c.hand_base) - adapted.base_ref[h][k].translation.vector)
+                    .norm()
+            };
+            join_frame(err, first_contact)
+        };
+        // A route through the raised arm (`approach_route`) counts as keeping above.
         let sweeps = |x: &[f64]| -> bool {
+            let j = join(x);
             let mut first = home.clone();
             for (i, &d) in c.arm_dofs.iter().enumerate() {
-                first[d] = x[i];
+                first[d] = x[6 * j + i];
             }
             let mut above = first.clone();
             lift_arm(robot, side, &first, &mut above);
-            let ends = home_low.min(lowest_on_move(robot, side, &above, &above));
-            lowest_on_move(robot, side, &home, &above) < ends - APPROACH_DIP
+            approach_route(robot, side, &home, &above).is_none()
         };
         let solved: Vec<(Vec<Vec<f64>>, LmReport, f64)> = solved
             .into_iter()
@@ -478,13 +513,20 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         let mut best: Option<(Vec<Vec<f64>>, LmReport, f64)> = None;
         for cand in solved {
             let key = |c: &(Vec<Vec<f64>>, LmReport, f64)| {
-                (c.2 > min_miss, other_branch(&c.1.x), c.1.cost)
+                (
+                    c.2 > min_miss + HOLD_TOLERANCE,
+                    other_branch(&c.1.x),
+                    c.1.cost,
+                )
             };
             if best.as_ref().is_none_or(|b| key(&cand) < key(b)) {
                 best = Some(cand);
             }
         }
         let (init, rep, _) = best.expect("one candidate at least");
+        if adapted.active[h] {
+            start = start.max(join(&rep.x));
+        }
         for (k, q) in out_frames.iter_mut().enumerate() {
             for (i, &d) in c.arm_dofs.iter().enumerate() {
                 q[d] = rep.x[6 * k + i];
@@ -669,13 +711,33 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         reports.push(rep);
     }
     let [left, right]: [LmReport; 2] = reports.try_into().expect("two sides");
-    // Approach waypoint above the first frame, in the first frame's branch (the home → first
-    // frame move may change IK branch; ending it with a vertical descent keeps that swing
-    // off the table and its objects).
-    let mut via = out_frames[0].clone();
+    // Approach waypoint above the join frame, in its branch (the home → join frame move may
+    // change IK branch; ending it with a vertical descent keeps that swing off the table and
+    // its objects).
+    let mut via = out_frames[start].clone();
     for side in SIDES {
-        lift_arm(robot, side, &out_frames[0], &mut via);
+        lift_arm(robot, side, &out_frames[start], &mut via);
     }
+    // Each side's route from home to the waypoint (`approach_route`), merged: a side with a
+    // shorter route waits at home.
+    let routes: Vec<Vec<Vec<f64>>> = SIDES
+        .iter()
+        .map(|&side| approach_route(robot, side, &home, &via).unwrap_or_default())
+        .collect();
+    let legs = routes.iter().map(Vec::len).max().unwrap_or(0);
+    let route: Vec<Vec<f64>> = (0..legs)
+        .map(|i| {
+            let mut q = home.clone();
+            for (&side, r) in SIDES.iter().zip(&routes) {
+                if let Some(w) = r.get(i) {
+                    for &d in &robot.side(side).arm_dofs {
+                        q[d] = w[d];
+                    }
+                }
+            }
+            q
+        })
+        .collect();
     Ok(Retargeted {
         frames: out_frames,
         times: frames.iter().map(|f| f.t()).collect(),
@@ -686,6 +748,8 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         polytope_frames: poly_frames,
         holds: adapted.holds,
         lift,
+        approach_route: route,
+        start,
         approach_via: via,
     })
 }
@@ -707,6 +771,63 @@ fn lowest_on_move(robot: &RobotModel, side: Side, a: &[f64], b: &[f64]) -> f64 {
         }
     }
     low
+}
+
+/// The frame a refined arm trajectory joins the demonstration at: the first frame whose hand
+/// base is within `JOIN_TOLERANCE` of the reference (`err(k)`, metres), searched up to
+/// `latest` (the first contact event); frame 0 when none is. The demonstrations start with
+/// the human hand resting on the table, a pose the robot's arm may reach only on some IK
+/// branches: on another branch the refined trajectory sits up to 10 cm off the reference
+/// there (joints at their limits) until the hand lifts off, and following those frames put
+/// the robot's open fingers onto the object about to be grasped (soft_place's demo layout:
+/// the toy shoved 5 cm).
+fn join_frame(err: impl Fn(usize) -> f64, latest: usize) -> usize {
+    (0..=latest)
+        .find(|&k| err(k) <= JOIN_TOLERANCE)
+        .unwrap_or(0)
+}
+
+/// The lowest point [m] of `side`'s arm along the joint-space polyline through `path`.
+fn lowest_on_path(robot: &RobotModel, side: Side, path: &[&[f64]]) -> f64 {
+    path.windows(2)
+        .map(|w| lowest_on_move(robot, side, w[0], w[1]))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Waypoints (full configurations, only `side`'s arm changed) for the joint-space move from
+/// `home` to `above` (the waypoint above a trajectory's join frame) that keep every arm point
+/// above the lower of the move's ends less `APPROACH_DIP`: none when the straight move does;
+/// otherwise the reconfiguring route that first raises the arm along its base axis (joints 2
+/// and 3 to zero, the others as at home), turns joint 1 and the wrist there, then comes
+/// down, if that route keeps above; `None` when neither does. A swing between IK branches
+/// (joint 1 by ~π) through the workspace sweeps the table; with the upper arm and forearm
+/// straight along the base axis, turning joint 1 only spins the arm about itself.
+fn approach_route(
+    robot: &RobotModel,
+    side: Side,
+    home: &[f64],
+    above: &[f64],
+) -> Option<Vec<Vec<f64>>> {
+    let ends =
+        lowest_on_move(robot, side, home, home).min(lowest_on_move(robot, side, above, above));
+    let floor = ends - APPROACH_DIP;
+    if lowest_on_move(robot, side, home, above) >= floor {
+        return Some(vec![]);
+    }
+    let arm = &robot.side(side).arm_dofs;
+    let raised = |from: &[f64]| {
+        let mut q = home.to_vec();
+        for (i, &d) in arm.iter().enumerate() {
+            q[d] = if i == 1 || i == 2 { 0.0 } else { from[d] };
+        }
+        q
+    };
+    let route = vec![raised(home), raised(above)];
+    let path: Vec<&[f64]> = std::iter::once(home)
+        .chain(route.iter().map(Vec::as_slice))
+        .chain(std::iter::once(above))
+        .collect();
+    (lowest_on_path(robot, side, &path) >= floor).then_some(route)
 }
 
 /// Sets `side`'s arm in `out` to the configuration whose hand base is `APPROACH_LIFT` above
@@ -760,15 +881,18 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
     let rated = |d: usize| kin.dof_joint(d).velocity * SPEED_MARGIN;
     // Uniform slow-down so every arm joint stays within its rated speed.
     let mut scale: f64 = 1.0;
-    for w in r.frames.windows(2).zip(r.times.windows(2)) {
+    for w in r.frames[r.start..]
+        .windows(2)
+        .zip(r.times[r.start..].windows(2))
+    {
         let ((a, b), t) = ((&w.0[0], &w.0[1]), w.1);
         let step = (t[1] - t[0]).max(1e-9);
         for &d in &arm_dofs {
             scale = scale.max((b[d] - a[d]).abs() / (step * rated(d)));
         }
     }
-    // Approach: home → the waypoint above the first frame → the first frame, min-jerk in
-    // joint space (a min-jerk move peaks at 1.875 × its mean speed).
+    // Approach: home → (the raised-arm route) → the waypoint above the join frame → the join
+    // frame, min-jerk in joint space (a min-jerk move peaks at 1.875 × its mean speed).
     let leg = |from: &[f64], to: &[f64]| -> usize {
         let mut time = 0.5 * APPROACH_TIME;
         for &d in arm_dofs.iter().chain(&hand_dofs) {
@@ -778,7 +902,11 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
     };
     let mut targets: Vec<Vec<f64>> = Vec::new();
     let mut from = home.clone();
-    for to in [&r.approach_via, &r.frames[0]] {
+    for to in r
+        .approach_route
+        .iter()
+        .chain([&r.approach_via, &r.frames[r.start]])
+    {
         let ticks = leg(&from, to);
         for k in 1..ticks {
             let s = scenes::script::min_jerk(k as f64 / ticks as f64);
@@ -788,13 +916,14 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         from = to.clone();
     }
     let approach_ticks = targets.len();
-    let t0 = r.times[0];
+    // The plan follows the frames from the join frame on.
+    let t0 = r.times[r.start];
     let t_end = r.times[r.times.len() - 1];
     let n = r.frames.len();
     // Holds: (demo time, duration) — the hand's move from the previous hold (or the start)
     // to this frame's command at its rated speed, plus the settle time.
     let mut holds: Vec<(f64, f64)> = vec![];
-    let mut prev_frame = 0;
+    let mut prev_frame = r.start;
     for &k in &r.holds {
         let mut need: f64 = 0.0;
         for &d in &hand_dofs {
@@ -824,7 +953,7 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         t0 + (tau - acc) / scale
     };
     let follow_ticks = (((t_end - t0) * scale + total_hold) / dt).floor() as usize;
-    let mut j = 0;
+    let mut j = r.start;
     for k in 0..=follow_ticks {
         let t = to_demo(k as f64 * dt).min(t_end);
         while j + 2 < n && r.times[j + 1] <= t {
@@ -851,6 +980,8 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
             .times
             .iter()
             .map(|&t| {
+                // Frames before the join frame: when the plan joins (the robot is not there).
+                let t = t.max(t0);
                 let held: f64 = holds.iter().filter(|h| h.0 < t).map(|h| h.1).sum();
                 approach_s + (t - t0) * scale + held
             })
@@ -902,5 +1033,20 @@ impl Retargeter for ObjRetarget {
         };
         let r = retarget(input, &cfg)?;
         Ok(schedule(input, &r))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn join_frame_is_the_first_tracked_frame_up_to_the_first_contact() {
+        let errs = [0.10, 0.09, 0.03, 0.015, 0.0, 0.05];
+        assert_eq!(join_frame(|k| errs[k], 5), 3);
+        // Tracked from the start: frame 0.
+        assert_eq!(join_frame(|k| [0.0, 0.1][k], 1), 0);
+        // Not tracked before the first contact: frame 0 (the plan follows every frame).
+        assert_eq!(join_frame(|k| errs[k], 2), 0);
     }
 }

@@ -1,4 +1,4 @@
-//! Development aid: plans one trial with a method, prints the plan's phases (right/left palm
+//! Development aid: plans one trial with a method, prints (objretarget) its join frame and approach route length, the plan's phases (right/left palm
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
 //! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `JOINTS=1` its measured joints, with `DEMO=1` the demonstration's task objects at the frame the plan follows, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
@@ -95,9 +95,10 @@ fn main() {
                 scene: &os,
                 robot: &robot,
                 control_dt: physics.control_dt(),
-                ablations: &[],
+                ablations: &ablations,
             },
-            &baselines::objretarget::config::ObjRetargetConfig::default(),
+            &baselines::objretarget::config::ObjRetargetConfig::with_ablations(&ablations)
+                .expect("ablations"),
         )
         .expect("retarget");
         println!(

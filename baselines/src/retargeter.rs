@@ -26,7 +26,10 @@ pub struct MethodInput<'a> {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Reference {
     /// Plan time of each sample [s]: time since the plan's first tick at which the robot is
-    /// meant to be at this sample (a method that retimes the demonstration says so here).
+    /// meant to be at this sample (a method that retimes the demonstration says so here; a
+    /// sample of a frame the plan does not follow, such as ObjRetarget's resting frames before
+    /// its join frame, is placed where the plan takes up the demonstration, so the metrics
+    /// count the robot's distance from it there).
     pub times: Vec<f64>,
     /// The demonstration frame index each sample follows (non-decreasing).
     pub demo_frames: Vec<usize>,

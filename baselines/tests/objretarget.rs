@@ -202,9 +202,7 @@ fn approach_keeps_the_arms_up_and_joins_where_the_arm_tracks() {
     );
     let out = baselines::objretarget::schedule(&inp, &r);
     let follow = out.plan.phases[1].start_tick;
-    let via = out
-        .plan
-        .targets
+    let via = out.plan.targets[..follow]
         .iter()
         .position(|q| q == &r.approach_via)
         .expect("the approach passes the waypoint");
@@ -227,7 +225,6 @@ fn approach_keeps_the_arms_up_and_joins_where_the_arm_tracks() {
         - r.base_ref[1][r.start].translation.vector)
         .norm();
     assert!(e <= 0.02, "join frame {}: {e:.3} m off", r.start);
-    assert_eq!(out.plan.targets[follow - 1], r.frames[r.start]);
 }
 
 /// The approach from home ends with a descent onto the join frame: the hands pass through
@@ -305,22 +302,31 @@ fn reference_times_are_when_the_plan_is_at_the_frame() {
     let inp = input(&s, &none);
     let r = retarget(&inp, &ObjRetargetConfig::default()).unwrap();
     assert!(!r.holds.is_empty(), "fruit_place's carry has holds");
+    // On its demo layout the right arm's branch cannot take the resting pose: the plan joins
+    // later, so the skipped frames are checked too.
+    assert!(r.start > 0, "fruit_place joins after its resting frames");
     let out = baselines::objretarget::schedule(&inp, &r);
     let t = &out.plan.targets;
+    let follow = out.plan.phases[1].start_tick;
     let arms: Vec<usize> = [Side::Left, Side::Right]
         .iter()
         .flat_map(|&side| s.robot.side(side).arm_dofs.clone())
         .collect();
-    // The largest arm move in one tick bounds the error of rounding a time to a tick.
-    let step = t
+    // The largest arm move in one tick of the follow phase bounds the error of rounding a
+    // time to a tick.
+    let step = t[follow..]
         .windows(2)
         .flat_map(|w| arms.iter().map(|&d| (w[1][d] - w[0][d]).abs()))
         .fold(0.0, f64::max);
-    let follow = out.reference.times[r.start];
+    let joined = out.reference.times[r.start];
+    assert!(
+        (joined - follow as f64 * s.dt).abs() < 1e-9,
+        "sampled when the follow begins"
+    );
     for (k, &tau) in out.reference.times.iter().enumerate() {
         if k < r.start {
             // Skipped frames (before the join frame) are sampled when the plan joins.
-            assert_eq!(tau, follow, "frame {k} before the join frame {}", r.start);
+            assert_eq!(tau, joined, "frame {k} before the join frame {}", r.start);
             continue;
         }
         let tick = ((tau / s.dt).round() as usize).min(t.len() - 1);

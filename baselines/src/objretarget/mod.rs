@@ -62,10 +62,11 @@
 //! 6. Scheduler: one clock for both arms and hands. Arms follow step 4. Each hand follows
 //!    step 2 outside contact and step 5 inside each contact event of the demo (the perception
 //!    model's events: interaction distance below δ), switching back after release, for every
-//!    event. The plan joins the demonstration at the first frame where each used arm's
-//!    refined hand base is within `JOIN_TOLERANCE` of the reference (`join_frame`; frame 0
-//!    whenever the robot can take the human's resting pose; never after the first contact
-//!    event): the frames before it are skipped. The robot first moves from home to the join
+//!    event. The plan joins the demonstration at the latest of the used arms' join frames,
+//!    each the first frame where that arm's refined hand base is within `JOIN_TOLERANCE` of
+//!    the reference (`join_frame`; frame 0 whenever the robot can take the human's resting
+//!    pose, and when no frame before the first contact event is within it): the frames before
+//!    it are skipped (in the [`Reference`] they are sampled when the plan joins). The robot first moves from home to the join
 //!    frame in joint space (min-jerk legs: through the raised-arm route where a side needs
 //!    one, to the join frame's configuration with the hand bases `config::APPROACH_LIFT`
 //!    higher (tilted by up to `VIA_MAX_TILT` where its orientation cannot rise), then down
@@ -252,10 +253,11 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
     let mut poly_frames: [Vec<usize>; 2] = [vec![], vec![]];
     let mut arm_keypoints: [Vec<[Point3<f64>; 3]>; 2] = [vec![], vec![]];
     let mut lift: [Vec<f64>; 2] = [vec![], vec![]];
-    // The first frame either hand is in a contact event (the latest a plan may join).
+    // The first frame either hand is in a contact event or holds (the latest a plan may join).
     let first_contact = (0..n)
         .find(|&k| adapted.contact.iter().any(|c| c[k].is_some()))
-        .unwrap_or(0);
+        .unwrap_or(0)
+        .min(adapted.holds.first().copied().unwrap_or(n));
     let mut start = 0;
     for side in SIDES {
         let h = side_index(side);
@@ -422,9 +424,10 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             dof_weights: vec![],
         };
         // The candidate's worst hand-base position error at the holds beyond
-        // `config::HOLD_TOLERANCE`: a trajectory that misses a grasp or release loses to one
-        // that makes them, whatever its cost elsewhere (the rest poses at the start and end of
-        // a demonstration are often out of the robot's reach and dominate the sum).
+        // `config::HOLD_TOLERANCE`: a trajectory that misses a grasp or release by more than
+        // `HOLD_TOLERANCE` beyond the best candidate's miss loses to the ones that make them,
+        // whatever its cost elsewhere (the rest poses at the start and end of a demonstration
+        // are often out of the robot's reach and dominate the sum).
         let hold_miss = |x: &[f64]| -> f64 {
             adapted
                 .holds
@@ -461,7 +464,8 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             let miss = hold_miss(&rep.x);
             solved.push((init, rep, miss));
         }
-        // Ranking: the smallest hold miss first; among those, a trajectory on the home
+        // Ranking: the smallest hold miss first (within `HOLD_TOLERANCE` of the smallest);
+        // among those, a trajectory on the home
         // candidate's branch (its first frame within `SAME_BRANCH` of the home candidate's)
         // before one that reconfigures the arm on the way from home (a branch change swings
         // the whole arm through the workspace: measured, it swept distractors off the table);
@@ -501,7 +505,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             }
             let mut above = first.clone();
             lift_arm(robot, side, &first, &mut above);
-            approach_route(robot, side, &home, &above).is_none()
+            !approach_route(robot, side, &home, &above).1
         };
         let solved: Vec<(Vec<Vec<f64>>, LmReport, f64)> = solved
             .into_iter()
@@ -719,10 +723,13 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         lift_arm(robot, side, &out_frames[start], &mut via);
     }
     // Each side's route from home to the waypoint (`approach_route`), merged: a side with a
-    // shorter route waits at home.
+    // shorter route waits at home. The ranking checked each candidate's route to its own join
+    // frame with the hand open; the waypoint played is at the common join frame (the latest
+    // of the sides') with the hand as planned there, so its route is found again here, and
+    // where none keeps above, the higher of the straight move and the route is taken.
     let routes: Vec<Vec<Vec<f64>>> = SIDES
         .iter()
-        .map(|&side| approach_route(robot, side, &home, &via).unwrap_or_default())
+        .map(|&side| approach_route(robot, side, &home, &via).0)
         .collect();
     let legs = routes.iter().map(Vec::len).max().unwrap_or(0);
     let route: Vec<Vec<f64>> = (0..legs)
@@ -795,24 +802,26 @@ fn lowest_on_path(robot: &RobotModel, side: Side, path: &[&[f64]]) -> f64 {
 }
 
 /// Waypoints (full configurations, only `side`'s arm changed) for the joint-space move from
-/// `home` to `above` (the waypoint above a trajectory's join frame) that keep every arm point
-/// above the lower of the move's ends less `APPROACH_DIP`: none when the straight move does;
-/// otherwise the reconfiguring route that first raises the arm along its base axis (joints 2
-/// and 3 to zero, the others as at home), turns joint 1 and the wrist there, then comes
-/// down, if that route keeps above; `None` when neither does. A swing between IK branches
-/// (joint 1 by ~π) through the workspace sweeps the table; with the upper arm and forearm
-/// straight along the base axis, turning joint 1 only spins the arm about itself.
+/// `home` to `above` (the waypoint above a trajectory's join frame), and whether the move
+/// keeps every arm point above the lower of its ends less `APPROACH_DIP`: none when the
+/// straight move does; otherwise the reconfiguring route that first raises the arm along its
+/// base axis (joints 2 and 3 to zero, the others as at home), turns joint 1 and the wrist
+/// there, then comes down, if that route keeps above, and else the higher of the two (the
+/// flag then false). A swing between IK branches (joint 1 by ~π) through the workspace sweeps
+/// the table; with the upper arm and forearm straight along the base axis, turning joint 1
+/// only spins the arm about itself.
 fn approach_route(
     robot: &RobotModel,
     side: Side,
     home: &[f64],
     above: &[f64],
-) -> Option<Vec<Vec<f64>>> {
+) -> (Vec<Vec<f64>>, bool) {
     let ends =
         lowest_on_move(robot, side, home, home).min(lowest_on_move(robot, side, above, above));
     let floor = ends - APPROACH_DIP;
-    if lowest_on_move(robot, side, home, above) >= floor {
-        return Some(vec![]);
+    let straight = lowest_on_move(robot, side, home, above);
+    if straight >= floor {
+        return (vec![], true);
     }
     let arm = &robot.side(side).arm_dofs;
     let raised = |from: &[f64]| {
@@ -827,7 +836,14 @@ fn approach_route(
         .chain(route.iter().map(Vec::as_slice))
         .chain(std::iter::once(above))
         .collect();
-    (lowest_on_path(robot, side, &path) >= floor).then_some(route)
+    let low = lowest_on_path(robot, side, &path);
+    if low >= floor {
+        (route, true)
+    } else if low > straight {
+        (route, false)
+    } else {
+        (vec![], false)
+    }
 }
 
 /// Sets `side`'s arm in `out` to the configuration whose hand base is `APPROACH_LIFT` above

@@ -162,7 +162,9 @@ const SAME_BRANCH: f64 = 0.8;
 /// this much [m] below the lowest point of both its ends.
 const APPROACH_DIP: f64 = 0.01;
 /// Hand-base distance [m] from the reference within which a refined trajectory has joined
-/// the demonstration (`join_frame`).
+/// the demonstration (`join_frame`). 2 cm: the bound the tests hold the grasp and release
+/// frames to; twice `config::HOLD_TOLERANCE`, far below the 10 cm of an out-of-reach
+/// resting pose.
 const JOIN_TOLERANCE: f64 = 0.02;
 /// Largest position error [m] of the approach waypoint's IK that is still used.
 const VIA_TOLERANCE: f64 = 0.03;

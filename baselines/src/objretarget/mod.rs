@@ -66,13 +66,12 @@
 //!    each the first frame where that arm's refined hand base is within `JOIN_TOLERANCE` of
 //!    the reference (`join_frame`; frame 0 whenever the robot can take the human's resting
 //!    pose, and when no frame before the first contact event is within it): the frames before
-//!    it are skipped (in the [`Reference`] they are sampled when the plan joins). The robot first moves from home to the join
-//!    frame in joint space (min-jerk legs: through the raised-arm route where a side needs
-//!    one, to the join frame's configuration with the hand bases `config::APPROACH_LIFT`
-//!    higher (tilted by up to `VIA_MAX_TILT` where its orientation cannot rise), then down
-//!    onto it; together at least `config::APPROACH_TIME`, longer if a joint would exceed its
-//!    rated speed), then plays
-//!    the frames, uniformly slowed if an arm joint would exceed `SPEED_MARGIN` of its rated
+//!    it are skipped (in the [`Reference`] they are sampled when the plan joins). The robot
+//!    first moves from home to the join frame in joint space (min-jerk legs: through the
+//!    raised-arm route where a side needs one, to the join frame's configuration with the
+//!    hand bases `config::APPROACH_LIFT` higher (tilted by up to `VIA_MAX_TILT` where its
+//!    orientation cannot rise), then down onto it; together at least `config::APPROACH_TIME`,
+//!    longer if a joint would exceed its rated speed), then plays the frames, uniformly slowed if an arm joint would exceed `SPEED_MARGIN` of its rated
 //!    speed (the [`Reference`] times say so); hand commands are slew-limited at that fraction
 //!    of their rated speed. At each grasp (the frame a carried object starts to move) and
 //!    release of a carried object the arm holds while the hand reaches its command at that
@@ -430,20 +429,20 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         // `HOLD_TOLERANCE` beyond the best candidate's miss loses to the ones that make them,
         // whatever its cost elsewhere (the rest poses at the start and end of a demonstration
         // are often out of the robot's reach and dominate the sum).
+        // A trajectory `x`'s hand-base distance from the reference at frame k [m].
+        let base_error = |x: &[f64], k: usize| -> f64 {
+            let mut q = home.clone();
+            for (i, &d) in c.arm_dofs.iter().enumerate() {
+                q[d] = x[6 * k + i];
+            }
+            (robot.link_position(&q, c.hand_base) - adapted.base_ref[h][k].translation.vector)
+                .norm()
+        };
         let hold_miss = |x: &[f64]| -> f64 {
             adapted
                 .holds
                 .iter()
-                .map(|&k| {
-                    let mut q = home.clone();
-                    for (i, &d) in c.arm_dofs.iter().enumerate() {
-                        q[d] = x[6 * k + i];
-                    }
-                    let e = (robot.link_position(&q, c.hand_base)
-                        - adapted.base_ref[h][k].translation.vector)
-                        .norm();
-                    (e - HOLD_TOLERANCE).max(0.0)
-                })
+                .map(|&k| (base_error(x, k) - HOLD_TOLERANCE).max(0.0))
                 .fold(0.0, f64::max)
         };
         let candidates: Vec<Vec<Vec<f64>>> = if cfg.arm_init {
@@ -487,17 +486,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         // reconfiguring swing that sweeps the table knocked objects off it (ObjRetarget's
         // paper run at 38c7f64: 40 of 120 trials physics-invalid, 19 with `arm-init` off).
         // The frame the robot joins the demonstration at (see `join_frame`).
-        let join = |x: &[f64]| -> usize {
-            let err = |k: usize| {
-                let mut q = home.clone();
-                for (i, &d) in c.arm_dofs.iter().enumerate() {
-                    q[d] = x[6 * k + i];
-                }
-                (robot.link_position(&q, c.hand_base) - adapted.base_ref[h][k].translation.vector)
-                    .norm()
-            };
-            join_frame(err, first_contact)
-        };
+        let join = |x: &[f64]| -> usize { join_frame(|k| base_error(x, k), first_contact) };
         // A route through the raised arm (`approach_route`) counts as keeping above.
         let sweeps = |x: &[f64]| -> bool {
             let j = join(x);

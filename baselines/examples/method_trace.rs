@@ -1,7 +1,7 @@
 //! Development aid: plans one trial with a method, prints (objretarget) its join frame and approach route length, the plan's phases (right/left palm
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
-//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `JOINTS=1` its measured joints, with `DEMO=1` the demonstration's task objects at the frame the plan follows, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
+//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `JOINTS=1` its measured joints, with `DEMO=1` the demonstration's task objects at the frame the plan follows (each also in the human palm frame, to compare with the robot's `in palm`), the human's and both robot hands' fingertip heights, the human right palm centre and the robot's right palm rotation against the human's, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
 //! issue and the outcome. `IDEAL=1`: noise-free perception, `PERCEPTION=default|ideal|file.toml`: as `objr run --perception`, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off (`ZERO_IN=demo` or `scene`: in that observation only), `OBJ_T=m OBJ_R=rad`: the object tracking deviations, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
@@ -330,8 +330,43 @@ fn main() {
                         " in-hand rot diff {:.1} deg",
                         r.rotation.angle_to(&hm.rotation).to_degrees()
                     );
+                    // The object in the human palm frame (the wrist frame's rotation at the
+                    // palm centre, as `adapt` places the robot palm) [mm], to compare with
+                    // the robot's `in palm` above.
+                    let s = if x.translation.y < 0.0 { 1 } else { 0 };
+                    let kp = &demo.frames[j].hands[s];
+                    let pc = baselines::objretarget::adapt::palm_centre(kp);
+                    let palm = nalgebra::Isometry3::from_parts(
+                        nalgebra::Translation3::from(pc.coords),
+                        demo.frames[j].wrists[s].rotation,
+                    );
+                    let v = (palm.inverse() * x).translation.vector * 1e3;
+                    line += &format!(" in human palm [{:.0} {:.0} {:.0}]", v.x, v.y, v.z);
                 }
             }
+            // The fingertips' heights above the table [mm], thumb … little: the human's at
+            // the followed frame, then both robot hands' now.
+            let tips = |s: usize| -> String {
+                let h: Vec<String> = scenes::human::FINGERTIPS
+                    .iter()
+                    .map(|&k| format!("{:.0}", demo.frames[j].hands[s][k].z * 1e3))
+                    .collect();
+                let side = if s == 0 { &robot.left } else { &robot.right };
+                let r: Vec<String> = side
+                    .fingertips
+                    .iter()
+                    .map(|&l| format!("{:.0}", f.links[l].translation.vector.z * 1e3))
+                    .collect();
+                format!("human [{}] robot [{}]", h.join(" "), r.join(" "))
+            };
+            line += &format!("\n    tips z L {} | R {}", tips(0), tips(1));
+            let hp = baselines::objretarget::adapt::palm_centre(&demo.frames[j].hands[1]);
+            line += &format!(" | human R palm [{:.3} {:.3} {:.3}]", hp.x, hp.y, hp.z);
+            let rp = f.links[robot.right.palm_center].rotation;
+            line += &format!(
+                " rot robot vs human palm {:.1} deg",
+                rp.angle_to(&demo.frames[j].wrists[1].rotation).to_degrees()
+            );
         }
         println!("{line}");
     }

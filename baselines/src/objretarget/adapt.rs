@@ -33,7 +33,7 @@
 //! `config::PALM_CLEARANCE` off the objects' tracked models at their demo poses (a rigid
 //! map Δ preserves the gap, so the trial's adapted palm clears them too): a free hand clears
 //! every task object; in a carried object's contact event the hand clears that object only
-//! until the lift and then keeps the lift frame's shift in its own frame (the object rides
+//! until the grasp and then keeps the grasp frame's shift in its own frame (the object rides
 //! in the hand; clearing the tray then would move where the carton is put); a pushing hand
 //! is not shifted (its palm is meant to press). A side with no contact events in
 //! the demonstration is not adapted: its reference is the shoulder-mapped demonstration.
@@ -75,13 +75,18 @@ pub struct Adapted {
     pub interaction: [Vec<f64>; 2],
     /// Whether the side has any contact event (then its reference is adapted).
     pub active: [bool; 2],
-    /// Grasp and release frames of carried objects, in order: the first frame the carried
-    /// object has moved `config::LIFT_MOTION` from where it was grasped, and the event's last
-    /// frame (the scheduler lets the hand close / open there before the arm goes on).
+    /// Grasp and release frames of carried objects, in order: the frame the carried object's
+    /// lift begins (found back from the first frame it has moved `config::LIFT_MOTION` from
+    /// where its contact event began: the last frame before that at which its distance from
+    /// there stops falling, i.e. the last rest frame on a noise-free track), and the event's
+    /// last frame (the scheduler lets the hand close / open there before the arm goes on).
+    /// Before, the grasp was the `LIFT_MOTION` frame itself: the robot hand followed the
+    /// human's 1 cm up the object before its fingers closed (bimanual_place's thumb then
+    /// slid over the lemon, fruit_place's mango slipped out after the lift).
     pub holds: Vec<usize>,
-    /// Per frame: whether the side holds a carried object, from the frame the object has
-    /// lifted `config::LIFT_MOTION` to the frame before its contact event ends (the grip
-    /// closure's window, see `grip`).
+    /// Per frame: whether the side holds a carried object, from its grasp frame (see
+    /// `holds`) to the frame before its contact event ends (the grip closure's window, see
+    /// `grip`).
     pub grip: [Vec<bool>; 2],
 }
 
@@ -233,9 +238,14 @@ pub fn adapt(
     for e in events.iter().filter(|e| e.carried) {
         let Some(o) = e.obj else { continue };
         let p0 = frames[e.start].objects()[o].translation.vector;
-        if let Some(k) = (e.start..=e.end)
-            .find(|&k| (frames[k].objects()[o].translation.vector - p0).norm() > LIFT_MOTION)
-        {
+        let moved = |k: usize| (frames[k].objects()[o].translation.vector - p0).norm();
+        if let Some(lift) = (e.start..=e.end).find(|&k| moved(k) > LIFT_MOTION) {
+            // The grasp: where that motion began, back from the lift frame while the
+            // object's distance from where it was grasped falls.
+            let mut k = lift;
+            while k > e.start && moved(k - 1) < moved(k) {
+                k -= 1;
+            }
             out.holds.push(k);
             for g in &mut out.grip[e.side][k..e.end] {
                 *g = true;
@@ -247,7 +257,7 @@ pub fn adapt(
     out.holds.dedup();
     // The robot palm for the human palm (palm clearance): translated off the objects it
     // would overlap. A free hand clears every object; in a carried object's contact event
-    // the hand clears that object only until the lift, then keeps the lift frame's shift in
+    // the hand clears that object only until the grasp, then keeps the grasp frame's shift in
     // its own frame (the object travels in the hand: clearing other objects then would move
     // where it is put); a pushing hand is not shifted (its palm is meant to press).
     for side in SIDES {

@@ -111,14 +111,25 @@ pub const APPROACH_PENETRATION: f64 = 0.002;
 /// the robot's hand controller gain, not an observation of the trial). Half the rating: a
 /// firm hold that leaves the servo headroom.
 pub const GRIP_EFFORT_FRACTION: f64 = 0.5;
-/// A carried object has been lifted once its tracked demo pose moved this far from where it was
-/// grasped [m] (a third of `CARRY_MOTION`).
+/// A carried object has been lifted once its tracked demo pose moved this far from where its
+/// contact event began [m] (a third of `CARRY_MOTION`); the grasp is where that motion began
+/// (`adapt::Adapted::holds`).
 pub const LIFT_MOTION: f64 = 0.01;
-/// At each grasp (the lift frame) and release (the event's last frame) of a carried object the
-/// scheduler holds the arm while the hand moves to its command at its rated speed, plus this
+/// At each grasp (where the lift begins) and release (the event's last frame) of a carried
+/// object the scheduler holds the arm while the hand moves to its command at
+/// [`HOLD_HAND_SPEED`] of its rated speed, plus this
 /// settle time [s] (the finger servos' step response, ~0.2 s at k = 5 N·m/rad with the URDF
 /// inertias, rounded up).
 pub const HOLD_SETTLE: f64 = 0.3;
+/// During a grasp or release hold the hand moves at this fraction of its rated speed (ours).
+/// Fingers arriving at the rated speed shove the object they close on: measured on the
+/// noise-free demo layouts (`IDEAL=1 method_trace objretarget TASK 1000000`), at the full
+/// speed soft_place's closing fingers pushed the toy 2.6 cm out of the hand (missed grasp);
+/// a real RH56 overshoots its force limit by up to +1618 % in fast contact (Correll lab
+/// measurements), and the oracle's grips close over 0.8–1.5 s
+/// (`tasks::oracle::Grip::close_time`). 0.3 (≈ 0.5 rad/s for the fingers) was chosen among
+/// 1, 0.3 and 0.1 on those layouts (0.1 completed no further task).
+pub const HOLD_HAND_SPEED: f64 = 0.3;
 /// The refinement's start configurations are ranked first by how far beyond this [m] their
 /// refined hand base misses the reference at the worst grasp or release frame, then by cost:
 /// 1 cm, about the gap the grip closure can make up.

@@ -54,7 +54,7 @@
 //!    `config::GRIP_EFFORT_FRACTION` × its rated effort / the finger servo stiffness past the
 //!    command (≈ 0.09 rad for the index): the squeeze the servo turns into half its rated
 //!    torque once the object stops the finger. **Addition (grip closure, [`grip`]):** while a
-//!    carried object is held (from its lift frame to the end of its contact event), each
+//!    carried object is held (from its grasp frame to the end of its contact event), each
 //!    contacting finger is first closed from its solved command until the robot finger meets
 //!    the observed object at the planned palm pose, and squeezed from there: the solved robot
 //!    fingertips ended 1–2 cm off the object (the robot's coupled fingers only approximate the
@@ -73,10 +73,12 @@
 //!    orientation cannot rise), then down onto it; together at least `config::APPROACH_TIME`,
 //!    longer if a joint would exceed its rated speed), then plays the frames, uniformly slowed if an arm joint would exceed `SPEED_MARGIN` of its rated
 //!    speed (the [`Reference`] times say so); hand commands are slew-limited at that fraction
-//!    of their rated speed. At each grasp (the frame a carried object starts to move) and
-//!    release of a carried object the arm holds while the hand reaches its command at that
-//!    speed plus `config::HOLD_SETTLE` (the demonstration's hand closes and lifts within a
-//!    few frames; the robot's fingers cannot), and the reference times include the holds.
+//!    of their rated speed. At each grasp (the frame a carried object's lift begins, see
+//!    [`adapt::Adapted::holds`]) and release of a carried object the arm holds while the hand
+//!    reaches its command at `config::HOLD_HAND_SPEED` of that speed (ours: fingers arriving
+//!    at full speed shoved the object) plus `config::HOLD_SETTLE` (the demonstration's hand
+//!    closes and lifts within a few frames; the robot's fingers cannot), and the reference
+//!    times include the holds.
 //!    **Addition (thumb preshape):** the thumb's yaw (its swing across the palm; its pitch is
 //!    what closes it on the object) takes its value at each grasp from `config::PRESHAPE_LEAD`
 //!    before the grasp's contact event begins: swung while the object is already between the digits, the Inspire thumb shoved the
@@ -97,9 +99,9 @@
 //! completes the task; with `approach-clearance` off the box is not grasped, with
 //! `palm-clearance` off the drawer is not closed, with `table-clearance` off the trial ends
 //! physics-invalid, while `grip-closure` or `thumb-preshape` off still completes it
-//! (`IDEAL=1 ABLATE=… method_trace objretarget drawer_close 1000000`). On fruit_place's,
-//! `grip-closure` or `thumb-preshape` off failed a task the full method completed, before
-//! contact clustering was switched off; its grasp no longer holds since (see the README).
+//! (`IDEAL=1 ABLATE=… method_trace objretarget drawer_close 1000000`). On fruit_place's
+//! (completed since the grasp hold moved to where the lift begins) `thumb-preshape` off
+//! drops the mango, the other four off still complete it.
 //!
 //! Ablations ([`config::ABLATIONS`]): `arm-init` (refinement starts from the home
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the
@@ -124,8 +126,8 @@ use crate::solver::{LmReport, Smoothing, minimize_dense, minimize_trajectory};
 use crate::vector_hand::{HandKinematics, HandPoint, VectorHand};
 use arm::{ArmKinematics, InitProblem, RefineProblem, plane_weights};
 use config::{
-    ABLATIONS, APPROACH_LIFT, APPROACH_PENETRATION, APPROACH_TIME, HOLD_SETTLE, HOLD_TOLERANCE,
-    ObjRetargetConfig, PRESHAPE_LEAD, SPEED_MARGIN, TABLE_CLEARANCE,
+    ABLATIONS, APPROACH_LIFT, APPROACH_PENETRATION, APPROACH_TIME, HOLD_HAND_SPEED, HOLD_SETTLE,
+    HOLD_TOLERANCE, ObjRetargetConfig, PRESHAPE_LEAD, SPEED_MARGIN, TABLE_CLEARANCE,
 };
 use nalgebra::{Isometry3, Point3};
 use polytope::{ADJACENT, PolytopeProblem, Tetrahedron, detect_contacts};
@@ -940,7 +942,7 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
                 });
             need = need.max((span.1 - span.0) / rated(d));
         }
-        holds.push((r.times[k], need + HOLD_SETTLE));
+        holds.push((r.times[k], need / HOLD_HAND_SPEED + HOLD_SETTLE));
         prev_frame = k;
     }
     let total_hold: f64 = holds.iter().map(|h| h.1).sum();
@@ -970,10 +972,18 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         let u = ((t - ta) / (tb - ta).max(1e-12)).clamp(0.0, 1.0);
         let (a, b) = (&r.frames[j], &r.frames[j + 1]);
         let mut q: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + (y - x) * u).collect();
-        // Hand slew limit.
+        // Hand slew limit, slower during a hold.
+        let tau = k as f64 * dt;
+        let mut begun = 0.0;
+        let in_hold = holds.iter().any(|&(th, dur)| {
+            let at = (th - t0) * scale + begun;
+            begun += dur;
+            (at..at + dur).contains(&tau)
+        });
+        let speed = if in_hold { HOLD_HAND_SPEED } else { 1.0 };
         if let Some(last) = targets.last() {
             for &d in &hand_dofs {
-                let m = rated(d) * dt;
+                let m = rated(d) * speed * dt;
                 q[d] = last[d] + (q[d] - last[d]).clamp(-m, m);
             }
         }

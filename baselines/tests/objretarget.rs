@@ -153,13 +153,14 @@ fn completes_on_the_demo_layout(task_id: &str) {
     assert!(outcome.success, "{task_id}: {outcome:?}");
 }
 
-/// Completed while the grasp hold came 1 cm into the human's lift; with the hold where the
-/// lift begins the first carton is gripped 7 mm higher in the hand, the hand base meets the
-/// tray's near rim as it sets the carton down and the carton comes to rest on the rim
+/// Completed while the grasp hold came 1 cm into the human's lift. With the hold where the
+/// lift begins the closing fingers drag the first carton 14 mm towards the palm base (as
+/// before) but 7 mm less across the palm; the hand base lands on the tray's near rim (with
+/// either hold) and the carton, released 1.7 cm above the floor, comes to rest tilted
 /// (README, "Methods"). Kept to show when it completes again: `cargo test --release -p
 /// baselines --test objretarget -- --ignored`.
 #[test]
-#[ignore = "fails since the grasp hold moved to where the lift begins: the carton lands on the tray's rim"]
+#[ignore = "fails since the grasp hold moved to where the lift begins: the first carton comes to rest tilted in the tray"]
 fn completes_sequential_place_on_the_demo_layout() {
     completes_on_the_demo_layout("sequential_place");
 }

@@ -946,7 +946,8 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         prev_frame = k;
     }
     let total_hold: f64 = holds.iter().map(|h| h.1).sum();
-    // Plan time since the follow phase began → demo time.
+    // Plan time since the follow phase began → (demo time, whether a hold is on): the one
+    // place the hold windows' plan times are computed.
     let to_demo = |tau: f64| {
         let mut acc = 0.0;
         for &(th, dur) in &holds {
@@ -955,16 +956,17 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
                 break;
             }
             if tau < at + dur {
-                return th;
+                return (th, true);
             }
             acc += dur;
         }
-        t0 + (tau - acc) / scale
+        (t0 + (tau - acc) / scale, false)
     };
     let follow_ticks = (((t_end - t0) * scale + total_hold) / dt).floor() as usize;
     let mut j = r.start;
     for k in 0..=follow_ticks {
-        let t = to_demo(k as f64 * dt).min(t_end);
+        let (t, in_hold) = to_demo(k as f64 * dt);
+        let t = t.min(t_end);
         while j + 2 < n && r.times[j + 1] <= t {
             j += 1;
         }
@@ -973,13 +975,6 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         let (a, b) = (&r.frames[j], &r.frames[j + 1]);
         let mut q: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + (y - x) * u).collect();
         // Hand slew limit, slower during a hold.
-        let tau = k as f64 * dt;
-        let mut begun = 0.0;
-        let in_hold = holds.iter().any(|&(th, dur)| {
-            let at = (th - t0) * scale + begun;
-            begun += dur;
-            (at..at + dur).contains(&tau)
-        });
         let speed = if in_hold { HOLD_HAND_SPEED } else { 1.0 };
         if let Some(last) = targets.last() {
             for &d in &hand_dofs {

@@ -343,6 +343,31 @@ fn plan_respects_limits_and_rated_speeds_and_is_deterministic() {
     assert!(*a.reference.times.last().unwrap() <= a.plan.duration() + 1e-9);
 }
 
+/// `hold_hand_speed` sets how long the grasp and release holds last: each hold is the hand's
+/// move at that fraction of its rated speed plus a fixed settle, so the plan's length is
+/// affine in 1 / speed (0.3 → 0.15 adds as many ticks as 0.15 → 0.1, to the tick).
+#[test]
+fn hold_hand_speed_scales_the_holds() {
+    let s = setup("fruit_place");
+    let none: Vec<String> = vec![];
+    let inp = input(&s, &none);
+    let mut r = retarget(&inp, &ObjRetargetConfig::default()).unwrap();
+    assert!(!r.holds.is_empty());
+    let mut ticks = |speed: f64| {
+        r.hold_hand_speed = speed;
+        baselines::objretarget::schedule(&inp, &r)
+            .plan
+            .targets
+            .len() as i64
+    };
+    let (t3, t15, t1) = (ticks(0.3), ticks(0.15), ticks(0.1));
+    assert!(t15 > t3 + 10, "slower holds, longer plan: {t3} → {t15}");
+    assert!(
+        ((t15 - t3) - (t1 - t15)).abs() <= 1,
+        "affine in 1/speed: {t3}, {t15}, {t1}"
+    );
+}
+
 /// Each reference sample's plan time is when the plan is at that frame, holds included (the
 /// metrics compare the executed robot with the reference at these times; before, the holds
 /// for grasps and releases were left out and every later sample was compared with the robot

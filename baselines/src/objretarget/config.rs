@@ -121,7 +121,8 @@ pub const LIFT_MOTION: f64 = 0.01;
 /// settle time [s] (the finger servos' step response, ~0.2 s at k = 5 N·m/rad with the URDF
 /// inertias, rounded up).
 pub const HOLD_SETTLE: f64 = 0.3;
-/// During a grasp or release hold the hand moves at this fraction of its rated speed (ours).
+/// During a grasp or release hold the hand moves at this fraction of its rated speed (ours;
+/// the default of [`ObjRetargetConfig::hold_hand_speed`], in (0, 1]).
 /// Fingers arriving at the rated speed shove the object they close on: measured on the
 /// noise-free demo layouts (`IDEAL=1 method_trace objretarget TASK 1000000`), at the full
 /// speed soft_place's closing fingers pushed the toy 2.6 cm out of the hand (missed grasp);
@@ -190,6 +191,9 @@ pub struct ObjRetargetConfig {
     pub finger_weights: [f64; 5],
     pub lambda_hand_previous: f64,
     pub grip_effort_fraction: f64,
+    /// Fraction of the hand's rated speed during grasp and release holds
+    /// ([`HOLD_HAND_SPEED`]), in (0, 1].
+    pub hold_hand_speed: f64,
     pub vector_hand: VectorHandConfig,
     pub frame_options: LmOptions,
     pub trajectory_options: LmOptions,
@@ -220,6 +224,7 @@ impl Default for ObjRetargetConfig {
             finger_weights: FINGER_WEIGHTS,
             lambda_hand_previous: LAMBDA_HAND_PREVIOUS,
             grip_effort_fraction: GRIP_EFFORT_FRACTION,
+            hold_hand_speed: HOLD_HAND_SPEED,
             vector_hand: VectorHandConfig::default(),
             frame_options: LmOptions {
                 max_iterations: 50,

@@ -75,7 +75,8 @@
 //!    speed (the [`Reference`] times say so); hand commands are slew-limited at that fraction
 //!    of their rated speed. At each grasp (the frame a carried object's lift begins, see
 //!    [`adapt::Adapted::holds`]) and release of a carried object the arm holds while the hand
-//!    reaches its command at `config::HOLD_HAND_SPEED` of that speed (ours: fingers arriving
+//!    reaches its command at `ObjRetargetConfig::hold_hand_speed` (default
+//!    `config::HOLD_HAND_SPEED`) of that speed (ours: fingers arriving
 //!    at full speed shoved the object) plus `config::HOLD_SETTLE` (the demonstration's hand
 //!    closes and lifts within a few frames; the robot's fingers cannot), and the reference
 //!    times include the holds.
@@ -126,8 +127,8 @@ use crate::solver::{LmReport, Smoothing, minimize_dense, minimize_trajectory};
 use crate::vector_hand::{HandKinematics, HandPoint, VectorHand};
 use arm::{ArmKinematics, InitProblem, RefineProblem, plane_weights};
 use config::{
-    ABLATIONS, APPROACH_LIFT, APPROACH_PENETRATION, APPROACH_TIME, HOLD_HAND_SPEED, HOLD_SETTLE,
-    HOLD_TOLERANCE, ObjRetargetConfig, PRESHAPE_LEAD, SPEED_MARGIN, TABLE_CLEARANCE,
+    ABLATIONS, APPROACH_LIFT, APPROACH_PENETRATION, APPROACH_TIME, HOLD_SETTLE, HOLD_TOLERANCE,
+    ObjRetargetConfig, PRESHAPE_LEAD, SPEED_MARGIN, TABLE_CLEARANCE,
 };
 use nalgebra::{Isometry3, Point3};
 use polytope::{ADJACENT, PolytopeProblem, Tetrahedron, detect_contacts};
@@ -216,6 +217,8 @@ pub struct Retargeted {
     /// The frame the plan joins the demonstration at (see `join_frame`); the plan follows
     /// the frames from here.
     pub start: usize,
+    /// Fraction of the hand's rated speed during the holds (`ObjRetargetConfig::hold_hand_speed`).
+    pub hold_hand_speed: f64,
 }
 
 fn missing(what: &str) -> MethodError {
@@ -751,6 +754,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         approach_route: route,
         start,
         approach_via: via,
+        hold_hand_speed: cfg.hold_hand_speed,
     })
 }
 
@@ -942,7 +946,7 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
                 });
             need = need.max((span.1 - span.0) / rated(d));
         }
-        holds.push((r.times[k], need / HOLD_HAND_SPEED + HOLD_SETTLE));
+        holds.push((r.times[k], need / r.hold_hand_speed + HOLD_SETTLE));
         prev_frame = k;
     }
     let total_hold: f64 = holds.iter().map(|h| h.1).sum();
@@ -975,7 +979,7 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         let (a, b) = (&r.frames[j], &r.frames[j + 1]);
         let mut q: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + (y - x) * u).collect();
         // Hand slew limit, slower during a hold.
-        let speed = if in_hold { HOLD_HAND_SPEED } else { 1.0 };
+        let speed = if in_hold { r.hold_hand_speed } else { 1.0 };
         if let Some(last) = targets.last() {
             for &d in &hand_dofs {
                 let m = rated(d) * speed * dt;

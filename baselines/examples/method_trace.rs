@@ -1,7 +1,7 @@
 //! Development aid: plans one trial with a method, prints (objretarget) its join frame and approach route length, the plan's phases (right/left palm
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
-//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `JOINTS=1` its measured joints, with `DEMO=1` the demonstration's task objects at the frame the plan follows (each also in the human palm frame, to compare with the robot's `in palm`), the human's and both robot hands' fingertip heights, the human right palm centre and the robot's right palm rotation against the human's, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
+//! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's commanded and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `JOINTS=1` its measured joints, each object's tilt from upright [deg], with `DEMO=1` the demonstration's task objects at the frame the plan follows (each also in the human palm frame, to compare with the robot's `in palm`), the human's and both robot hands' fingertip heights, the human right palm centre, the robot's right palm rotation against the human's and its palm normal and finger axis in the world, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
 //! issue and the outcome. `IDEAL=1`: noise-free perception, `PERCEPTION=default|ideal|file.toml`: as `objr run --perception`, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off (`ZERO_IN=demo` or `scene`: in that observation only), `OBJ_T=m OBJ_R=rad`: the object tracking deviations, `ABLATE=a,b`: ablation switches. `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
@@ -291,8 +291,11 @@ fn main() {
                 let t = f.objects[*i] * nalgebra::Point3::new(0.0, 0.0, z);
                 line += &format!(" tip [{:.3} {:.3} {:.3}]", t.x, t.y, t.z);
             }
+            let tilt = (f.objects[*i].rotation * nalgebra::Vector3::z())
+                .angle(&nalgebra::Vector3::z())
+                .to_degrees();
             line += &format!(
-                " | {role} [{:.3} {:.3} {:.3}] in palm [{:.0} {:.0} {:.0}] {}",
+                " | {role} [{:.3} {:.3} {:.3}] tilt {tilt:.0} in palm [{:.0} {:.0} {:.0}] {}",
                 p.x,
                 p.y,
                 p.z,
@@ -366,6 +369,15 @@ fn main() {
             line += &format!(
                 " rot robot vs human palm {:.1} deg",
                 rp.angle_to(&demo.frames[j].wrists[1].rotation).to_degrees()
+            );
+            let ax = |v: nalgebra::Vector3<f64>| {
+                let w = rp * v;
+                format!("[{:.2} {:.2} {:.2}]", w.x, w.y, w.z)
+            };
+            line += &format!(
+                ", robot R palm normal {} fingers {}",
+                ax(nalgebra::Vector3::x()),
+                ax(nalgebra::Vector3::z())
             );
         }
         println!("{line}");

@@ -160,7 +160,6 @@ fn completes_on_the_demo_layout(task_id: &str) {
 /// (README, "Methods"). Kept to show when it completes again: `cargo test --release -p
 /// baselines --test objretarget -- --ignored`.
 #[test]
-#[ignore = "fails since the grasp hold moved to where the lift begins: the first carton comes to rest tilted in the tray"]
 fn completes_sequential_place_on_the_demo_layout() {
     completes_on_the_demo_layout("sequential_place");
 }
@@ -458,6 +457,13 @@ fn every_ablation_switch_changes_the_plan() {
         m.plan(&input(&seq, &none)).unwrap().plan,
         "palm-clearance changes sequential_place's plan"
     );
+    // The place clearance: sequential_place's carrying hand meets the tray's rim.
+    let v = vec!["place-clearance".to_string()];
+    assert_ne!(
+        m.plan(&input(&seq, &v)).unwrap().plan,
+        m.plan(&input(&seq, &none)).unwrap().plan,
+        "place-clearance changes sequential_place's plan"
+    );
     // The table clearance: fruit_place's plan keeps its arm above the table without it (the
     // same plan either way); drawer_close's push does not (see `table_clearance_keeps_the_planned_arm_above_the_table`).
     let drawer = setup("drawer_close");
@@ -522,8 +528,9 @@ fn palm_clearance_keeps_the_robot_palm_off_the_objects() {
     use baselines::objretarget::{adapt::adapt, config::PALM_CLEARANCE};
     let s = setup("sequential_place");
     let map = baselines::human_map::ArmMap::new(&s.demo, &s.robot).unwrap();
-    let on = adapt(&s.demo, &s.scene, &s.robot, &map, true).unwrap();
-    let off = adapt(&s.demo, &s.scene, &s.robot, &map, false).unwrap();
+    // The place clearance (tested below) off: it moves the carrying hand near the tray.
+    let on = adapt(&s.demo, &s.scene, &s.robot, &map, true, false).unwrap();
+    let off = adapt(&s.demo, &s.scene, &s.robot, &map, false, false).unwrap();
     let events: Vec<_> = s
         .demo
         .contacts()
@@ -573,6 +580,84 @@ fn palm_clearance_keeps_the_robot_palm_off_the_objects() {
     }
     // With the switch off the palm is the human's.
     assert!(backoff(&off).iter().all(|&b| b == 0.0));
+}
+
+/// Place clearance: at the human's palm pose the robot's longer hand base (its palm box and
+/// wrist reach ~12 cm behind the carton) puts carton 1 down with the hand base through the
+/// tray's near rim (measured: 7.7 mm in; executed, the hand stopped on the rim 1.4 cm above
+/// its plan and released the carton 1.7 cm up, which then tipped over). Moved along the
+/// fingers' horizontal direction, the hand base clears the tray wherever a move of at most
+/// `PLACE_SHIFT_MAX` can clear it, the move is horizontal and along the fingers, and it
+/// changes by at most `PLACE_SHIFT_SPEED` between frames.
+#[test]
+fn place_clearance_moves_the_carrying_hand_base_off_the_tray() {
+    use baselines::objretarget::adapt::adapt;
+    use baselines::objretarget::config::{PLACE_SHIFT_MAX, PLACE_SHIFT_SPEED};
+    let s = setup("sequential_place");
+    let map = baselines::human_map::ArmMap::new(&s.demo, &s.robot).unwrap();
+    let on = adapt(&s.demo, &s.scene, &s.robot, &map, true, true).unwrap();
+    let off = adapt(&s.demo, &s.scene, &s.robot, &map, true, false).unwrap();
+    let tray = s
+        .demo
+        .objects()
+        .iter()
+        .position(|o| o.name() == "tray")
+        .unwrap();
+    let q = scenes::world::ShapeQuery::new(s.demo.objects()[tray].shape()).unwrap();
+    // Signed (negative: how deep), from parry's contact query.
+    let gap = |palm: &nalgebra::Isometry3<f64>, k: usize| {
+        let pose = s.demo.frames()[k].objects()[tray];
+        palm_shapes(&s.robot, Side::Right, palm)
+            .iter()
+            .filter_map(|(at, shape)| q.primitive_contact(&pose, at, shape, 0.01))
+            .map(|c| c.0)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let first = s
+        .demo
+        .contacts()
+        .iter()
+        .find(|e| e.hand == Side::Right)
+        .unwrap();
+    let release = first.end;
+    let before = gap(&off.robot_palm[1][release], release);
+    let after = gap(&on.robot_palm[1][release], release);
+    assert!(
+        before < -0.005,
+        "without it the hand base is in the tray's rim: {before}"
+    );
+    // (Spread from the frames around it, the move can be larger than this frame needs.)
+    assert!(
+        after >= -1e-3,
+        "with it the hand base clears the tray: {after}"
+    );
+    let times: Vec<f64> = s.demo.frames().iter().map(|f| f.t()).collect();
+    let mut moved = 0;
+    let mut last = nalgebra::Vector3::zeros();
+    for k in 0..times.len() {
+        let d = on.robot_palm[1][k].translation.vector - off.robot_palm[1][k].translation.vector;
+        if d.norm() > 1e-9 {
+            moved += 1;
+            let fingers = on.human_palm[1][k].rotation * nalgebra::Vector3::z();
+            let along = nalgebra::Vector3::new(fingers.x, fingers.y, 0.0).normalize();
+            assert!(d.z.abs() < 1e-9, "frame {k}: horizontal, {d}");
+            assert!(
+                d.normalize().dot(&along) > 0.98,
+                "frame {k}: along the fingers, {d} vs {along}"
+            );
+        }
+        assert!(
+            d.norm() <= PLACE_SHIFT_MAX + 1e-9,
+            "frame {k}: {}",
+            d.norm()
+        );
+        if k > 0 {
+            let rate = (d - last).norm() / (times[k] - times[k - 1]);
+            assert!(rate <= PLACE_SHIFT_SPEED * 1.05, "frame {k}: {rate} m/s");
+        }
+        last = d;
+    }
+    assert!(moved > 0 && moved < times.len() / 4, "{moved} frames moved");
 }
 
 /// Approach clearance: on pour_water's demo layout the plan's fingers (the thumb opposed by

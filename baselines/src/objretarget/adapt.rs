@@ -35,13 +35,30 @@
 //! every task object; in a carried object's contact event the hand clears that object only
 //! until the grasp and then keeps the grasp frame's shift in its own frame (the object rides
 //! in the hand; clearing the tray then would move where the carton is put); a pushing hand
-//! is not shifted (its palm is meant to press). A side with no contact events in
+//! is not shifted (its palm is meant to press).
+//!
+//! **Place clearance (ours, switch `place-clearance`, part of the palm clearance).** The robot's
+//! palm box and wrist reach ~12 cm behind a side-wrapped carton, further than the human's
+//! hand: at the human palm pose the hand base putting sequential_place's first carton down
+//! goes through the tray's near rim (7.7 mm at the release frame; executed, the hand stopped
+//! on the rim 1.4 cm above its plan and let the carton go 1.7 cm up, and it tipped over). So
+//! while a hand carries an object, each frame where its hand base comes within
+//! `config::PALM_CLEARANCE` of another object (the container) is moved along the fingers'
+//! horizontal direction, by the shortest of `config::PLACE_SHIFT_STEP` steps up to
+//! `config::PLACE_SHIFT_MAX` that clears it (or gets as far as the scan can: the palm may also
+//! meet the container's floor, which no forward move clears; no move if none gains), and
+//! these moves are spread to the frames around them at `config::PLACE_SHIFT_SPEED` (the hand
+//! moves there on its way down and back on the way out). The carried object is then put
+//! that much further along the fingers (into the tray), and nothing else changes; a move
+//! along the palm normal or up would lift the object off its support, which is what the rim
+//! did. A side with no contact events in
 //! the demonstration is not adapted: its reference is the shoulder-mapped demonstration.
 //! Distractors (`distractor_*`) differ between layouts and are never anchors.
 
 use super::config::{
     ANCHOR_POWER, ANCHOR_SOFTENING, CARRY_MOTION, FREE_SPACE_DISTANCE, LIFT_MOTION,
-    PALM_BACKOFF_ITERATIONS, PALM_BACKOFF_TOLERANCE, PALM_CLEARANCE,
+    PALM_BACKOFF_ITERATIONS, PALM_BACKOFF_TOLERANCE, PALM_CLEARANCE, PLACE_SHIFT_MAX,
+    PLACE_SHIFT_SPEED, PLACE_SHIFT_STEP,
 };
 use crate::human_map::{ArmMap, SIDES, hand_frame, side_index};
 use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
@@ -142,6 +159,7 @@ pub fn adapt(
     robot: &RobotModel,
     map: &ArmMap,
     palm_clearance: bool,
+    place_clearance: bool,
 ) -> Result<Adapted, AdaptError> {
     let frames = demo.frames();
     let n = frames.len();
@@ -270,6 +288,8 @@ pub fn adapt(
             .collect();
         // The last carried-grasp shift, in the palm frame.
         let mut held: Vector3<f64> = Vector3::zeros();
+        // Per frame: the forward move a carrying hand needs to clear the other objects.
+        let mut forward: Vec<Vector3<f64>> = vec![Vector3::zeros(); n];
         for (k, frame) in frames.iter().enumerate() {
             let hp = out.human_palm[h][k];
             let ev = events
@@ -282,6 +302,13 @@ pub fn adapt(
                 Some(e) if out.grip[h][k] || (k == e.end && k > e.start && out.grip[h][k - 1]) => {
                     // Carrying: the grasp's shift, fixed in the hand.
                     let shift = hp.rotation * held;
+                    if place_clearance {
+                        let others: Vec<usize> =
+                            (0..objects.len()).filter(|&s| Some(s) != e.slot).collect();
+                        let at = Translation3::from(shift) * hp;
+                        forward[k] =
+                            place_forward(&at, &shapes, &objects, &others, frame.objects());
+                    }
                     out.robot_palm[h].push(Translation3::from(shift) * hp);
                     continue;
                 }
@@ -290,6 +317,23 @@ pub fn adapt(
             let shift = palm_shift(&hp, &shapes, &objects, &against, frame.objects());
             held = hp.rotation.inverse() * shift;
             out.robot_palm[h].push(Translation3::from(shift) * hp);
+        }
+        // The forward moves, spread at `PLACE_SHIFT_SPEED` to the frames around them (the hand
+        // moves there before it is needed and back after).
+        let times: Vec<f64> = frames.iter().map(|f| f.t()).collect();
+        for (k, palm) in out.robot_palm[h].iter_mut().enumerate() {
+            let mut best = Vector3::zeros();
+            let mut best_len = 0.0;
+            for (j, v) in forward.iter().enumerate() {
+                let len = v.norm() - PLACE_SHIFT_SPEED * (times[k] - times[j]).abs();
+                if len > best_len {
+                    best_len = len;
+                    best = v * (len / v.norm());
+                }
+            }
+            if best_len > 0.0 {
+                *palm = Translation3::from(best) * *palm;
+            }
         }
     }
     let mut predicted: Vec<Isometry3<f64>> = objects.iter().map(|o| o.1).collect();
@@ -399,6 +443,64 @@ fn palm_shift(
         }
     }
     shift
+}
+
+/// The smallest distance [m] from the hand-base `shapes` at the palm pose `at` to the objects
+/// `against` (∞ beyond `PALM_CLEARANCE`).
+fn palm_gap(
+    at: &Isometry3<f64>,
+    shapes: &[(Isometry3<f64>, Shape)],
+    objects: &[(usize, Isometry3<f64>, ShapeQuery)],
+    against: &[usize],
+    demo_poses: &[Isometry3<f64>],
+) -> f64 {
+    against
+        .iter()
+        .flat_map(|&s| {
+            let (i, _, q) = &objects[s];
+            let pose = demo_poses[*i];
+            shapes.iter().filter_map(move |(off, shape)| {
+                q.primitive_contact(&pose, &(at * off), shape, PALM_CLEARANCE)
+            })
+        })
+        .map(|c| c.0)
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The move of a carrying hand (palm pose `at`) along its fingers' horizontal direction that
+/// keeps its hand base off the objects `against` (the container it puts the object in): the
+/// shortest of `PLACE_SHIFT_STEP` steps up to `PLACE_SHIFT_MAX` that comes within
+/// `PALM_BACKOFF_TOLERANCE` of `PALM_CLEARANCE`, or of the best gap the scan reaches (the
+/// palm may also meet the container's floor, which no forward move clears); zero if the hand
+/// clears already, if no step gains anything, or if the fingers point (nearly) vertically.
+fn place_forward(
+    at: &Isometry3<f64>,
+    shapes: &[(Isometry3<f64>, Shape)],
+    objects: &[(usize, Isometry3<f64>, ShapeQuery)],
+    against: &[usize],
+    demo_poses: &[Isometry3<f64>],
+) -> Vector3<f64> {
+    let f = at.rotation * Vector3::z();
+    let u = Vector3::new(f.x, f.y, 0.0);
+    let g0 = palm_gap(at, shapes, objects, against, demo_poses);
+    if g0 >= PALM_CLEARANCE - PALM_BACKOFF_TOLERANCE || u.norm() < 0.5 {
+        return Vector3::zeros();
+    }
+    let u = u.normalize();
+    let steps = (PLACE_SHIFT_MAX / PLACE_SHIFT_STEP).round() as usize;
+    let gaps: Vec<f64> = (0..=steps)
+        .map(|i| {
+            let s = Translation3::from(u * (i as f64 * PLACE_SHIFT_STEP));
+            palm_gap(&(s * at), shapes, objects, against, demo_poses)
+        })
+        .collect();
+    let best = gaps.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if best <= g0 + PALM_BACKOFF_TOLERANCE {
+        return Vector3::zeros();
+    }
+    let want = best.min(PALM_CLEARANCE) - PALM_BACKOFF_TOLERANCE;
+    let i = gaps.iter().position(|&g| g >= want).unwrap_or(steps);
+    u * (i as f64 * PLACE_SHIFT_STEP)
 }
 
 /// The side of an index (the inverse of [`side_index`]).

@@ -6,11 +6,13 @@ use crate::solver::LmOptions;
 use crate::vector_hand::VectorHandConfig;
 
 /// Ablation switch ids (the CLI's `--ablate`), as the issue defines them.
-/// `grip-closure`, `thumb-preshape`, `palm-clearance`, `approach-clearance` and
-/// `table-clearance` turn off our five additions (`super::grip`, the thumb preshape and the
-/// approach clearance of the module doc, `super::adapt`'s palm clearance, `super::arm`'s
-/// table clearance), which are not the paper's, so their contribution can be measured.
-pub const ABLATIONS: [&str; 10] = [
+/// `grip-closure`, `thumb-preshape`, `palm-clearance`, `place-clearance`,
+/// `approach-clearance` and `table-clearance` turn off our six additions (`super::grip`, the
+/// thumb preshape and the approach clearance of the module doc, `super::adapt`'s palm
+/// clearance and its place clearance, `super::arm`'s table clearance), which are not the
+/// paper's, so their contribution can be measured (the place clearance is part of the palm
+/// clearance: `palm-clearance` off turns it off too).
+pub const ABLATIONS: [&str; 11] = [
     "arm-init",
     "hand-init",
     "hand-geometry",
@@ -19,6 +21,7 @@ pub const ABLATIONS: [&str; 10] = [
     "grip-closure",
     "thumb-preshape",
     "palm-clearance",
+    "place-clearance",
     "approach-clearance",
     "table-clearance",
 ];
@@ -88,6 +91,16 @@ pub const TABLE_CLEARANCE: f64 = 0.01;
 /// human palm 26 mm thick, `scenes::human::PALM_HALF_THICKNESS`). 2 mm: the palm ends at
 /// the surface rather than pressing on it.
 pub const PALM_CLEARANCE: f64 = 0.002;
+/// Place clearance (ours, part of the palm clearance, `super::adapt`): a hand carrying an
+/// object moves along its fingers' horizontal direction, in steps of this [m], up to
+/// [`PLACE_SHIFT_MAX`], until its hand base clears the other objects (the container it puts
+/// the object in), and these moves are spread to the frames around them at
+/// [`PLACE_SHIFT_SPEED`].
+pub const PLACE_SHIFT_STEP: f64 = 0.002;
+/// See [`PLACE_SHIFT_STEP`] [m].
+pub const PLACE_SHIFT_MAX: f64 = 0.04;
+/// See [`PLACE_SHIFT_STEP`] [m/s].
+pub const PLACE_SHIFT_SPEED: f64 = 0.1;
 /// At most this many corrections per frame (see `adapt`).
 pub const PALM_BACKOFF_ITERATIONS: usize = 4;
 /// A correction shorter than this [m] ends the iteration.
@@ -173,6 +186,10 @@ pub struct ObjRetargetConfig {
     /// Back the robot palm off the objects where the human palm would put it inside them
     /// (ours, `adapt`; off: the robot palm centre at the human palm centre).
     pub palm_clearance: bool,
+    /// Move a carrying hand along its fingers' horizontal direction until its hand base
+    /// clears the other objects (ours, `adapt`, part of the palm clearance; off: the carrying
+    /// hand keeps its grasp's offset from the human palm throughout).
+    pub place_clearance: bool,
     /// Open fingers that the plan puts into the grasped object before the grasp (ours,
     /// `super` module doc; off: the hand modules' commands).
     pub approach_clearance: bool,
@@ -210,6 +227,7 @@ impl Default for ObjRetargetConfig {
             grip_closure: true,
             thumb_preshape: true,
             palm_clearance: true,
+            place_clearance: true,
             approach_clearance: true,
             table_clearance: true,
             lambda_ori: LAMBDA_ORI,
@@ -265,6 +283,7 @@ impl ObjRetargetConfig {
                 "grip-closure" => c.grip_closure = false,
                 "thumb-preshape" => c.thumb_preshape = false,
                 "palm-clearance" => c.palm_clearance = false,
+                "place-clearance" => c.place_clearance = false,
                 "approach-clearance" => c.approach_clearance = false,
                 "table-clearance" => c.table_clearance = false,
                 "init-retarget" => {
@@ -304,6 +323,8 @@ mod tests {
         assert!(!g.grip_closure && g.arm_init && g.hand_init && g.hand_geometry && g.arm_plane);
         assert!(full.grip_closure && full.thumb_preshape);
         assert!(!s(&["thumb-preshape"]).unwrap().thumb_preshape);
+        let place = s(&["place-clearance"]).unwrap();
+        assert!(!place.place_clearance && place.palm_clearance);
         assert!(full.palm_clearance && !s(&["palm-clearance"]).unwrap().palm_clearance);
         assert!(full.table_clearance && !s(&["table-clearance"]).unwrap().table_clearance);
         assert!(s(&["nope"]).unwrap_err().contains("'nope'"));

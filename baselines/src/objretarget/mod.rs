@@ -94,8 +94,8 @@
 //!    1 cm and more into the bottle (pour_water) before the grasp and shoved it 2–3 cm.
 //!
 //! The additions are ours, not the paper's, and switchable (`grip-closure`,
-//! `thumb-preshape`, `approach-clearance`, `palm-clearance` of [`adapt`] and
-//! `table-clearance` of [`arm`]) so their
+//! `thumb-preshape`, `approach-clearance`, `palm-clearance` and `place-clearance` of
+//! [`adapt`] and `table-clearance` of [`arm`]) so their
 //! contribution can be measured. On drawer_close's noise-free demo layout the full method
 //! completes the task; with `approach-clearance` off the box is not grasped, with
 //! `palm-clearance` off the drawer is not closed, with `table-clearance` off the trial ends
@@ -108,8 +108,8 @@
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the
 //! polytope solve's start), `hand-geometry` (step 2 throughout), `arm-plane` (λ_p = 0),
 //! `init-retarget` (= `arm-init` + `hand-init`), and our additions' `grip-closure`,
-//! `thumb-preshape`, `palm-clearance`, `approach-clearance` and `table-clearance`.
-//! Switches of other methods are ignored.
+//! `thumb-preshape`, `palm-clearance`, `place-clearance`, `approach-clearance` and
+//! `table-clearance`. Switches of other methods are ignored.
 //!
 //! The reference returned for the metrics: the adapted hand-base path x_w^ref (wrists) and
 //! the shoulder-mapped human shoulder, elbow and wrist (arm keypoints), at the plan times of
@@ -238,8 +238,15 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
     }
     let n = frames.len();
     let map = ArmMap::new(demo, robot).ok_or_else(|| missing("arm keypoints"))?;
-    let mut adapted = adapt::adapt(demo, input.scene, robot, &map, cfg.palm_clearance)
-        .map_err(|e| missing(&e.0))?;
+    let mut adapted = adapt::adapt(
+        demo,
+        input.scene,
+        robot,
+        &map,
+        cfg.palm_clearance,
+        cfg.place_clearance,
+    )
+    .map_err(|e| missing(&e.0))?;
     let home = robot.home_configuration();
     let dt = 1.0 / demo.rate();
     let vh = VectorHand::new(robot, cfg.vector_hand.clone());

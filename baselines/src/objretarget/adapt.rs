@@ -424,15 +424,7 @@ fn palm_shift(
     let mut shift = Vector3::zeros();
     for _ in 0..PALM_BACKOFF_ITERATIONS {
         let at = Translation3::from(shift) * palm;
-        let deepest = against
-            .iter()
-            .flat_map(|&s| {
-                let (i, _, q) = &objects[s];
-                let pose = demo_poses[*i];
-                shapes.iter().filter_map(move |(off, shape)| {
-                    q.primitive_contact(&pose, &(at * off), shape, PALM_CLEARANCE)
-                })
-            })
+        let deepest = palm_contacts(&at, shapes, objects, against, demo_poses)
             .filter(|c| c.0 < PALM_CLEARANCE)
             .min_by(|a, b| a.0.total_cmp(&b.0));
         match deepest {
@@ -445,8 +437,27 @@ fn palm_shift(
     shift
 }
 
-/// The smallest distance [m] from the hand-base `shapes` at the palm pose `at` to the objects
-/// `against` (∞ beyond `PALM_CLEARANCE`).
+/// The contacts (signed distance [m], unit normal from the object to the hand) of the
+/// hand-base `shapes` at the palm pose `at` with the objects `against` (slots of `objects`, at
+/// their demo poses `demo_poses[objects[slot].0]`) that are within `PALM_CLEARANCE`.
+fn palm_contacts<'a>(
+    at: &'a Isometry3<f64>,
+    shapes: &'a [(Isometry3<f64>, Shape)],
+    objects: &'a [(usize, Isometry3<f64>, ShapeQuery)],
+    against: &'a [usize],
+    demo_poses: &'a [Isometry3<f64>],
+) -> impl Iterator<Item = (f64, Vector3<f64>)> + 'a {
+    against.iter().flat_map(move |&s| {
+        let (i, _, q) = &objects[s];
+        let pose = demo_poses[*i];
+        shapes.iter().filter_map(move |(off, shape)| {
+            q.primitive_contact(&pose, &(at * off), shape, PALM_CLEARANCE)
+        })
+    })
+}
+
+/// The smallest signed distance [m] from the hand-base `shapes` at the palm pose `at` to the
+/// objects `against` (∞ beyond `PALM_CLEARANCE`).
 fn palm_gap(
     at: &Isometry3<f64>,
     shapes: &[(Isometry3<f64>, Shape)],
@@ -454,15 +465,7 @@ fn palm_gap(
     against: &[usize],
     demo_poses: &[Isometry3<f64>],
 ) -> f64 {
-    against
-        .iter()
-        .flat_map(|&s| {
-            let (i, _, q) = &objects[s];
-            let pose = demo_poses[*i];
-            shapes.iter().filter_map(move |(off, shape)| {
-                q.primitive_contact(&pose, &(at * off), shape, PALM_CLEARANCE)
-            })
-        })
+    palm_contacts(at, shapes, objects, against, demo_poses)
         .map(|c| c.0)
         .fold(f64::INFINITY, f64::min)
 }
@@ -472,7 +475,8 @@ fn palm_gap(
 /// shortest of `PLACE_SHIFT_STEP` steps up to `PLACE_SHIFT_MAX` that comes within
 /// `PALM_BACKOFF_TOLERANCE` of `PALM_CLEARANCE`, or of the best gap the scan reaches (the
 /// palm may also meet the container's floor, which no forward move clears); zero if the hand
-/// clears already, if no step gains anything, or if the fingers point (nearly) vertically.
+/// clears already, if no step gains anything, or if the fingers point more than 60° from
+/// the horizontal.
 fn place_forward(
     at: &Isometry3<f64>,
     shapes: &[(Isometry3<f64>, Shape)],

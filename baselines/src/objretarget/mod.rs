@@ -102,7 +102,9 @@
 //! physics-invalid, while `grip-closure` or `thumb-preshape` off still completes it
 //! (`IDEAL=1 ABLATE=… method_trace objretarget drawer_close 1000000`). On fruit_place's
 //! (completed since the grasp hold moved to where the lift begins) `thumb-preshape` off
-//! drops the mango, the other four off still complete it.
+//! drops the mango; each of the other additions off still completes it (the place clearance
+//! does not move fruit_place's hand). On sequential_place's, `place-clearance` off puts the
+//! first carton down with the hand base on the tray's rim and it tips over (see [`adapt`]).
 //!
 //! Ablations ([`config::ABLATIONS`]): `arm-init` (refinement starts from the home
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the

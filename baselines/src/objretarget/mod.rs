@@ -959,8 +959,9 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         prev_frame = k;
     }
     let total_hold: f64 = holds.iter().map(|h| h.1).sum();
-    // Plan time since the follow phase began → (demo time, whether a hold is on): the one
-    // place the hold windows' plan times are computed.
+    // Plan time since the follow phase began → (demo time, whether a hold is on); the hand
+    // speed and the plan's demo time share these hold windows (`Reference::times` below is
+    // the inverse map).
     let to_demo = |tau: f64| {
         let mut acc = 0.0;
         for &(th, dur) in &holds {

@@ -223,6 +223,63 @@ fn the_grasp_hold_is_where_the_lift_begins() {
     );
 }
 
+/// The table clearance counts only the palm centre inside a contact event (the fingers there
+/// take the polytope solve's and the grip's commands, not the initial retargeting's). On
+/// bimanual_place's demo layout the human's right fingertips reach the table beside the lemon;
+/// the initial retargeting's robot fingertips there lifted the reference palm up to 16 mm
+/// above the human palm (14 mm at the grasp). Now the reference palm centre is within 3 mm of
+/// the human's at the grasp, and drawer_close's resting frames (outside contact) are still
+/// lifted.
+#[test]
+fn the_table_clearance_counts_only_the_palm_inside_a_contact_event() {
+    let none: Vec<String> = vec![];
+    let s = setup("bimanual_place");
+    let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+    let right = s
+        .demo
+        .contacts()
+        .iter()
+        .find(|e| e.hand == Side::Right && e.object == "lemon")
+        .expect("the right hand's lemon contact event");
+    let grasp = *r
+        .holds
+        .iter()
+        .find(|&&k| right.start <= k && k <= right.end)
+        .expect("a hold in the lemon's contact event");
+    assert!(
+        (right.start..=right.end).all(|k| r.lift[1][k] == 0.0),
+        "no lift in the lemon's contact event: max {:.4} m",
+        (right.start..=right.end)
+            .map(|k| r.lift[1][k])
+            .fold(0.0, f64::max)
+    );
+    let home = s.robot.home_configuration();
+    let c = s.robot.side(Side::Right);
+    let base_t_palm =
+        s.robot.link_pose(&home, c.hand_base).inverse() * s.robot.link_pose(&home, c.palm_center);
+    let robot_palm = (r.base_ref[1][grasp] * base_t_palm).translation.vector;
+    let kp = s.demo.frames()[grasp].hand(Side::Right).unwrap();
+    let human_palm = [0, 5, 9, 13, 17]
+        .iter()
+        .fold(nalgebra::Vector3::zeros(), |a, &i| a + kp[i].coords)
+        / 5.0;
+    assert!(
+        (robot_palm.z - human_palm.z).abs() < 0.003,
+        "reference palm centre {:.4} m high at the grasp, the human's {:.4} m",
+        robot_palm.z,
+        human_palm.z
+    );
+    // Outside contact the fingertips still count: drawer_close's resting hand is lifted.
+    let s = setup("drawer_close");
+    let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+    let first = s.demo.contacts().iter().map(|e| e.start).min().unwrap();
+    let rest = (0..first).map(|k| r.lift[1][k]).fold(0.0, f64::max);
+    assert!(
+        rest > 0.001,
+        "drawer_close's resting frames lifted {rest:.4} m"
+    );
+}
+
 /// The lowest point [m] of `side`'s arm (elbow, wrist, hand base, palm centre, fingertips)
 /// at configuration `q`.
 fn arm_low(robot: &RobotModel, side: Side, q: &[f64]) -> f64 {

@@ -39,7 +39,11 @@
 //!    convention, not an observation of the trial), the reference is lifted by the
 //!    difference: the human's hand rests on the table at the start and end of every
 //!    demonstration, and the robot's larger hand placed at the human palm would press into it
-//!    (the paper's method has no collision terms).
+//!    (the paper's method has no collision terms). Inside a contact event only the palm
+//!    centre counts: the fingers there take step 5's commands, not step 2's (the human's
+//!    fingertips are on the object). Step 2's fingertips lifted bimanual_place's right palm
+//!    up to 16 mm above the human's at the lemon grasp (the robot fingertips closed 11–14 mm
+//!    above the table where the human's were at 0–9 mm) and fruit_place's by 8–9 mm.
 //! 5. [`polytope`] hand in contact: finger-wise contacts from the demo object's point cloud
 //!    (the camera's cloud carried along the track, plus points on the tracked model's surface:
 //!    the paper reconstructs the object surface; one camera view alone misses the fingers
@@ -293,13 +297,20 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             prev = cmd.clone();
             init_hand.push(cmd);
         }
-        // Table clearance: lift the reference where the hand at its command would dip below
-        // the table plane (see the module doc).
+        // Table clearance: lift the reference where the hand at its step-2 command would dip
+        // below the table plane (see the module doc). In a contact event the fingers take the
+        // polytope solve's and the grip's commands instead (the human's fingertips are on the
+        // object there), so only the palm centre counts.
         lift[h] = vec![0.0; n];
         for (k, x) in adapted.base_ref[h].iter_mut().enumerate() {
             let poses = hand.poses(robot, &init_hand[k]);
+            let tips = if adapted.contact[h][k].is_some() {
+                0
+            } else {
+                5
+            };
             let lowest = std::iter::once(HandPoint::PalmCenter)
-                .chain((0..5).map(HandPoint::Tip))
+                .chain((0..tips).map(HandPoint::Tip))
                 .map(|p| (*x * hand.point(&poses, p)).z)
                 .fold(f64::INFINITY, f64::min);
             if lowest < TABLE_CLEARANCE {

@@ -291,12 +291,108 @@ fn object_shape(s: &ObjectShape) -> Option<SharedShape> {
 /// Geometric queries on an object's collision shape outside any world (the human
 /// demonstration touches objects kinematically; perception measures distances to them).
 /// Runs on the same Rapier/parry shape the world would build, in f32 like the world.
-/// Primitives are exact; parry's convex-hull point queries are iterative (GJK) and were
-/// measured up to ~6 mm off for points on the hull (`shape_query_tests`), so distances to
-/// the fruit hulls carry that error.
+/// Primitives are exact. A convex hull's point queries ([`Self::distance`],
+/// [`Self::nearest_point`], [`Self::surface_points`]) run on its boundary triangles
+/// ([`HullFaces`]): parry 0.31's GJK projection of the lemon hull's own surface points
+/// lands up to 19 mm inside it (median 8 mm; `shape_query_tests::parrys_hull_point_projection_is_off`),
+/// so, before, the demonstrator's fingers closed into the fruits, the camera's fruit clouds
+/// kept only the points whose projection happened to stay near the surface and the
+/// methods' fruit models were about a quarter smaller than the fruits. The shape–shape
+/// queries ([`Self::primitive_distance`], [`Self::primitive_contact`]) still run parry's
+/// GJK and may carry a like error on hulls (not replaced yet; the palm clearance uses them).
 #[derive(Clone)]
 pub struct ShapeQuery {
     shape: SharedShape,
+    hull: Option<Arc<HullFaces>>,
+}
+
+/// A convex hull's boundary triangles with their outward planes (object frame, f64), for
+/// exact point queries.
+#[derive(Debug)]
+struct HullFaces {
+    triangles: Vec<[Vector3<f64>; 3]>,
+    /// Outward unit normal n and offset d of each triangle's plane: n·x ≤ d inside.
+    planes: Vec<(Vector3<f64>, f64)>,
+}
+
+impl HullFaces {
+    /// The boundary of the convex hull of `points`; `None` if it is degenerate.
+    fn new(points: &[Vector]) -> Option<Self> {
+        let (v, idx) = rapier3d::parry::transformation::convex_hull(points);
+        let v: Vec<Vector3<f64>> = v.into_iter().map(v64).collect();
+        if v.len() < 4 || idx.len() < 4 {
+            return None;
+        }
+        let centre = v.iter().fold(Vector3::zeros(), |a, p| a + p) / v.len() as f64;
+        let mut triangles = vec![];
+        let mut planes = vec![];
+        for [a, b, c] in idx {
+            let t = [v[a as usize], v[b as usize], v[c as usize]];
+            let Some(mut n) = (t[1] - t[0]).cross(&(t[2] - t[0])).try_normalize(1e-18) else {
+                continue;
+            };
+            if n.dot(&(t[0] - centre)) < 0.0 {
+                n = -n;
+            }
+            planes.push((n, n.dot(&t[0])));
+            triangles.push(t);
+        }
+        Some(Self { triangles, planes })
+    }
+
+    /// Whether the object-frame point `p` is inside the hull (or on it).
+    fn contains(&self, p: &Vector3<f64>) -> bool {
+        self.planes.iter().all(|(n, d)| n.dot(p) <= *d)
+    }
+
+    /// The boundary point nearest to the object-frame point `p` (inside or outside).
+    fn nearest(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        let mut best = self.triangles[0][0];
+        let mut best_d = f64::INFINITY;
+        for t in &self.triangles {
+            let q = closest_on_triangle(p, t);
+            let d = (q - p).norm_squared();
+            if d < best_d {
+                best_d = d;
+                best = q;
+            }
+        }
+        best
+    }
+}
+
+/// The point of triangle `t` nearest to `p` (Ericson, *Real-Time Collision Detection*, 5.1.5).
+fn closest_on_triangle(p: &Vector3<f64>, t: &[Vector3<f64>; 3]) -> Vector3<f64> {
+    let [a, b, c] = *t;
+    let (ab, ac, ap) = (b - a, c - a, p - a);
+    let (d1, d2) = (ab.dot(&ap), ac.dot(&ap));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return a;
+    }
+    let bp = p - b;
+    let (d3, d4) = (ab.dot(&bp), ac.dot(&bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return b;
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        return a + ab * (d1 / (d1 - d3));
+    }
+    let cp = p - c;
+    let (d5, d6) = (ab.dot(&cp), ac.dot(&cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return c;
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        return a + ac * (d2 / (d2 - d6));
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    }
+    let denom = 1.0 / (va + vb + vc);
+    a + ab * (vb * denom) + ac * (vc * denom)
 }
 
 impl std::fmt::Debug for ShapeQuery {
@@ -308,11 +404,24 @@ impl std::fmt::Debug for ShapeQuery {
 impl ShapeQuery {
     /// The query shape of `shape`; `None` if a convex hull is degenerate.
     pub fn new(shape: &ObjectShape) -> Option<Self> {
-        object_shape(shape).map(|shape| Self { shape })
+        let shape = object_shape(shape)?;
+        let hull = match shape.as_convex_polyhedron() {
+            Some(c) => Some(Arc::new(HullFaces::new(c.points())?)),
+            None => None,
+        };
+        Some(Self { shape, hull })
     }
 
     /// Distance [m] from `point` to the shape placed at `world_t_object`; 0 inside.
     pub fn distance(&self, world_t_object: &Isometry3<f64>, point: &Point3<f64>) -> f64 {
+        if let Some(h) = &self.hull {
+            let p = (world_t_object.inverse() * point).coords;
+            return if h.contains(&p) {
+                0.0
+            } else {
+                (h.nearest(&p) - p).norm()
+            };
+        }
         self.shape
             .distance_to_point(&pose32(world_t_object), v32(&point.coords), true) as f64
     }
@@ -371,6 +480,10 @@ impl ShapeQuery {
         world_t_object: &Isometry3<f64>,
         point: &Point3<f64>,
     ) -> Point3<f64> {
+        if let Some(h) = &self.hull {
+            let p = (world_t_object.inverse() * point).coords;
+            return world_t_object * Point3::from(h.nearest(&p));
+        }
         let proj = self
             .shape
             .project_point(&pose32(world_t_object), v32(&point.coords), false);
@@ -418,12 +531,9 @@ impl ShapeQuery {
                 let dir = Vector3::new(rho * a.cos(), rho * a.sin(), z);
                 let origin = Point3::from(centre + dir * r);
                 let hit = origin - dir * self.cast_ray(&id, &origin, &-dir, 2.0 * r)?;
-                // Snap onto the surface as the point queries see it (parry's convex-hull
-                // ray casts and point projections can disagree by millimetres near vertices).
-                let proj = self
-                    .shape
-                    .project_point(&pose32(&id), v32(&hit.coords), false);
-                Some(Point3::from(v64(proj.point)))
+                // Snap onto the surface as the point queries see it (the f32 ray cast ends
+                // within micrometres of it).
+                Some(self.nearest_point(&id, &hit))
             })
             .collect()
     }
@@ -1600,18 +1710,102 @@ mod shape_query_tests {
             let q = ShapeQuery::new(s).unwrap();
             let pts = q.surface_points(200);
             assert!(pts.len() > 150, "{s:?}");
+            let centre = pts.iter().fold(Vector3::zeros(), |a, p| a + p.coords) / pts.len() as f64;
             for p in &pts {
                 let d = q.distance(&Isometry3::identity(), p);
                 assert!(d < 1e-4, "{d} at {p:?}");
                 let d = q.distance(&pose, &(pose * p));
-                let tol = if matches!(s, ObjectShape::ConvexHull { .. }) {
-                    7e-3
-                } else {
-                    1e-4
-                };
-                assert!(d < tol, "posed: {d} at {p:?}");
+                assert!(d < 1e-4, "posed: {d} at {p:?}");
+                // On the surface, not inside it: 1 mm further out from the centre is outside
+                // (by at most 1 mm).
+                let out = p + (p.coords - centre).normalize() * 1e-3;
+                let d = q.distance(&pose, &(pose * out));
+                assert!(
+                    d > 1e-5 && d < 1e-3 + 1e-5,
+                    "{s:?}: 1 mm out of {p:?} is {d} m out"
+                );
             }
         }
+    }
+
+    /// A convex hull's point queries are exact: on a cube given as a hull, distances and
+    /// nearest points are the cube's; every surface point of an ellipsoid hull (8 rings × 16)
+    /// lies between its facets' inner bound and the ellipsoid.
+    #[test]
+    fn hull_point_queries_are_exact() {
+        let h = 0.03;
+        let mut corners = vec![];
+        for x in [-h, h] {
+            for y in [-h, h] {
+                for z in [-h, h] {
+                    corners.push([x, y, z]);
+                }
+            }
+        }
+        let q = ShapeQuery::new(&ObjectShape::ConvexHull { points: corners }).unwrap();
+        let pose = Isometry3::new(Vector3::new(0.3, -0.1, 0.02), Vector3::new(0.1, 0.2, 1.0));
+        for (local, want_d, want_p) in [
+            ([0.05, 0.01, 0.0], 0.02, [h, 0.01, 0.0]),
+            ([0.05, 0.05, 0.05], 0.02 * 3f64.sqrt(), [h, h, h]),
+            (
+                [0.0, -0.04, 0.035],
+                (0.01f64.powi(2) + 0.005f64.powi(2)).sqrt(),
+                [0.0, -h, h],
+            ),
+            ([0.01, 0.0, 0.025], 0.0, [0.01, 0.0, h]),
+        ] {
+            let p = pose * Point3::from(local);
+            let d = q.distance(&pose, &p);
+            assert!(
+                (d - want_d).abs() < 1e-6,
+                "{local:?}: distance {d}, not {want_d}"
+            );
+            let n = pose.inverse() * q.nearest_point(&pose, &p);
+            assert!(
+                (n.coords - Vector3::from(want_p)).norm() < 1e-6,
+                "{local:?}: nearest {n:?}"
+            );
+        }
+        for p in q.surface_points(300) {
+            let m = p.x.abs().max(p.y.abs()).max(p.z.abs());
+            assert!((m - h).abs() < 1e-5, "cube surface point {p:?}");
+        }
+        let semi = [0.035, 0.027, 0.027];
+        let pts: Vec<[f64; 3]> = crate::objects::ellipsoid_points(semi, 8, 16);
+        let q = ShapeQuery::new(&ObjectShape::ConvexHull { points: pts }).unwrap();
+        let inner = (std::f64::consts::PI / 8.0).cos() * (std::f64::consts::PI / 16.0).cos();
+        for p in q.surface_points(2000) {
+            let r = ((p.x / semi[0]).powi(2) + (p.y / semi[1]).powi(2) + (p.z / semi[2]).powi(2))
+                .sqrt();
+            assert!(
+                r > inner - 1e-3 && r < 1.0 + 1e-4,
+                "{p:?}: {r} of the ellipsoid"
+            );
+        }
+    }
+
+    /// Why the hull point queries are our own: parry's GJK projection of the hull's own
+    /// surface points (ray-cast, exact to micrometres) lands far inside the lemon's hull. If
+    /// this fails after a parry update, parry's queries may be usable again.
+    #[test]
+    fn parrys_hull_point_projection_is_off() {
+        let spec = crate::library::lemon(Isometry3::identity());
+        let q = ShapeQuery::new(&spec.shape).unwrap();
+        let id = Isometry3::identity();
+        let mut off: Vec<f64> = q
+            .surface_points(2000)
+            .iter()
+            .map(|p| {
+                let g = q.shape.project_point(&pose32(&id), v32(&p.coords), false);
+                (v64(g.point) - p.coords).norm()
+            })
+            .collect();
+        off.sort_by(f64::total_cmp);
+        let (median, max) = (off[off.len() / 2], off[off.len() - 1]);
+        assert!(
+            median > 0.003 && max > 0.01,
+            "parry's projection is off by median {median} m, max {max} m"
+        );
     }
 }
 #[cfg(test)]

@@ -1,6 +1,7 @@
 //! A fingerprint of the sources a binary is built from: FNV-1a over every file of the library
 //! crates (`scenes`, `tasks`, `baselines`, `harness`, without their `tests/`, `examples/` and
-//! `benches/`) and the workspace's `Cargo.toml` and `Cargo.lock`, in sorted path order, each as
+//! `benches/`), of `vendor/` (the patched parry) and the workspace's `Cargo.toml` and
+//! `Cargo.lock`, in sorted path order, each as
 //! its relative path, its length and its bytes. The build script records it in the binary
 //! (this file is also its `#[path]` module, so both use one function); `run::provenance`
 //! compares it with the tree's at run time, so a binary built from other sources than the
@@ -9,8 +10,8 @@
 
 use std::path::{Path, PathBuf};
 
-/// The crates whose files go into the binary.
-pub const CRATES: [&str; 4] = ["scenes", "tasks", "baselines", "harness"];
+/// The directories whose files go into the binary: our library crates and `vendor/`.
+pub const CRATES: [&str; 5] = ["scenes", "tasks", "baselines", "harness", "vendor"];
 /// Directories of a crate that are not compiled into the binary.
 const SKIPPED: [&str; 4] = ["tests", "examples", "benches", "target"];
 

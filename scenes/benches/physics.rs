@@ -67,3 +67,27 @@ fn render_head_camera(bencher: divan::Bencher) {
     let cam = scenes::camera::Camera::head_mounted();
     bencher.bench_local(|| scenes::camera::render(&w, &cam));
 }
+
+/// Distance from 100 points 0–20 mm off the lemon's convex hull to the hull (the query the
+/// perception's interaction distances and the demonstrator's finger closure make on fruits);
+/// `items/s` is queries per second.
+#[divan::bench]
+fn lemon_hull_distance(bencher: divan::Bencher) {
+    let q = scenes::world::ShapeQuery::new(&scenes::library::lemon(Isometry3::identity()).shape)
+        .unwrap();
+    let id = Isometry3::identity();
+    let points: Vec<nalgebra::Point3<f64>> = q
+        .surface_points(100)
+        .iter()
+        .enumerate()
+        .map(|(i, p)| p + p.coords.normalize() * (0.002 * (i % 10) as f64))
+        .collect();
+    bencher
+        .counter(ItemsCount::new(points.len()))
+        .bench_local(|| {
+            points
+                .iter()
+                .map(|p| q.distance(&id, divan::black_box(p)))
+                .sum::<f64>()
+        });
+}

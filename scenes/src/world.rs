@@ -292,14 +292,15 @@ fn object_shape(s: &ObjectShape) -> Option<SharedShape> {
 /// demonstration touches objects kinematically; perception measures distances to them).
 /// Runs on the same Rapier/parry shape the world would build, in f32 like the world.
 /// Primitives are exact. A convex hull's point queries ([`Self::distance`],
-/// [`Self::nearest_point`], [`Self::surface_points`]) run on its boundary triangles
-/// ([`HullFaces`]): parry 0.31's GJK projection of the lemon hull's own surface points
-/// lands up to 19 mm inside it (median 8 mm; `shape_query_tests::parrys_hull_point_projection_is_off`),
-/// so, before, the demonstrator's fingers closed into the fruits, the camera's fruit clouds
-/// kept only the points whose projection happened to stay near the surface and the
-/// methods' fruit models were about a quarter smaller than the fruits. The shape–shape
-/// queries ([`Self::primitive_distance`], [`Self::primitive_contact`]) still run parry's
-/// GJK and may carry a like error on hulls (not replaced yet; the palm clearance uses them).
+/// [`Self::nearest_point`], [`Self::surface_points`]) run on its boundary triangles in f64
+/// ([`HullFaces`]). They were written when parry 0.31.1's GJK projected the lemon hull's own
+/// surface points up to 19 mm inside it (its simplex tolerance, now patched in
+/// `vendor/parry3d`; `shape_query_tests::parry_gjk_is_exact_on_fruit_hulls`): before, the
+/// demonstrator's fingers closed into the fruits, the camera's fruit clouds kept only the
+/// points whose projection happened to stay near the surface and the methods' fruit models
+/// were about a quarter smaller than the fruits. The shape–shape queries
+/// ([`Self::primitive_distance`], [`Self::primitive_contact`]) run parry's GJK (exact on hulls
+/// with the patch).
 #[derive(Clone)]
 pub struct ShapeQuery {
     shape: SharedShape,
@@ -313,6 +314,8 @@ struct HullFaces {
     triangles: Vec<[Vector3<f64>; 3]>,
     /// Outward unit normal n and offset d of each triangle's plane: n·x ≤ d inside.
     planes: Vec<(Vector3<f64>, f64)>,
+    /// Centroid and bounding radius of each triangle (for [`Self::nearest`]'s culling).
+    spheres: Vec<(Vector3<f64>, f64)>,
 }
 
 impl HullFaces {
@@ -326,6 +329,7 @@ impl HullFaces {
         let centre = v.iter().fold(Vector3::zeros(), |a, p| a + p) / v.len() as f64;
         let mut triangles = vec![];
         let mut planes = vec![];
+        let mut spheres = vec![];
         for [a, b, c] in idx {
             let t = [v[a as usize], v[b as usize], v[c as usize]];
             let Some(mut n) = (t[1] - t[0]).cross(&(t[2] - t[0])).try_normalize(1e-18) else {
@@ -335,9 +339,16 @@ impl HullFaces {
                 n = -n;
             }
             planes.push((n, n.dot(&t[0])));
+            let c = (t[0] + t[1] + t[2]) / 3.0;
+            let r = t.iter().map(|v| (v - c).norm()).fold(0.0, f64::max);
+            spheres.push((c, r));
             triangles.push(t);
         }
-        Some(Self { triangles, planes })
+        Some(Self {
+            triangles,
+            planes,
+            spheres,
+        })
     }
 
     /// Whether the object-frame point `p` is inside the hull (or on it).
@@ -345,8 +356,44 @@ impl HullFaces {
         self.planes.iter().all(|(n, d)| n.dot(p) <= *d)
     }
 
-    /// The boundary point nearest to the object-frame point `p` (inside or outside).
+    /// The boundary point nearest to the object-frame point `p` (inside or outside): the
+    /// nearest point of the first triangle of least distance, exactly what a search over every
+    /// triangle returns ([`Self::nearest_brute`], to the bit; tested). The triangle with the
+    /// nearest centroid gives a first distance d₀; a triangle is then skipped when a lower
+    /// bound of its distance (to its plane, or to its bounding sphere) exceeds d₀ by more
+    /// than rounding could account for (a relative 5·10⁻¹⁰ plus 10⁻¹² m), so no triangle
+    /// that could tie with or beat d₀ is skipped.
     fn nearest(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        let mut first = 0;
+        let mut first_c = f64::INFINITY;
+        for (i, (c, _)) in self.spheres.iter().enumerate() {
+            let d = (c - p).norm_squared();
+            if d < first_c {
+                first_c = d;
+                first = i;
+            }
+        }
+        let d0 = (closest_on_triangle(p, &self.triangles[first]) - p).norm_squared();
+        let reach = (d0 * (1.0 + 1e-9) + 1e-24).sqrt();
+        let mut best = self.triangles[0][0];
+        let mut best_d = f64::INFINITY;
+        for ((t, (n, off)), (c, r)) in self.triangles.iter().zip(&self.planes).zip(&self.spheres) {
+            if (n.dot(p) - off).abs() > reach || (c - p).norm_squared() > (r + reach).powi(2) {
+                continue;
+            }
+            let q = closest_on_triangle(p, t);
+            let d = (q - p).norm_squared();
+            if d < best_d {
+                best_d = d;
+                best = q;
+            }
+        }
+        best
+    }
+
+    /// [`Self::nearest`] by a search over every triangle (its reference in the tests).
+    #[cfg(test)]
+    fn nearest_brute(&self, p: &Vector3<f64>) -> Vector3<f64> {
         let mut best = self.triangles[0][0];
         let mut best_d = f64::INFINITY;
         for t in &self.triangles {
@@ -1784,28 +1831,149 @@ mod shape_query_tests {
         }
     }
 
-    /// Why the hull point queries are our own: parry's GJK projection of the hull's own
-    /// surface points (ray-cast, exact to micrometres) lands far inside the lemon's hull. If
-    /// this fails after a parry update, parry's queries may be usable again.
+    /// The culled nearest-point search returns exactly (to the bit) what the search over
+    /// every triangle returns: fruit hulls (near their surface, inside, far away) and a cube,
+    /// whose coplanar triangles and right-angled edges make ties.
     #[test]
-    fn parrys_hull_point_projection_is_off() {
-        let spec = crate::library::lemon(Isometry3::identity());
-        let q = ShapeQuery::new(&spec.shape).unwrap();
-        let id = Isometry3::identity();
-        let mut off: Vec<f64> = q
-            .surface_points(2000)
-            .iter()
-            .map(|p| {
-                let g = q.shape.project_point(&pose32(&id), v32(&p.coords), false);
-                (v64(g.point) - p.coords).norm()
-            })
+    fn hull_nearest_culling_matches_the_full_search() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let h = 0.03;
+        let cube: Vec<[f64; 3]> = (0..8)
+            .map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64])
+            .map(|c| c.map(|v| (2.0 * v - 1.0) * h))
             .collect();
-        off.sort_by(f64::total_cmp);
-        let (median, max) = (off[off.len() / 2], off[off.len() - 1]);
-        assert!(
-            median > 0.003 && max > 0.01,
-            "parry's projection is off by median {median} m, max {max} m"
-        );
+        let shapes = [
+            crate::library::lemon(Isometry3::identity()).shape,
+            crate::library::apple(Isometry3::identity()).shape,
+            ObjectShape::ConvexHull { points: cube },
+        ];
+        let mut checked = 0;
+        for shape in &shapes {
+            let q = ShapeQuery::new(shape).unwrap();
+            let hull = q.hull.as_ref().unwrap();
+            let mut points: Vec<Vector3<f64>> = vec![];
+            for s in q.surface_points(400) {
+                for off in [0.0, 1e-9, 1e-4, 0.002, 0.01, 0.05] {
+                    let dir = Vector3::new(
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                    );
+                    points.push(s.coords + dir * off);
+                }
+            }
+            for _ in 0..2000 {
+                points.push(Vector3::new(
+                    rng.random_range(-0.6..0.6),
+                    rng.random_range(-0.6..0.6),
+                    rng.random_range(-0.6..0.6),
+                ));
+            }
+            // Points exactly above the cube's edges and corners (equidistant faces).
+            for x in [-0.05, -h, 0.0, h, 0.05] {
+                for y in [-0.05, -h, 0.0, h, 0.05] {
+                    for z in [-0.05, h, 0.05] {
+                        points.push(Vector3::new(x, y, z));
+                    }
+                }
+            }
+            for p in &points {
+                let (a, b) = (hull.nearest(p), hull.nearest_brute(p));
+                assert!(
+                    a.iter()
+                        .zip(b.iter())
+                        .all(|(u, v)| u.to_bits() == v.to_bits()),
+                    "{p:?}: culled {a:?}, full {b:?}"
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 10_000);
+    }
+
+    /// parry's GJK on fruit hulls, in the point queries and in the contact manifolds Rapier's
+    /// narrow phase builds, is exact to the hulls' faceting with the patched parry
+    /// (vendor/parry3d/PATCH.md). The release stopped GJK on a segment whenever three
+    /// support points spanned less than ~33 × 33 mm: distances 5 mm out read up to 18 mm,
+    /// manifold normals came out up to 85° off and depths up to 12 mm off. If this fails
+    /// after a parry update, keep the patch.
+    #[test]
+    fn parry_gjk_is_exact_on_fruit_hulls() {
+        use rapier3d::parry::query::PersistentQueryDispatcher;
+        use rapier3d::parry::query::{ContactManifold, DefaultQueryDispatcher};
+        for spec in [
+            crate::library::lemon(Isometry3::identity()),
+            crate::library::apple(Isometry3::identity()),
+        ] {
+            let ObjectShape::ConvexHull { points } = &spec.shape else {
+                panic!("fruits are hulls")
+            };
+            let centre = points
+                .iter()
+                .fold(Vector3::zeros(), |a, p| a + Vector3::from(*p))
+                / points.len() as f64;
+            let semi: Vec<f64> = (0..3)
+                .map(|k| {
+                    points
+                        .iter()
+                        .map(|p| (p[k] - centre[k]).abs())
+                        .fold(0.0, f64::max)
+                })
+                .collect();
+            let q = ShapeQuery::new(&spec.shape).unwrap();
+            let id = Isometry3::identity();
+            let cube = Cuboid::new(Vector::splat(0.005));
+            for s in q.surface_points(200) {
+                let d = s.coords - centre;
+                // The smooth ellipsoid's outward normal at s.
+                let n = Vector3::new(
+                    d.x / semi[0].powi(2),
+                    d.y / semi[1].powi(2),
+                    d.z / semi[2].powi(2),
+                )
+                .normalize();
+                for delta in [0.005, 0.001, -0.002] {
+                    let p = s + n * delta;
+                    let exact = q.distance(&id, &p);
+                    let gjk = q
+                        .shape
+                        .distance_to_point(&pose32(&id), v32(&p.coords), true)
+                        as f64;
+                    assert!(
+                        (gjk - exact).abs() < 5e-5,
+                        "{}: parry's distance {gjk} m to {p:?}, not {exact} m",
+                        spec.name
+                    );
+                }
+                // A 10 mm cube, one face 0.5 mm into the surface, square to n.
+                let rot = UnitQuaternion::rotation_between(&Vector3::z(), &n).unwrap();
+                let at = Isometry3::from_parts((s.coords + n * 0.0045).into(), rot);
+                let mut manifolds: Vec<ContactManifold<(), ()>> = vec![];
+                DefaultQueryDispatcher
+                    .contact_manifolds(
+                        &pose32(&at),
+                        q.shape.as_ref(),
+                        &cube,
+                        0.002,
+                        &mut manifolds,
+                        &mut None,
+                    )
+                    .unwrap();
+                let m = manifolds.first().expect("touching");
+                let normal = v64(m.local_n1);
+                let depth = m
+                    .points
+                    .iter()
+                    .map(|c| c.dist as f64)
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    normal.angle(&n).to_degrees() < 10.0 && depth > -0.002 && depth < -0.0002,
+                    "{}: manifold at {s:?}: normal {normal:?} vs {n:?}, depth {depth} m (0.5 mm in)",
+                    spec.name
+                );
+            }
+        }
     }
 }
 #[cfg(test)]

@@ -68,7 +68,8 @@ fn render_head_camera(bencher: divan::Bencher) {
     bencher.bench_local(|| scenes::camera::render(&w, &cam));
 }
 
-/// Distance from 100 points 0–20 mm off the lemon's convex hull to the hull (the query the
+/// Distance from 100 points on and off the lemon's convex hull (its surface points moved 0–18 mm
+/// outward along the ray from the lemon's origin) to the hull (the query the
 /// perception's interaction distances and the demonstrator's finger closure make on fruits);
 /// `items/s` is queries per second.
 #[divan::bench]

@@ -289,6 +289,34 @@ pub fn lemon(pose: Isometry3<f64>) -> ObjectSpec {
     fruit("lemon", LEMON_SEMI_AXES, 0.11, 0.7, pose)
 }
 
+/// Target mat (bimanual place): a round mat marking where a fruit goes, 100 mm across and
+/// 2 mm thick (a drink-coaster-sized marker), fixed to the table. It is an object the camera
+/// sees and the tracker follows, so a method can find the target as it finds any object; its
+/// surface has the table's friction (`PhysicsConfig::table_friction`'s default, 0.6), so a
+/// fruit rests on it as on the table.
+pub const TARGET_MAT_RADIUS: f64 = 0.05;
+/// See [`TARGET_MAT_RADIUS`] [m].
+pub const TARGET_MAT_THICKNESS: f64 = 0.002;
+pub fn target_mat(name: &str, pose: Isometry3<f64>) -> ObjectSpec {
+    let mut mat = rigid(
+        name,
+        ObjectShape::Compound {
+            parts: vec![part(
+                [0.0, 0.0, TARGET_MAT_THICKNESS * 0.5],
+                ObjectShape::Cylinder {
+                    radius: TARGET_MAT_RADIUS,
+                    half_height: TARGET_MAT_THICKNESS * 0.5,
+                },
+            )],
+        },
+        0.01,
+        0.6,
+        pose,
+    );
+    mat.mobility = crate::objects::Mobility::Fixed;
+    mat
+}
+
 /// Container (pour water): an open cup, 90 mm inside diameter, 80 mm tall, 4 mm walls, 100 g.
 pub fn container(pose: Isometry3<f64>) -> ObjectSpec {
     box_around("container", CONTAINER_CAVITY, 0.1, 0.5, pose)

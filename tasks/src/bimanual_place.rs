@@ -5,13 +5,24 @@
 //!
 //! *Randomizations (per trial, seeded by task and trial).* Apple x ∈ [0.34, 0.48] m, y ∈
 //! [0.20, 0.38] m; lemon x ∈ [0.34, 0.48] m, y ∈ [−0.38, −0.20] m, yaw 90° ± 0.4 rad; the
-//! two targets (5 cm radius spots) x ∈ [0.46, 0.56] m, y ∈ ±[0.06, 0.16] m; two distractors.
-//! Each fruit position is kept only if its grasp, pre-grasp and target poses are reachable.
+//! two targets x ∈ [0.46, 0.56] m, y ∈ ±[0.06, 0.16] m; two distractors. Each fruit position
+//! is kept only if its grasp, pre-grasp and target poses are reachable.
+//!
+//! *Targets.* Each target is a round mat fixed to the table (`library::target_mat`, 100 mm
+//! across, 2 mm thick), an object like any other: the camera sees it and the tracker follows
+//! it, so a method finds where a fruit goes from its observation. (Until the mats, the targets
+//! were bare coordinates in the layout that no observation carried: no method could know where
+//! to put the fruit, and a trial succeeded only where the demonstration's placement, carried
+//! over from the fruit's start, happened to land within 4 cm of the trial's target.)
 //!
 //! *Success (after a 1 s settle).* Stage 1 "lifted together": in some recorded frame both
 //! fruit are at least 5 cm above their starts while each touches a robot link. Stage 2 "apple
 //! at target" and stage 3 "lemon at target": the fruit's centre is within 4 cm of its target
-//! spot (horizontally) and rests on the table (centre less than 1 cm above its start height).
+//! (horizontally) and rests there (centre less than 1 cm above its start height: on the mat,
+//! 2 mm up, not on another object or held up). "Centre" is the fruit's centre, not its frame
+//! (the upright fruit's bottom): until the mats the predicates read the frame, so a lemon
+//! set down rolled about its long axis (as round that way as upright) counted as 1–2 cm up
+//! and up to 2 cm to the side, and failed on its target.
 //! Stage 4 "both released": no robot link touches either, both at rest. Failure labels:
 //! missed grasp (stage 1, a fruit never lifted), dropped (stage 1 otherwise), placement labels
 //! for stages 2–3, timeout for stage 4.
@@ -20,11 +31,11 @@ use crate::layout::{LayoutError, Placement, PlacementRequest};
 use crate::oracle::{self, Grip, Style};
 use crate::success::{self, FailureLabel, Outcome, Stage, at_rest, released};
 use crate::task::{self, Layout, Sampler, Step, Task, TaskScene};
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, Point3, Vector3};
 use scenes::config::PhysicsConfig;
 use scenes::description::Side;
 use scenes::executor::EpisodeLog;
-use scenes::library::{self, APPLE_SEMI_AXES, LEMON_SEMI_AXES};
+use scenes::library::{self, APPLE_SEMI_AXES, LEMON_SEMI_AXES, TARGET_MAT_THICKNESS};
 use scenes::robot::RobotModel;
 use scenes::world::WorldError;
 use std::sync::Arc;
@@ -40,6 +51,8 @@ const FRUIT: [(&str, &str, Side); 2] = [
     ("apple", "target_left", Side::Left),
     ("lemon", "target_right", Side::Right),
 ];
+/// Each fruit's centre height above its frame (its semi-axis along z) [m], in `FRUIT` order.
+const FRUIT_SEMI_HEIGHT: [f64; 2] = [APPLE_SEMI_AXES[2], LEMON_SEMI_AXES[2]];
 
 /// The oracle's grips.
 pub fn grip(fruit: &str) -> Grip {
@@ -89,8 +102,13 @@ const LEMON_REACH_WINDOW: f64 = 60.0;
 /// in front of the body.
 const LEMON_CARRY_TURN: f64 = 90.0;
 
+/// The fruit's pose set down on its target mat: the mat's centre, on its top face, with the
+/// fruit's own rotation.
 fn on_spot(spot: &Isometry3<f64>, fruit: &Isometry3<f64>) -> Isometry3<f64> {
-    Isometry3::from_parts(spot.translation, fruit.rotation)
+    Isometry3::from_parts(
+        (spot.translation.vector + Vector3::z() * TARGET_MAT_THICKNESS).into(),
+        fruit.rotation,
+    )
 }
 
 impl Task for BimanualPlace {
@@ -165,6 +183,9 @@ impl Task for BimanualPlace {
         TaskScene::build(robot, physics, layout, |b| {
             b.object("apple", library::apple(layout.pose("apple")))?;
             b.object("lemon", library::lemon(layout.pose("lemon")))?;
+            for spot in ["target_left", "target_right"] {
+                b.object(spot, library::target_mat(spot, layout.pose(spot)))?;
+            }
             Ok(())
         })
     }
@@ -200,21 +221,24 @@ impl Task for BimanualPlace {
             return Outcome::physics_invalid(self.stage_names());
         };
         let ids: Vec<usize> = FRUIT.iter().map(|(f, _, _)| scene.object(f)).collect();
-        let z0: Vec<f64> = ids
-            .iter()
-            .map(|&i| log.frames[0].objects[i].translation.z)
+        // A fruit's centre (its frame is at the bottom of the upright fruit: a lemon rolled
+        // about its long axis, resting just as well, moves that point up and sideways).
+        let centre = |f: &scenes::executor::Frame, k: usize| -> Vector3<f64> {
+            (f.objects[ids[k]] * Point3::new(0.0, 0.0, FRUIT_SEMI_HEIGHT[k])).coords
+        };
+        let z0: Vec<f64> = (0..FRUIT.len())
+            .map(|k| centre(&log.frames[0], k).z)
             .collect();
         let together = log.frames.iter().any(|f| {
-            ids.iter()
-                .zip(&z0)
-                .all(|(&i, z)| f.objects[i].translation.z - z >= LIFTED_TOGETHER && !released(f, i))
+            (0..FRUIT.len())
+                .all(|k| centre(f, k).z - z0[k] >= LIFTED_TOGETHER && !released(f, ids[k]))
         });
         let mut stages = vec![Stage {
             name: self.stage_names()[0].into(),
             success: together,
         }];
         for (k, (_, spot, _)) in FRUIT.iter().enumerate() {
-            let p = last.objects[ids[k]].translation.vector;
+            let p = centre(last, k);
             let t = scene.layout.pose(spot).translation.vector;
             stages.push(Stage {
                 name: self.stage_names()[1 + k].into(),

@@ -383,4 +383,35 @@ mod perception {
             }
         }
     }
+
+    #[test]
+    fn every_placement_of_a_layout_is_an_observed_object() {
+        // Whatever a task's success is judged against must be something a method can see:
+        // each named placement of a layout (objects, containers, bimanual_place's target mats)
+        // is an object of the observed scene, at its layout pose under ideal perception.
+        // bimanual_place's targets were once bare layout coordinates, invisible to every method.
+        let robot = Arc::new(scenes::robot::RobotModel::project_default());
+        for task in tasks::task::all() {
+            let layout = task.sample_layout(&robot, 0).unwrap();
+            let scene = task
+                .build(
+                    robot.clone(),
+                    scenes::config::PhysicsConfig::default(),
+                    &layout,
+                )
+                .unwrap();
+            let obs = observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::ideal());
+            assert!(!layout.placements.is_empty());
+            // drawer_close's "open_drawer" is not an object but the pulled-out drawer's
+            // footprint, reserved so nothing is placed under it (the drawer is observed as
+            // "drawer").
+            for p in layout.placements.iter().filter(|p| p.name != "open_drawer") {
+                let o = obs
+                    .object(&p.name)
+                    .unwrap_or_else(|| panic!("{}: {} is not observed", task.id(), p.name));
+                let d = (o.pose().translation.vector - p.pose.translation.vector).norm();
+                assert!(d < 1e-3, "{}: {} observed {d} m off", task.id(), p.name);
+            }
+        }
+    }
 }

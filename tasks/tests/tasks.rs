@@ -273,6 +273,44 @@ fn a_tipped_bottle_fails() {
     assert_eq!(o.failure, Some(FailureLabel::Spilled), "{o:?}");
 }
 
+/// bimanual_place judges a fruit by its centre, not its frame (the upright fruit's bottom):
+/// a lemon resting on its mat rolled 60° about its long axis (as round that way as upright;
+/// its frame then sits 13 mm up and 23 mm aside) is at its target, as is one lying upright;
+/// one resting 5 cm beside the mat is not. (The states are written into the recorded frames.)
+#[test]
+fn a_rolled_lemon_on_its_mat_is_at_target() {
+    use scenes::library::{LEMON_SEMI_AXES, TARGET_MAT_THICKNESS};
+    let r = robot();
+    let t = task::by_id("bimanual_place").unwrap();
+    let layout = t.sample_layout(&r, 0).unwrap();
+    let mut scene = t
+        .build(r.clone(), PhysicsConfig::default(), &layout)
+        .unwrap();
+    let plan = task::idle_plan(&r, scene.world.config().control_dt(), 0.5);
+    let log = task::play(t.as_ref(), &mut scene, &plan).unwrap();
+    assert!(log.health.is_none(), "{:?}", log.health);
+    let lemon = scene.object("lemon");
+    let mat = layout.pose("target_right").translation.vector;
+    let yaw = log.frames[0].objects[lemon].rotation;
+    let resting = |roll: f64, aside: f64| {
+        let rot = yaw * nalgebra::UnitQuaternion::from_axis_angle(&Vector3::x_axis(), roll);
+        let centre = mat + Vector3::new(aside, 0.0, TARGET_MAT_THICKNESS + LEMON_SEMI_AXES[2]);
+        let frame = centre - rot * Vector3::new(0.0, 0.0, LEMON_SEMI_AXES[2]);
+        let mut log = log.clone();
+        for f in log.frames.iter_mut().rev().take(2) {
+            f.objects[lemon] = Isometry3::from_parts(frame.into(), rot);
+        }
+        t.evaluate(&scene, &log)
+    };
+    let rolled = resting(60f64.to_radians(), 0.0);
+    assert!(rolled.stages[2].success, "rolled on the mat: {rolled:?}");
+    assert!(resting(0.0, 0.0).stages[2].success, "upright on the mat");
+    let beside = resting(60f64.to_radians(), 0.05);
+    assert!(!beside.stages[2].success, "5 cm aside: {beside:?}");
+    // The apple was never moved: not at its target.
+    assert!(!rolled.stages[1].success);
+}
+
 /// The oracle run of a trial is bit-identical when repeated, and it solves this layout (a
 /// regression guard; the 20-layout rate is measured by `objr scene`, see the README).
 #[test]

@@ -1,9 +1,9 @@
 //! ObjRetarget end to end on noise-free observations (`PerceptionConfig::ideal()`) of a task's
 //! demonstration, with the trial scene at the demonstration's own layout: the refined wrist
 //! tracks the object-adapted reference, the plan stays within joint limits and rated speeds,
-//! is deterministic, every ablation switch changes it, and on drawer_close, soft_place and
-//! fruit_place the plan completes the task in the simulator (the runs over many trials are
-//! `objr run`: see the README).
+//! is deterministic, every ablation switch changes it, and on sequential_place, drawer_close,
+//! soft_place, fruit_place and pour_water the plan completes the task in the simulator (the
+//! runs over many trials are `objr run`: see the README).
 
 use baselines::objretarget::{ObjRetarget, config::ObjRetargetConfig, retarget};
 use baselines::{MethodInput, Retargeter};
@@ -133,10 +133,11 @@ fn grip_closure_only_closes_held_fingers() {
 }
 
 /// Executed in the simulator on the noise-free demonstration's own layout, ObjRetarget puts
-/// the medicine box in the drawer and pushes it shut, puts the toy in the basket and the
-/// mango in the fruit basket (`cargo run --release -p baselines --example method_trace
-/// objretarget TASK 1000000` with `IDEAL=1` shows an episode). The other tasks' demo layouts
-/// do not succeed yet (see the README, "Methods").
+/// the cartons on the tray, the medicine box in the drawer and pushes it shut, the toy in the
+/// basket, the mango in the fruit basket, and pours the water and returns the bottle
+/// (`cargo run --release -p baselines --example method_trace objretarget TASK 1000000` with
+/// `IDEAL=1` shows an episode). bimanual_place's demo layout does not succeed yet (see the
+/// README, "Methods").
 fn completes_on_the_demo_layout(task_id: &str) {
     let task = tasks::task::by_id(task_id).unwrap();
     let s = setup(task_id);
@@ -153,12 +154,9 @@ fn completes_on_the_demo_layout(task_id: &str) {
     assert!(outcome.success, "{task_id}: {outcome:?}");
 }
 
-/// Completed while the grasp hold came 1 cm into the human's lift. With the hold where the
-/// lift begins the closing fingers drag the first carton 14 mm towards the palm base (as
-/// before) but 7 mm less across the palm; the hand base lands on the tray's near rim (with
-/// either hold) and the carton, released 1.7 cm above the floor, comes to rest tilted
-/// (README, "Methods"). Kept to show when it completes again: `cargo test --release -p
-/// baselines --test objretarget -- --ignored`.
+/// sequential_place's hand base once landed on the tray's near rim and the first carton,
+/// released 1.7 cm above the floor, came to rest tilted; it completes since the place
+/// clearance moves the carrying hand along its fingers off the rim (README, "Methods").
 #[test]
 fn completes_sequential_place_on_the_demo_layout() {
     completes_on_the_demo_layout("sequential_place");
@@ -183,6 +181,15 @@ fn completes_soft_place_on_the_demo_layout() {
 #[test]
 fn completes_fruit_place_on_the_demo_layout() {
     completes_on_the_demo_layout("fruit_place");
+}
+
+/// pour_water's demo layout completes since the release opening (before, the middle finger and
+/// the thumb kept the bottle while the arm withdrew, and it fell over). Narrowly: the
+/// withdrawing hand still brushes the bottle, which ends 4.9 cm from its start where the task
+/// allows 5 cm (`IDEAL=1 method_trace objretarget pour_water 1000000`).
+#[test]
+fn completes_pour_water_on_the_demo_layout() {
+    completes_on_the_demo_layout("pour_water");
 }
 
 /// The grasp hold is where the carried object's lift begins: walking back from the first frame
@@ -521,6 +528,15 @@ fn every_ablation_switch_changes_the_plan() {
         m.plan(&input(&seq, &none)).unwrap().plan,
         "place-clearance changes sequential_place's plan"
     );
+    // The release opening: pour_water's retargeted hand is more closed than its preshape
+    // after the release (see `release_opening_keeps_the_hand_as_open_as_the_preshape_after_the_release`).
+    let pour = setup("pour_water");
+    let v = vec!["release-opening".to_string()];
+    assert_ne!(
+        m.plan(&input(&pour, &v)).unwrap().plan,
+        m.plan(&input(&pour, &none)).unwrap().plan,
+        "release-opening changes pour_water's plan"
+    );
     // The table clearance: fruit_place's plan keeps its arm above the table without it (the
     // same plan either way); drawer_close's push does not (see `table_clearance_keeps_the_planned_arm_above_the_table`).
     let drawer = setup("drawer_close");
@@ -776,6 +792,42 @@ fn approach_clearance_keeps_the_fingers_out_of_the_object_before_the_grasp() {
     assert!(
         on.0 < 0.5 * off.0,
         "with the clearance a finger reaches {on:?} (m, frame) in (without: {off:?})"
+    );
+}
+
+/// The release opening (ours): on pour_water's demo layout the thumb's pitch and the fingers
+/// stay at least as open as the approach's preshape (the frame before the grasp) from the
+/// release frame for `PRESHAPE_LEAD`; without it the retargeted hand there is more closed
+/// than that (its middle finger and thumb kept the bottle while the arm withdrew).
+#[test]
+fn release_opening_keeps_the_hand_as_open_as_the_preshape_after_the_release() {
+    use baselines::objretarget::config::PRESHAPE_LEAD;
+    let s = setup("pour_water");
+    let none: Vec<String> = vec![];
+    let dofs = s.robot.side(Side::Right).hand_dofs.clone();
+    // The largest excess of a flexion actuator over the preshape after the release [rad].
+    let excess = |cfg: &ObjRetargetConfig| {
+        let r = retarget(&input(&s, &none), cfg).unwrap();
+        let (grasp, release) = (r.holds[0], r.holds[1]);
+        let lead = (PRESHAPE_LEAD * s.demo.rate()).round() as usize;
+        let preshape = &r.frames[grasp - 1];
+        let mut worst = f64::NEG_INFINITY;
+        for q in &r.frames[release..=(release + lead).min(r.frames.len() - 1)] {
+            for &d in &dofs[1..] {
+                worst = worst.max(q[d] - preshape[d]);
+            }
+        }
+        worst
+    };
+    let on = excess(&ObjRetargetConfig::default());
+    assert!(on <= 0.0, "a finger {on} rad more closed than the preshape");
+    let off = excess(&ObjRetargetConfig {
+        release_opening: false,
+        ..ObjRetargetConfig::default()
+    });
+    assert!(
+        off > 0.05,
+        "without it the hand is at most {off} rad more closed"
     );
 }
 

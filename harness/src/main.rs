@@ -315,7 +315,7 @@ struct RunArgs {
     method: String,
     /// Ablation switches, comma-separated (ObjRetarget: arm-init, hand-init, hand-geometry,
     /// arm-plane, init-retarget, grip-closure, thumb-preshape, palm-clearance,
-    /// place-clearance, approach-clearance, table-clearance).
+    /// place-clearance, approach-clearance, table-clearance, release-opening).
     #[arg(long)]
     ablate: Option<String>,
     /// Built-in demonstrator id or the path of a TOML profile.

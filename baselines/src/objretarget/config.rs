@@ -7,12 +7,13 @@ use crate::vector_hand::VectorHandConfig;
 
 /// Ablation switch ids (the CLI's `--ablate`), as the issue defines them.
 /// `grip-closure`, `thumb-preshape`, `palm-clearance`, `place-clearance`,
-/// `approach-clearance` and `table-clearance` turn off our six additions (`super::grip`, the
-/// thumb preshape and the approach clearance of the module doc, `super::adapt`'s palm
-/// clearance and its place clearance, `super::arm`'s table clearance), which are not the
+/// `approach-clearance`, `table-clearance` and `release-opening` turn off our seven additions
+/// (`super::grip`, the thumb preshape, the approach clearance and the release opening of the
+/// module doc, `super::adapt`'s palm clearance and its place clearance, `super::arm`'s table
+/// clearance), which are not the
 /// paper's, so their contribution can be measured (the place clearance is part of the palm
 /// clearance: `palm-clearance` off turns it off too).
-pub const ABLATIONS: [&str; 11] = [
+pub const ABLATIONS: [&str; 12] = [
     "arm-init",
     "hand-init",
     "hand-geometry",
@@ -24,6 +25,7 @@ pub const ABLATIONS: [&str; 11] = [
     "place-clearance",
     "approach-clearance",
     "table-clearance",
+    "release-opening",
 ];
 
 /// λ_ori of L_ref [m²/rad²]: an orientation error of 0.2 rad weighs like 4 cm of position
@@ -196,6 +198,10 @@ pub struct ObjRetargetConfig {
     /// Keep the arm's links above the table in the refinement (ours, `super::arm`; off:
     /// λ_table = 0, the paper's refinement).
     pub table_clearance: bool,
+    /// After each release of a carried object keep the thumb's pitch and the fingers at
+    /// least as open as the approach's preshape (ours, `super` module doc; off: the hand
+    /// modules' commands).
+    pub release_opening: bool,
     pub lambda_ori: f64,
     pub lambda_tip: f64,
     pub lambda_warm: f64,
@@ -230,6 +236,7 @@ impl Default for ObjRetargetConfig {
             place_clearance: true,
             approach_clearance: true,
             table_clearance: true,
+            release_opening: true,
             lambda_ori: LAMBDA_ORI,
             lambda_tip: LAMBDA_TIP,
             lambda_warm: LAMBDA_WARM,
@@ -286,6 +293,7 @@ impl ObjRetargetConfig {
                 "place-clearance" => c.place_clearance = false,
                 "approach-clearance" => c.approach_clearance = false,
                 "table-clearance" => c.table_clearance = false,
+                "release-opening" => c.release_opening = false,
                 "init-retarget" => {
                     c.arm_init = false;
                     c.hand_init = false;
@@ -327,6 +335,7 @@ mod tests {
         assert!(!place.place_clearance && place.palm_clearance);
         assert!(full.palm_clearance && !s(&["palm-clearance"]).unwrap().palm_clearance);
         assert!(full.table_clearance && !s(&["table-clearance"]).unwrap().table_clearance);
+        assert!(full.release_opening && !s(&["release-opening"]).unwrap().release_opening);
         assert!(s(&["nope"]).unwrap_err().contains("'nope'"));
     }
 }

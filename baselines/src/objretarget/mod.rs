@@ -96,10 +96,20 @@
 //!    closes onto the object during the grasp's hold. The robot's fingers are longer and
 //!    thicker than the human's: following the human's preshape, the opposed thumb went
 //!    1 cm and more into the bottle (pour_water) before the grasp and shoved it 2–3 cm.
+//!    **Addition (release opening):** from each release of a carried object (the end of its
+//!    contact event, where the scheduler holds the arm while the hand opens) for
+//!    `config::PRESHAPE_LEAD`, or until the side's next contact event, the thumb's pitch and
+//!    the four fingers are commanded at least as open as just before the grasp (the
+//!    approach's preshape, which passed around the object; the thumb's yaw is left, as its
+//!    swing shoves what it touches). The human's fingers at the release frame are off the
+//!    object; the robot's, retargeted from them, still wrapped it: on pour_water's demo
+//!    layout the middle finger (0.31 rad) and the thumb kept the bottle while the arm withdrew,
+//!    dragged it 4 cm, lifted it 6 cm and let it fall over (`IDEAL=1 HAND=1 method_trace
+//!    objretarget pour_water 1000000`).
 //!
 //! The additions are ours, not the paper's, and switchable (`grip-closure`,
-//! `thumb-preshape`, `approach-clearance`, `palm-clearance` and `place-clearance` of
-//! [`adapt`] and `table-clearance` of [`arm`]) so their
+//! `thumb-preshape`, `approach-clearance`, `release-opening`, `palm-clearance` and
+//! `place-clearance` of [`adapt`] and `table-clearance` of [`arm`]) so their
 //! contribution can be measured. On drawer_close's noise-free demo layout the full method
 //! completes the task; with `approach-clearance` off the box is not grasped, with
 //! `palm-clearance` off the drawer is not closed, with `table-clearance` off the trial ends
@@ -114,8 +124,8 @@
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the
 //! polytope solve's start), `hand-geometry` (step 2 throughout), `arm-plane` (λ_p = 0),
 //! `init-retarget` (= `arm-init` + `hand-init`), and our additions' `grip-closure`,
-//! `thumb-preshape`, `palm-clearance`, `place-clearance`, `approach-clearance` and
-//! `table-clearance`. Switches of other methods are ignored.
+//! `thumb-preshape`, `palm-clearance`, `place-clearance`, `approach-clearance`,
+//! `table-clearance` and `release-opening`. Switches of other methods are ignored.
 //!
 //! The reference returned for the metrics: the adapted hand-base path x_w^ref (wrists) and
 //! the shoulder-mapped human shoulder, elbow and wrist (arm keypoints), at the plan times of
@@ -725,6 +735,43 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                     }
                 }
                 from = g;
+            }
+        }
+        // Release opening (ours): from each release of a carried object until
+        // `PRESHAPE_LEAD` later (or the side's next contact event), the thumb's pitch and the
+        // fingers stay at least as open as they were just before the grasp (the approach's
+        // preshape, which passed around the object).
+        if cfg.release_opening {
+            let lead = (PRESHAPE_LEAD / dt).round() as usize;
+            let mut g = 0;
+            while g < n {
+                if !adapted.grip[h][g] || (g > 0 && adapted.grip[h][g - 1]) {
+                    g += 1;
+                    continue;
+                }
+                let preshape: Vec<f64> = c
+                    .hand_dofs
+                    .iter()
+                    .map(|&d| out_frames[g.saturating_sub(1)][d])
+                    .collect();
+                let mut release = g;
+                while release < n && adapted.grip[h][release] {
+                    release += 1;
+                }
+                let mut k = release;
+                while k < n && k <= release + lead {
+                    let event_starts = k > release
+                        && adapted.contact[h][k].is_some()
+                        && adapted.contact[h][k - 1].is_none();
+                    if adapted.grip[h][k] || event_starts {
+                        break;
+                    }
+                    for (i, &d) in c.hand_dofs.iter().enumerate().skip(1) {
+                        out_frames[k][d] = out_frames[k][d].min(preshape[i]);
+                    }
+                    k += 1;
+                }
+                g = release;
             }
         }
         init_all[h] = init;

@@ -293,7 +293,7 @@ pub fn lemon(pose: Isometry3<f64>) -> ObjectSpec {
 /// 2 mm thick (a drink-coaster-sized marker), fixed to the table. It is an object the camera
 /// sees and the tracker follows, so a method can find the target as it finds any object; its
 /// surface has the table's friction (`PhysicsConfig::table_friction`'s default, 0.6), so a
-/// fruit rests on it as on the table.
+/// fruit rests on it as on the table. (Its 10 g mass is unused: the mat is fixed.)
 pub const TARGET_MAT_RADIUS: f64 = 0.05;
 /// See [`TARGET_MAT_RADIUS`] [m].
 pub const TARGET_MAT_THICKNESS: f64 = 0.002;

@@ -35,7 +35,9 @@ use nalgebra::{Isometry3, Point3, Vector3};
 use scenes::config::PhysicsConfig;
 use scenes::description::Side;
 use scenes::executor::EpisodeLog;
-use scenes::library::{self, APPLE_SEMI_AXES, LEMON_SEMI_AXES, TARGET_MAT_THICKNESS};
+use scenes::library::{
+    self, APPLE_SEMI_AXES, LEMON_SEMI_AXES, TARGET_MAT_RADIUS, TARGET_MAT_THICKNESS,
+};
 use scenes::robot::RobotModel;
 use scenes::world::WorldError;
 use std::sync::Arc;
@@ -129,14 +131,14 @@ impl Task for BimanualPlace {
                 &[
                     PlacementRequest {
                         name: "target_left".into(),
-                        radius: 0.05,
+                        radius: TARGET_MAT_RADIUS,
                         x: [0.46, 0.56],
                         y: [0.06, 0.16],
                         yaw: [0.0, 0.0],
                     },
                     PlacementRequest {
                         name: "target_right".into(),
-                        radius: 0.05,
+                        radius: TARGET_MAT_RADIUS,
                         x: [0.46, 0.56],
                         y: [-0.16, -0.06],
                         yaw: [0.0, 0.0],

@@ -21,6 +21,15 @@ const G_LEFT: Group = Group::GROUP_3;
 const G_RIGHT: Group = Group::GROUP_4;
 const G_OBJECT: Group = Group::GROUP_5;
 
+/// The floor (`World::new`): a slab this many metres out from its centre each way, centred
+/// under the table (whose x range is 0.10–0.90 m) at `FLOOR_CENTRE_X`, `FLOOR_SLAB` thick.
+/// 100 m: a can knocked off the table rolls on (Rapier has no rolling resistance), and at
+/// 0.6 m/s it stays on the floor for the longest episode of the paper run (158 s). (Rapier's
+/// own examples use grounds of this size.)
+const FLOOR_HALF: f64 = 100.0;
+const FLOOR_CENTRE_X: f64 = 0.5;
+const FLOOR_SLAB: f64 = 0.1;
+
 /// What a collider belongs to (stored in the collider's `user_data`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Tag {
@@ -658,18 +667,26 @@ impl World {
             .user_data(Tag::Table.encode()),
             Some(tb),
         );
+        // The floor. It was 6 × 6 m: a can knocked off the table rolled off its edge and
+        // fell until the health monitor saw 5 m/s and called the trial physics-invalid
+        // (`DISTR=1 method_trace objretarget sequential_place 16`; most of the paper run's
+        // physics-invalid trials were that). Its size changes no contact pair on the table.
         let fb = pw.insert_body(
             RigidBodyBuilder::fixed().pose(pose32(&Isometry3::translation(
-                0.5,
+                FLOOR_CENTRE_X,
                 0.0,
-                -table.height - 0.05,
+                -table.height - 0.5 * FLOOR_SLAB,
             ))),
         );
         pw.insert_collider(
-            ColliderBuilder::cuboid(3.0, 3.0, 0.05)
-                .friction(config.table_friction as f32)
-                .collision_groups(env_groups)
-                .user_data(Tag::Floor.encode()),
+            ColliderBuilder::cuboid(
+                FLOOR_HALF as f32,
+                FLOOR_HALF as f32,
+                (0.5 * FLOOR_SLAB) as f32,
+            )
+            .friction(config.table_friction as f32)
+            .collision_groups(env_groups)
+            .user_data(Tag::Floor.encode()),
             Some(fb),
         );
 
@@ -1542,6 +1559,36 @@ mod tests {
             .zip(&hi)
             .map(|(l, h)| rng.random_range(l.max(-3.0)..=h.min(3.0)))
             .collect()
+    }
+
+    /// A can rolling across the floor beyond where the old 6 × 6 m floor ended stays on it
+    /// (on the old floor it rolled off the edge and fell, ending trials physics-invalid at
+    /// the 5 m/s health limit).
+    #[test]
+    fn a_can_rolling_off_the_old_floor_stays_on_the_floor() {
+        let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+        let floor = -TableSpec::default().height;
+        let r = 0.035; // `library::distractor(0)`: the mug-sized cylinder
+        // On its side (its axis along x), 0.5 m inside the old floor's edge at y = −3 m,
+        // rolling out at 1 m/s.
+        let pose = Isometry3::from_parts(
+            nalgebra::Translation3::new(1.0, -2.5, floor + r + 0.002),
+            UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_2),
+        );
+        let i = w.add_object(crate::library::distractor(0, pose)).unwrap();
+        let body = w.objects[i].body;
+        w.pw.bodies[body].set_linvel(Vector::new(0.0, -1.0, 0.0), true);
+        w.pw.bodies[body].set_angvel(Vector::new(1.0 / r as f32, 0.0, 0.0), true);
+        let mut fastest: f64 = 0.0;
+        for _ in 0..3000 {
+            w.step();
+            fastest = fastest.max(w.object_velocity(i).0.norm());
+        }
+        let p = w.object_com(i);
+        assert!(
+            p.y < -3.5 && (p.z - (floor + r)).abs() < 0.005 && fastest < 1.5,
+            "the can at {p:?} (floor at {floor} m), fastest {fastest:.2} m/s"
+        );
     }
 
     /// At rest at home (no violent contacts), the rigid bodies that carry the colliders agree

@@ -2,7 +2,7 @@
 //! positions at each phase start), plays it and prints every 0.25 s (`EVERY=s`) the palm positions, each task object's position, its
 //! offset in the nearer palm-centre frame [mm] and the links touching it (normal impulse,
 //! mN·s), the right hand's lowest collision point above the table [mm] and its link (`low`), with `HAND=1` the right hand's planned, commanded (slew-limited) and measured actuators, with `ARM=1` the right arm's commanded − measured joints and its lowest point outside the hand, with `JOINTS=1` its measured joints; always each object's tilt from upright [deg]; with `DEMO=1` the demonstration's task objects at the frame the plan follows (each also in the human palm frame, to compare with the robot's `in palm`), the human's and both robot hands' fingertip heights, the human right palm centre, the robot's right palm rotation against the human's and its palm normal and finger axis in the world, with `TIP=z` each object's point at height z [m] in its frame (a bottle's mouth: `TIP=0.2`), with `CONTACT=1` each touching link's mean contact point relative to the object's origin (world axes, mm), then the health
-//! issue and the outcome. `IDEAL=1`: noise-free perception, `PERCEPTION=default|ideal|file.toml`: as `objr run --perception`, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off (`ZERO_IN=demo` or `scene`: in that observation only), `OBJ_T=m OBJ_R=rad`: the object tracking deviations, `ABLATE=a,b`: ablation switches, `DISTR=1`: the distractors too, `REC1=1`: every control tick (10 ms; `EVERY` below the episode log's 50 ms). `cargo run --release -p baselines --example
+//! issue and the outcome. `IDEAL=1`: noise-free perception, `PERCEPTION=default|ideal|file.toml`: as `objr run --perception`, `ZERO=hand_offset,keypoint,body,drop,object,depth`: those noise sources off (`ZERO_IN=demo` or `scene`: in that observation only), `OBJ_T=m OBJ_R=rad`: the object tracking deviations, `ABLATE=a,b`: ablation switches, `DISTR=1`: the first distractor too (`distractors`), `REC1=1`: every control tick (10 ms; `EVERY` below the episode log's 50 ms). `cargo run --release -p baselines --example
 //! method_trace METHOD TASK TRIAL`.
 
 use baselines::MethodInput;
@@ -411,23 +411,11 @@ fn main() {
     }
     println!("health {:?}", log.health);
     // pour_water: the fraction of the water in the container at the end.
-    if let (Some(last), Some(cup)) = (log.frames.last(), scene.roles.get("container")) {
-        let water: Vec<nalgebra::Vector3<f64>> = scene
-            .group("water")
-            .iter()
-            .map(|&i| last.objects[i].translation.vector)
-            .collect();
-        if !water.is_empty() {
-            println!(
-                "water in the container {:.2}",
-                tasks::success::fraction_in_cavity(
-                    &last.objects[cup[0]],
-                    &scenes::library::CONTAINER_CAVITY,
-                    &water,
-                    0.0
-                )
-            );
-        }
+    if let (Some(last), "pour_water") = (log.frames.last(), task.id()) {
+        println!(
+            "water in the container {:.2}",
+            tasks::pour_water::poured_fraction(&scene, last)
+        );
     }
     println!("outcome {:?}", task.evaluate(&scene, &log));
 }

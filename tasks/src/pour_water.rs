@@ -24,7 +24,7 @@ use crate::task::{self, Layout, Sampler, Step, Task, TaskScene};
 use nalgebra::{Isometry3, Point3, Vector3};
 use scenes::config::PhysicsConfig;
 use scenes::description::Side;
-use scenes::executor::EpisodeLog;
+use scenes::executor::{EpisodeLog, Frame};
 use scenes::library::{self, CONTAINER_CAVITY};
 use scenes::robot::RobotModel;
 use scenes::world::WorldError;
@@ -57,6 +57,18 @@ pub fn bottle_grip() -> Grip {
     // The stage asks for the bottle back upright (see `Grip::upright`).
     g.upright = true;
     g
+}
+
+/// The fraction of the water balls inside the container's cavity at `frame` (stage 1 asks
+/// for at least [`POURED_FRACTION`]).
+pub fn poured_fraction(scene: &TaskScene, frame: &Frame) -> f64 {
+    let cup = frame.objects[scene.object("container")];
+    let water: Vec<Vector3<f64>> = scene
+        .group("water")
+        .iter()
+        .map(|&i| frame.objects[i].translation.vector)
+        .collect();
+    fraction_in_cavity(&cup, &CONTAINER_CAVITY, &water, 0.0)
 }
 
 /// The bottle's start pose: at its placement, x axis towards the cup.
@@ -175,13 +187,7 @@ impl Task for PourWater {
         let (Some(last), None) = (log.frames.last(), &log.health) else {
             return Outcome::physics_invalid(self.stage_names());
         };
-        let cup = last.objects[scene.object("container")];
-        let water: Vec<Vector3<f64>> = scene
-            .group("water")
-            .iter()
-            .map(|&i| last.objects[i].translation.vector)
-            .collect();
-        let poured = fraction_in_cavity(&cup, &CONTAINER_CAVITY, &water, 0.0) >= POURED_FRACTION;
+        let poured = poured_fraction(scene, last) >= POURED_FRACTION;
         let b = scene.object("bottle");
         let start = bottle_pose(&scene.layout);
         let bp = last.objects[b];

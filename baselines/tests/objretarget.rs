@@ -136,8 +136,7 @@ fn grip_closure_only_closes_held_fingers() {
 /// the cartons on the tray, the medicine box in the drawer and pushes it shut, the toy in the
 /// basket, the mango in the fruit basket, and pours the water and returns the bottle
 /// (`cargo run --release -p baselines --example method_trace objretarget TASK 1000000` with
-/// `IDEAL=1` shows an episode). bimanual_place's demo layout does not succeed yet (see the
-/// README, "Methods").
+/// `IDEAL=1` shows an episode), and carries the apple and the lemon to their mats together.
 fn completes_on_the_demo_layout(task_id: &str) {
     let task = tasks::task::by_id(task_id).unwrap();
     let s = setup(task_id);
@@ -190,6 +189,16 @@ fn completes_fruit_place_on_the_demo_layout() {
 #[test]
 fn completes_pour_water_on_the_demo_layout() {
     completes_on_the_demo_layout("pour_water");
+}
+
+/// bimanual_place's demo layout completes since the fruits rest on a flat spot
+/// (`scenes::library`): before, the right ring finger brushed the lemon on the way down, and
+/// the lemon, balanced on its hull's bottom vertex, rolled 11° onto a side face by itself, so
+/// the closure met it rolled and dropped it. Narrowly: on other noise-free layouts the lemon or
+/// the apple mostly slips out during the carry (README, "Methods").
+#[test]
+fn completes_bimanual_place_on_the_demo_layout() {
+    completes_on_the_demo_layout("bimanual_place");
 }
 
 /// The grasp hold is where the carried object's lift begins: walking back from the first frame

@@ -123,6 +123,15 @@ fn open_cylinder(
     rigid(name, ObjectShape::Compound { parts }, mass, friction, pose)
 }
 
+/// A fruit's hull (`ellipsoid_points`): latitude rings 22.5° apart, points per ring.
+const FRUIT_RINGS: usize = 8;
+const FRUIT_PER_RING: usize = 16;
+/// The flat spot a fruit rests on, in place of the hull's bottom pole: a rectangle of
+/// half-sides this fraction of the semi-axes (4.8 × 3.7 mm on the lemon). Set down on a pole
+/// vertex the fruit balanced in an unstable equilibrium, which a finger's brush tipped onto a
+/// side face (the lemon rolled 11°, `tests::fruit_set_down_slightly_off_upright_settles_back_instead_of_rolling`).
+const FLAT_SPOT: f64 = 0.138;
+
 fn fruit(
     name: &str,
     semi_axes: [f64; 3],
@@ -130,11 +139,18 @@ fn fruit(
     friction: f64,
     pose: Isometry3<f64>,
 ) -> ObjectSpec {
-    // Hull points around the centre, raised so the frame sits at the bottom.
-    let pts: Vec<[f64; 3]> = ellipsoid_points(semi_axes, 8, 16)
+    // Hull points around the centre, the bottom pole replaced by a flat spot (`FLAT_SPOT`),
+    // raised so the frame sits on it.
+    let c = semi_axes[2];
+    let mut pts: Vec<[f64; 3]> = ellipsoid_points(semi_axes, FRUIT_RINGS, FRUIT_PER_RING)
         .into_iter()
-        .map(|p| [p[0], p[1], p[2] + semi_axes[2]])
+        .filter(|p| p[2] > -c)
         .collect();
+    let u = FLAT_SPOT;
+    for (sx, sy) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)] {
+        pts.push([sx * u * semi_axes[0], sy * u * semi_axes[1], -c]);
+    }
+    let pts: Vec<[f64; 3]> = pts.into_iter().map(|p| [p[0], p[1], p[2] + c]).collect();
     rigid(
         name,
         ObjectShape::ConvexHull { points: pts },
@@ -693,6 +709,33 @@ mod tests {
             w.object_pose(b).rotation.angle() < 0.02,
             "the bottle stays upright"
         );
+    }
+
+    #[test]
+    fn fruit_set_down_slightly_off_upright_settles_back_instead_of_rolling() {
+        // A fruit on the table rests on its flat spot: set down 1° off upright about its long
+        // axis (what a finger's brush does), it settles back. Balanced on the hull's bottom
+        // pole vertex, the lemon rolled 11° onto a side face; on a 16-sided flat spot (more
+        // than the 4 vertices parry's contact features take) it rocked on.
+        for spec in [
+            lemon(Isometry3::identity()),
+            mango(Isometry3::identity()),
+            apple(Isometry3::identity()),
+        ] {
+            let name = spec.name.clone();
+            let mut w = World::with_default_robot(PhysicsConfig::default()).unwrap();
+            let tilt =
+                nalgebra::UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 1f64.to_radians());
+            let mut s = spec;
+            s.pose = Isometry3::from_parts(nalgebra::Translation3::new(0.6, 0.3, 0.0), tilt);
+            let f = w.add_object(s).unwrap();
+            for _ in 0..500 {
+                w.step();
+            }
+            let r = w.object_pose(f).rotation;
+            let off = (r * Vector3::z()).angle(&Vector3::z()).to_degrees();
+            assert!(off < 0.5, "{name} {off:.2}° off upright after 1 s");
+        }
     }
 
     #[test]

@@ -129,7 +129,12 @@ const FRUIT_PER_RING: usize = 16;
 /// The flat spot a fruit rests on, in place of the hull's bottom pole: a rectangle of
 /// half-sides this fraction of the semi-axes (4.8 × 3.7 mm on the lemon). Set down on a pole
 /// vertex the fruit balanced in an unstable equilibrium, which a finger's brush tipped onto a
-/// side face (the lemon rolled 11°, `tests::fruit_set_down_slightly_off_upright_settles_back_instead_of_rolling`).
+/// side face (the lemon rolled 11°,
+/// `tests::fruit_set_down_slightly_off_upright_settles_back_instead_of_rolling`). The value is
+/// the hull's own resolution, not a measured fruit property: sin(π/16)·cos 45° = 0.138 puts
+/// the corners where a ring half a latitude step from the pole would have its points at 45°
+/// longitudes (up to 0.5 mm outside the ellipsoid). Four corners because parry supports a
+/// contact on at most four vertices of a face (README, "Physics settings").
 const FLAT_SPOT: f64 = 0.138;
 
 fn fruit(

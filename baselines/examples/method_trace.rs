@@ -183,8 +183,8 @@ fn main() {
         .iter()
         .map(|l| l.name.clone())
         .collect();
-    // Each role's first body (its pose is printed) and all its bodies (a plush toy's balls:
-    // contacts with any of them are listed).
+    // Each role's first body (its pose is printed; contacts with any of the role's bodies are
+    // listed: a plush toy's balls).
     let roles: Vec<(String, usize)> = scene
         .roles
         .iter()
@@ -195,7 +195,6 @@ fn main() {
         })
         .map(|(r, v)| (r.clone(), v[0]))
         .collect();
-    let bodies = |role: &str| scene.roles.get(role).cloned().unwrap_or_default();
     let step: f64 = std::env::var("EVERY")
         .map(|v| v.parse().unwrap())
         .unwrap_or(0.25);
@@ -291,10 +290,11 @@ fn main() {
         }
         for (role, i) in &roles {
             let p = f.objects[*i].translation.vector;
+            let own = &scene.roles[role.as_str()];
             let touch: Vec<String> = f
                 .contacts
                 .iter()
-                .filter(|c| c.object == *i || bodies(role).contains(&c.object))
+                .filter(|c| own.contains(&c.object))
                 .map(|c| {
                     let n = names[c.link]
                         .trim_start_matches("right_")

@@ -1,6 +1,6 @@
 //! Physics and kinematics benchmarks (`cargo bench -p scenes`).
 //!
-//! Each physics benchmark iteration is 100 steps (0.5 s simulated at the default dt 1/200 s); divan's
+//! Each physics benchmark iteration is 100 steps (0.2 s simulated at the default dt 1/500 s); divan's
 //! `items/s` column is steps per second, so real-time factor = steps/s × dt.
 
 use divan::counter::ItemsCount;

@@ -4,12 +4,13 @@
 //! and figure ([`report`]) and the one-command paper run ([`paper`]), shard merging
 //! ([`merge`]) and the CI regression gate ([`check`]). Trials are
 //! recorded as Foxglove MCAP by [`record`] and replayed by key
-//! ([`replay`]).
+//! ([`replay`]); [`progress`] shows a run's progress on stderr.
 pub mod check;
 pub mod demo;
 pub mod merge;
 pub mod metrics;
 pub mod paper;
+pub mod progress;
 pub mod record;
 pub mod replay;
 pub mod report;

@@ -278,7 +278,7 @@ fn paper(
         out: out.to_path_buf(),
         threads: threads(threads_arg),
         resume,
-        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        progress: harness::progress::Progress::for_stderr(),
         record: false,
     };
     let t0 = std::time::Instant::now();
@@ -421,7 +421,7 @@ fn run(a: RunArgs) -> ExitCode {
         out: a.out.clone(),
         threads,
         resume: a.resume,
-        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        progress: harness::progress::Progress::for_stderr(),
         record: a.record,
     };
     match harness::run::run(&config, &opts) {

@@ -442,7 +442,8 @@ pub struct RunOptions {
     pub out: PathBuf,
     pub threads: usize,
     pub resume: bool,
-    pub progress: bool,
+    /// How progress is shown on stderr (it never changes the results).
+    pub progress: crate::progress::Progress,
     /// Write one MCAP recording per trial into `out/mcap/` ([`crate::record`]).
     pub record: bool,
 }
@@ -660,18 +661,7 @@ pub fn execute(
             .open(&journal_path)
             .map_err(|e| io(&journal_path, e))?,
     );
-    let bar = if opts.progress && !todo.is_empty() {
-        let b = indicatif::ProgressBar::new(todo.len() as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} trials, {elapsed} ({eta} left)",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        Some(b)
-    } else {
-        None
-    };
+    let progress = crate::progress::Reporter::new(opts.progress, todo.len());
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.threads.max(1))
         .build()
@@ -710,16 +700,12 @@ pub fn execute(
                         .and_then(|_| j.flush())
                         .map_err(|e| io(&journal_path, e))?;
                 }
-                if let Some(b) = &bar {
-                    b.inc(1);
-                }
+                progress.trial_done(r.outcome.success);
                 Ok(row)
             })
             .collect()
     });
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+    progress.finish();
     let ran = todo.len();
     for (key, r) in todo.into_iter().zip(results) {
         done.insert(key, r?);

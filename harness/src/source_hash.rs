@@ -1,6 +1,6 @@
 //! A fingerprint of the sources a binary is built from: FNV-1a over every file of the library
 //! crates (`scenes`, `tasks`, `baselines`, `harness`, without their `tests/`, `examples/` and
-//! `benches/`), of `vendor/` (the patched parry) and the workspace's `Cargo.toml` and
+//! `benches/`), of `vendor/` (the patched parry and rapier) and the workspace's `Cargo.toml` and
 //! `Cargo.lock`, in sorted path order, each as
 //! its relative path, its length and its bytes. The build script records it in the binary
 //! (this file is also its `#[path]` module, so both use one function); `run::provenance`

@@ -26,7 +26,7 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
         out: out.clone(),
         threads: 1,
         resume: false,
-        progress: false,
+        progress: harness::progress::Progress::Off,
         record: true,
     };
     run(&config, &opts).unwrap();

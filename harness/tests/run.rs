@@ -42,7 +42,7 @@ fn opts(out: &std::path::Path, threads: usize, resume: bool) -> RunOptions {
         out: out.to_path_buf(),
         threads,
         resume,
-        progress: false,
+        progress: harness::progress::Progress::Off,
         record: false,
     }
 }

@@ -40,7 +40,7 @@ fn the_reference_suite_reproduces_exactly() {
             out: out.clone(),
             threads,
             resume: false,
-            progress: false,
+            progress: harness::progress::Progress::Off,
             record: false,
         },
     )

@@ -1,6 +1,7 @@
 //! Replay by trial key: a replayed trial reproduces its `trials.csv` row and writes the same
 //! MCAP bytes as `run --record`; the file passes the mcap crate's reader and has every
-//! channel; bad keys are refused.
+//! channel, every message matches its channel's schema, the viewer can decode every schema,
+//! and Foxglove's are the official ones; bad keys are refused.
 
 use harness::replay::{parse_key, replay};
 use harness::run::{DemoSource, RunConfig, RunOptions, run};
@@ -44,11 +45,22 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
     assert!(a == b, "replay MCAP differs from the recorded one");
 
     let mut topics: BTreeMap<String, usize> = BTreeMap::new();
+    let mut schemas: BTreeMap<String, serde_json::Value> = BTreeMap::new();
     for m in mcap::MessageStream::new(&b).unwrap() {
         let m = m.unwrap();
         assert_eq!(m.channel.message_encoding, "json");
         let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
         assert!(v.is_object());
+        // Every message matches the schema embedded for its channel, and the viewer can decode
+        // that schema; Foxglove's own are the official ones, verbatim.
+        let schema = m.channel.schema.as_ref().unwrap();
+        assert_eq!(schema.encoding, "jsonschema");
+        let sv = schemas
+            .entry(schema.name.clone())
+            .or_insert_with(|| serde_json::from_slice(&schema.data).unwrap());
+        if let Err(e) = tasks::foxglove::validate(sv, &v) {
+            panic!("{} ({}): {e}", m.channel.topic, schema.name);
+        }
         *topics.entry(m.channel.topic.clone()).or_default() += 1;
         if m.channel.topic == "/tf" {
             let schema = m.channel.schema.as_ref().unwrap();
@@ -69,6 +81,19 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
             "{t} missing: {topics:?}"
         );
     }
+    for (name, schema) in &schemas {
+        if let Err(e) = tasks::foxglove::viewer_decodable(schema) {
+            panic!("{name}: {e}");
+        }
+    }
+    assert_eq!(
+        schemas["foxglove.SceneUpdate"],
+        tasks::foxglove::scene_update_schema()
+    );
+    assert_eq!(
+        schemas["foxglove.FrameTransforms"],
+        tasks::foxglove::frame_transforms_schema()
+    );
     assert_eq!(topics["/scene"], 1);
     assert_eq!(topics["/trial"], 1);
     let summary = mcap::Summary::read(&b).unwrap().unwrap();

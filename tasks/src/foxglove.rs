@@ -1,12 +1,14 @@
 //! Foxglove-ready MCAP with JSON messages, in one place for the demo files
-//! ([`crate::demo_file`]) and the trial recordings (`harness::record`): self-contained JSON
-//! schemas named as Foxglove expects (`foxglove.SceneUpdate`, `foxglove.FrameTransforms`),
+//! ([`crate::demo_file`]) and the trial recordings (`harness::record`): the official JSON
+//! schemas `foxglove.SceneUpdate` and `foxglove.FrameTransforms`,
 //! primitives for object shapes, and [`JsonMcap`], an MCAP writer (lz4 chunks) that logs
 //! JSON values at simulation time and renames its file into place only when complete.
 //!
 //! Foxglove recognises a schema by its exact name with encoding `jsonschema` and messages
-//! with encoding `json`; schemas must not use external `$ref`s, so they are inlined here
-//! (the subset of fields this project writes).
+//! with encoding `json`, and decodes each channel through the schema embedded in the file.
+//! So the Foxglove channels embed the official schemas verbatim (`tasks/schemas/foxglove/`),
+//! and the project's own channels are checked against what the viewer's parser decodes
+//! ([`viewer_decodable`]); [`validate`] checks a message against its schema.
 
 use nalgebra::{Isometry3, Translation3};
 use scenes::objects::ObjectShape;
@@ -14,65 +16,155 @@ use serde_json::{Value, json};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-fn vec3_schema() -> Value {
-    json!({"type": "object", "properties": {
-        "x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}}})
-}
-
-fn quat_schema() -> Value {
-    json!({"type": "object", "properties": {"x": {"type": "number"}, "y": {"type": "number"},
-        "z": {"type": "number"}, "w": {"type": "number"}}})
-}
-
-fn time_schema() -> Value {
-    json!({"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}})
-}
-
-/// The subset of `foxglove.SceneUpdate` this project writes.
+/// The official `foxglove.SceneUpdate` schema, verbatim from `@foxglove/schemas` 2.1.0 (MIT;
+/// `tasks/schemas/foxglove/README.md`).
 pub fn scene_update_schema() -> Value {
-    let vec3 = vec3_schema();
-    let pose =
-        json!({"type": "object", "properties": {"position": vec3, "orientation": quat_schema()}});
-    let color = json!({"type": "object", "properties": {"r": {"type": "number"},
-        "g": {"type": "number"}, "b": {"type": "number"}, "a": {"type": "number"}}});
-    let prim =
-        json!({"type": "object", "properties": {"pose": pose, "size": vec3, "color": color}});
-    let time = time_schema();
-    json!({
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "title": "foxglove.SceneUpdate",
-        "type": "object",
-        "properties": {
-            "deletions": {"type": "array"},
-            "entities": {"type": "array", "items": {"type": "object", "properties": {
-                "timestamp": time, "frame_id": {"type": "string"}, "id": {"type": "string"},
-                "lifetime": time, "frame_locked": {"type": "boolean"},
-                "metadata": {"type": "array"}, "arrows": {"type": "array"},
-                "cubes": {"type": "array", "items": prim},
-                "spheres": {"type": "array", "items": prim},
-                "cylinders": {"type": "array", "items": prim},
-                "lines": {"type": "array", "items": {"type": "object", "properties": {
-                    "type": {"type": "integer"}, "pose": pose, "thickness": {"type": "number"},
-                    "scale_invariant": {"type": "boolean"}, "points": {"type": "array", "items": vec3},
-                    "color": color, "colors": {"type": "array"}, "indices": {"type": "array"}}}},
-                "triangles": {"type": "array"}, "texts": {"type": "array"},
-                "models": {"type": "array"}}}}
-        }
-    })
+    serde_json::from_str(include_str!("../schemas/foxglove/SceneUpdate.json"))
+        .expect("the vendored SceneUpdate schema is JSON")
 }
 
-/// `foxglove.FrameTransforms`: an array of `foxglove.FrameTransform` (timestamp, parent and
-/// child frame ids, translation, rotation; translation applied before rotation).
+/// The official `foxglove.FrameTransforms` schema (an array of `foxglove.FrameTransform`:
+/// timestamp, parent and child frame ids, translation, rotation; translation applied before
+/// rotation), verbatim from `@foxglove/schemas` 2.1.0.
 pub fn frame_transforms_schema() -> Value {
-    json!({
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "title": "foxglove.FrameTransforms",
-        "type": "object",
-        "properties": {"transforms": {"type": "array", "items": {"type": "object", "properties": {
-            "timestamp": time_schema(), "parent_frame_id": {"type": "string"},
-            "child_frame_id": {"type": "string"}, "translation": vec3_schema(),
-            "rotation": quat_schema()}}}}
-    })
+    serde_json::from_str(include_str!("../schemas/foxglove/FrameTransforms.json"))
+        .expect("the vendored FrameTransforms schema is JSON")
+}
+
+/// Checks `value` against `schema` for the JSON Schema keywords that the Foxglove schemas and
+/// this project's use: `type`, `properties`, `required`, `items`, `minItems`, `maxItems`,
+/// `oneOf`, `const`, `minimum`, `maximum` (annotations and `contentEncoding` are not checked).
+/// Returns the path and reason of the first violation.
+pub fn validate(schema: &Value, value: &Value) -> Result<(), String> {
+    validate_at(schema, value, "$")
+}
+
+fn validate_at(schema: &Value, v: &Value, path: &str) -> Result<(), String> {
+    if let Some(t) = schema.get("type").and_then(Value::as_str) {
+        let ok = match t {
+            "object" => v.is_object(),
+            "array" => v.is_array(),
+            "string" => v.is_string(),
+            "number" => v.is_number(),
+            "integer" => v.is_i64() || v.is_u64(),
+            "boolean" => v.is_boolean(),
+            "null" => v.is_null(),
+            _ => return Err(format!("{path}: unknown schema type '{t}'")),
+        };
+        if !ok {
+            return Err(format!("{path}: expected {t}, found {v}"));
+        }
+    }
+    if let Some(c) = schema.get("const")
+        && c != v
+    {
+        return Err(format!("{path}: expected {c}, found {v}"));
+    }
+    if let Some(n) = v.as_f64() {
+        if let Some(lo) = schema.get("minimum").and_then(Value::as_f64)
+            && n < lo
+        {
+            return Err(format!("{path}: {n} is below the minimum {lo}"));
+        }
+        if let Some(hi) = schema.get("maximum").and_then(Value::as_f64)
+            && n > hi
+        {
+            return Err(format!("{path}: {n} is above the maximum {hi}"));
+        }
+    }
+    if let Some(options) = schema.get("oneOf").and_then(Value::as_array) {
+        let matching = options
+            .iter()
+            .filter(|o| validate_at(o, v, path).is_ok())
+            .count();
+        if matching != 1 {
+            return Err(format!(
+                "{path}: {v} matches {matching} of the oneOf options, expected exactly 1"
+            ));
+        }
+    }
+    if let Some(o) = v.as_object() {
+        for r in schema
+            .get("required")
+            .and_then(Value::as_array)
+            .into_iter()
+            .flatten()
+        {
+            let name = r.as_str().unwrap_or_default();
+            if !o.contains_key(name) {
+                return Err(format!("{path}: required field '{name}' missing"));
+            }
+        }
+        if let Some(props) = schema.get("properties").and_then(Value::as_object) {
+            for (k, sub) in props {
+                if let Some(x) = o.get(k) {
+                    validate_at(sub, x, &format!("{path}.{k}"))?;
+                }
+            }
+        }
+    }
+    if let Some(a) = v.as_array() {
+        let len = a.len() as u64;
+        if let Some(lo) = schema.get("minItems").and_then(Value::as_u64)
+            && len < lo
+        {
+            return Err(format!("{path}: {len} items, expected at least {lo}"));
+        }
+        if let Some(hi) = schema.get("maxItems").and_then(Value::as_u64)
+            && len > hi
+        {
+            return Err(format!("{path}: {len} items, expected at most {hi}"));
+        }
+        if let Some(items) = schema.get("items") {
+            for (i, x) in a.iter().enumerate() {
+                validate_at(items, x, &format!("{path}[{i}]"))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Checks that `schema` stays inside what Foxglove's JSON-schema parser (`parseJsonSchema` in
+/// Foxglove Studio and its open-source fork Lichtblick) decodes: every field has a `type` (or
+/// is an enumeration, a `oneOf` of `const`s), every object lists its `properties`, every array
+/// has `items`, and no array holds arrays. Returns the path and reason of the first field that
+/// would not decode.
+pub fn viewer_decodable(schema: &Value) -> Result<(), String> {
+    decodable_at(schema, "$")
+}
+
+fn decodable_at(schema: &Value, path: &str) -> Result<(), String> {
+    if let Some(options) = schema.get("oneOf").and_then(Value::as_array) {
+        return if options.iter().all(|o| o.get("const").is_some()) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{path}: a oneOf that is not an enumeration of consts"
+            ))
+        };
+    }
+    match schema.get("type").and_then(Value::as_str) {
+        None => Err(format!("{path}: no type")),
+        Some("object") => {
+            let Some(props) = schema.get("properties").and_then(Value::as_object) else {
+                return Err(format!("{path}: an object without properties"));
+            };
+            for (k, sub) in props {
+                decodable_at(sub, &format!("{path}.{k}"))?;
+            }
+            Ok(())
+        }
+        Some("array") => {
+            let Some(items) = schema.get("items") else {
+                return Err(format!("{path}: an array without items"));
+            };
+            if items.get("type").and_then(Value::as_str) == Some("array") {
+                return Err(format!("{path}: an array of arrays"));
+            }
+            decodable_at(items, &format!("{path}[]"))
+        }
+        Some(_) => Ok(()),
+    }
 }
 
 /// A Foxglove time `{sec, nsec}` from seconds.
@@ -285,6 +377,111 @@ impl Drop for JsonMcap {
         if let Some(w) = self.writer.take() {
             drop(w);
             let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene_update(entities: Vec<Value>) -> Value {
+        json!({"deletions": [], "entities": entities})
+    }
+
+    fn one_entity() -> Value {
+        let mut prims = Primitives::new();
+        let c = color(1.0, 0.0, 0.0, 1.0);
+        primitive(
+            &mut prims,
+            "cubes",
+            &Isometry3::identity(),
+            [0.1, 0.2, 0.3],
+            &c,
+        );
+        primitive(
+            &mut prims,
+            "cylinders",
+            &Isometry3::identity(),
+            [0.1, 0.1, 0.3],
+            &c,
+        );
+        primitive(&mut prims, "spheres", &Isometry3::identity(), [0.1; 3], &c);
+        prims
+            .entry("lines")
+            .or_default()
+            .push(line_list(&[[0.0; 3], [1.0, 0.0, 0.0]], &c, 2.0));
+        entity(1.25, "world", "thing", true, &prims)
+    }
+
+    #[test]
+    fn the_official_schemas_are_named_and_decodable() {
+        let s = scene_update_schema();
+        assert_eq!(s["title"], "foxglove.SceneUpdate");
+        viewer_decodable(&s).unwrap();
+        let f = frame_transforms_schema();
+        assert_eq!(f["title"], "foxglove.FrameTransforms");
+        viewer_decodable(&f).unwrap();
+    }
+
+    #[test]
+    fn what_this_module_writes_validates_against_the_official_schemas() {
+        validate(&scene_update_schema(), &scene_update(vec![one_entity()])).unwrap();
+        let t = transform(0.5, "world", "link", &Isometry3::translation(0.1, 0.2, 0.3));
+        validate(&frame_transforms_schema(), &json!({"transforms": [t]})).unwrap();
+    }
+
+    #[test]
+    fn validation_names_the_first_violation() {
+        let s = scene_update_schema();
+        let mut e = one_entity();
+        e.as_object_mut().unwrap().remove("frame_locked");
+        let err = validate(&s, &scene_update(vec![e])).unwrap_err();
+        assert!(
+            err.contains("$.entities[0]") && err.contains("'frame_locked'"),
+            "{err}"
+        );
+        let mut e = one_entity();
+        e["lines"][0]["type"] = json!(7);
+        let err = validate(&s, &scene_update(vec![e])).unwrap_err();
+        assert!(err.contains("$.entities[0].lines[0].type"), "{err}");
+        let mut e = one_entity();
+        e["timestamp"]["nsec"] = json!(1_500_000_000u64);
+        let err = validate(&s, &scene_update(vec![e])).unwrap_err();
+        assert!(err.contains("maximum"), "{err}");
+        let mut e = one_entity();
+        e["id"] = json!(3);
+        let err = validate(&s, &scene_update(vec![e])).unwrap_err();
+        assert!(err.contains("$.entities[0].id: expected string"), "{err}");
+    }
+
+    #[test]
+    fn what_the_viewer_cannot_decode_is_refused() {
+        let ok = json!({"type": "object", "properties": {
+            "p": {"type": "array", "items": {"type": "object", "properties": {
+                "x": {"type": "number"}}}}}});
+        viewer_decodable(&ok).unwrap();
+        for (bad, why) in [
+            (
+                json!({"type": "object", "properties": {"a": {"type": "array"}}}),
+                "without items",
+            ),
+            (
+                json!({"type": "object", "properties": {"a": {"type": "array",
+                    "items": {"type": "array", "items": {"type": "number"}}}}}),
+                "array of arrays",
+            ),
+            (
+                json!({"type": "object", "properties": {"o": {"type": "object"}}}),
+                "without properties",
+            ),
+            (
+                json!({"type": "object", "properties": {"n": {}}}),
+                "no type",
+            ),
+        ] {
+            let err = viewer_decodable(&bad).unwrap_err();
+            assert!(err.contains(why), "{err}");
         }
     }
 }

@@ -38,17 +38,21 @@ fn a_written_demo_reads_back_identical() {
         assert_eq!(a, b, "frame at {}", b.t);
     }
     assert_eq!(back, demo);
-    // The viewer channel is there too, with Foxglove's schema name.
+    // The viewer channel is there too, with Foxglove's official schema; every message of
+    // every channel matches its channel's schema.
     let bytes = std::fs::read(&path).unwrap();
     let mut scene = 0;
     for m in mcap::MessageStream::new(&bytes).unwrap() {
         let m = m.unwrap();
+        let schema = m.channel.schema.as_ref().unwrap();
+        let sv: Value = serde_json::from_slice(&schema.data).unwrap();
+        let v: Value = serde_json::from_slice(&m.data).unwrap();
+        if let Err(e) = tasks::foxglove::validate(&sv, &v) {
+            panic!("{} ({}): {e}", m.channel.topic, schema.name);
+        }
         if m.channel.topic == demo_file::SCENE_TOPIC {
-            assert_eq!(
-                m.channel.schema.as_ref().unwrap().name,
-                "foxglove.SceneUpdate"
-            );
-            let v: Value = serde_json::from_slice(&m.data).unwrap();
+            assert_eq!(schema.name, "foxglove.SceneUpdate");
+            assert_eq!(sv, tasks::foxglove::scene_update_schema());
             assert!(v["entities"].as_array().unwrap().len() > 2);
             scene += 1;
         }

@@ -21,14 +21,18 @@ pub struct Chain {
     paths: Vec<Vec<(usize, usize, f64)>>,
     /// Configuration indices of the solved variables (the Jacobian columns).
     dofs: Vec<usize>,
-    links: usize,
+    /// Per joint of `joints`: the slot of its parent link in [`ChainPoses`] (0 is the base;
+    /// joint `k`'s child is slot `k + 1`).
+    parent_slot: Vec<usize>,
+    /// Per target: its slot.
+    target_slot: Vec<usize>,
 }
 
-/// Poses of a chain's links at one configuration (relative to its base).
+/// Poses of a chain's links at one configuration (relative to its base): the base, then the
+/// child link of each of the chain's joints, in the chain's order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChainPoses {
-    /// `base_T_link` for every link of the model (identity for links off the chain).
-    pub poses: Vec<Isometry3<f64>>,
+    poses: Vec<Isometry3<f64>>,
 }
 
 impl Chain {
@@ -77,13 +81,30 @@ impl Chain {
                 out
             })
             .collect();
+        // A link's slot: 0 for the base, k + 1 for the child of joint k.
+        let slot_of = |link: usize| -> usize {
+            if link == base {
+                0
+            } else {
+                1 + joints
+                    .iter()
+                    .position(|&j| model.joints()[j].child == link)
+                    .expect("a chain link is the child of a chain joint")
+            }
+        };
+        let parent_slot = joints
+            .iter()
+            .map(|&j| slot_of(model.joints()[j].parent))
+            .collect();
+        let target_slot = targets.iter().map(|&t| slot_of(t)).collect();
         Self {
             base,
             joints,
             targets: targets.to_vec(),
             paths,
             dofs: dofs.to_vec(),
-            links: model.links().len(),
+            parent_slot,
+            target_slot,
         }
     }
 
@@ -104,17 +125,47 @@ impl Chain {
 
     /// Poses relative to the base at configuration `q` (full length).
     pub fn poses(&self, model: &KinematicModel, q: &[f64]) -> ChainPoses {
-        let mut poses = vec![Isometry3::identity(); self.links];
-        for &j in &self.joints {
-            let jt = &model.joints()[j];
-            poses[jt.child] = poses[jt.parent] * model.joint_transform(j, model.joint_value(j, q));
+        self.poses_with(model, |d| q[d])
+    }
+
+    /// Poses relative to the base where degree of freedom `d` has the value `q(d)` (the same
+    /// numbers as [`Self::poses`] of the configuration `q` describes, without building it).
+    pub fn poses_with(&self, model: &KinematicModel, q: impl Fn(usize) -> f64) -> ChainPoses {
+        let mut poses = Vec::with_capacity(self.joints.len() + 1);
+        poses.push(Isometry3::identity());
+        for (k, &j) in self.joints.iter().enumerate() {
+            // `KinematicModel::joint_value`, with `q` read through the closure.
+            let v = match model.joints()[j].drive {
+                JointDrive::Fixed => 0.0,
+                JointDrive::Dof(d) => q(d),
+                JointDrive::Mimic {
+                    dof,
+                    multiplier,
+                    offset,
+                } => multiplier * q(dof) + offset,
+            };
+            let pose = poses[self.parent_slot[k]] * model.joint_transform(j, v);
+            poses.push(pose);
         }
         ChainPoses { poses }
     }
 
     /// `base_T_target` of target `k`.
     pub fn target_pose<'a>(&self, p: &'a ChainPoses, k: usize) -> &'a Isometry3<f64> {
-        &p.poses[self.targets[k]]
+        &p.poses[self.target_slot[k]]
+    }
+
+    /// `base_T_link` of `link`, one of the targets.
+    ///
+    /// # Panics
+    /// If `link` is not a target (a programming error).
+    pub fn link_pose<'a>(&self, p: &'a ChainPoses, link: usize) -> &'a Isometry3<f64> {
+        let k = self
+            .targets
+            .iter()
+            .position(|&t| t == link)
+            .unwrap_or_else(|| panic!("link {link} is not a target of the chain"));
+        self.target_pose(p, k)
     }
 
     /// Linear (rows 0–2 of the result's first matrix) and angular (second) Jacobian, in the base
@@ -132,7 +183,7 @@ impl Chain {
         let mut ang = Matrix3xX::zeros(n);
         for &(jk, col, mult) in &self.paths[k] {
             let jt = &model.joints()[self.joints[jk]];
-            let frame = &p.poses[jt.child];
+            let frame = &p.poses[jk + 1];
             let a: Vector3<f64> = frame.rotation * jt.axis.into_inner();
             if jt.kind.is_rotational() {
                 let l = a.cross(&(point.coords - frame.translation.vector));

@@ -162,11 +162,12 @@ impl HandKinematics {
 
     /// Chain poses at actuator values `a`.
     pub fn poses(&self, robot: &RobotModel, a: &[f64]) -> ChainPoses {
-        let mut q = self.template.clone();
-        for (k, &d) in self.dofs.iter().enumerate() {
-            q[d] = a[k];
-        }
-        self.chain.poses(&robot.kinematics, &q)
+        self.chain.poses_with(&robot.kinematics, |d| {
+            match self.dofs.iter().position(|&h| h == d) {
+                Some(k) => a[k],
+                None => self.template[d],
+            }
+        })
     }
 
     fn target(&self, p: HandPoint) -> Option<usize> {

@@ -99,11 +99,12 @@ impl ArmKinematics {
 
     /// Poses at arm joints `x` with the other coordinates from `template`.
     pub fn poses(&self, robot: &RobotModel, template: &[f64], x: &[f64]) -> ChainPoses {
-        let mut q = template.to_vec();
-        for (k, &d) in self.dofs.iter().enumerate() {
-            q[d] = x[k];
-        }
-        self.chain.poses(&robot.kinematics, &q)
+        self.chain.poses_with(&robot.kinematics, |d| {
+            match self.dofs.iter().position(|&a| a == d) {
+                Some(k) => x[k],
+                None => template[d],
+            }
+        })
     }
 
     fn point(&self, p: &ChainPoses, k: usize) -> Point3<f64> {

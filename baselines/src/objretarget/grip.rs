@@ -85,11 +85,12 @@ impl FingerGeometry {
     }
 
     fn poses(&self, robot: &RobotModel, a: &[f64]) -> crate::chain::ChainPoses {
-        let mut q = self.template.clone();
-        for (k, &d) in self.dofs.iter().enumerate() {
-            q[d] = a[k];
-        }
-        self.chain.poses(&robot.kinematics, &q)
+        self.chain.poses_with(&robot.kinematics, |d| {
+            match self.dofs.iter().position(|&h| h == d) {
+                Some(k) => a[k],
+                None => self.template[d],
+            }
+        })
     }
 
     /// Points along finger `f`'s polyline at actuators `a` (hand-base frame).
@@ -97,7 +98,7 @@ impl FingerGeometry {
         let p = self.poses(robot, a);
         let v: Vec<Point3<f64>> = self.links[f]
             .iter()
-            .map(|&l| Point3::from(p.poses[l].translation.vector))
+            .map(|&l| Point3::from(self.chain.link_pose(&p, l).translation.vector))
             .collect();
         let mut out = vec![];
         for w in v.windows(2) {
@@ -112,7 +113,7 @@ impl FingerGeometry {
     /// The object points within reach of the palm (hand-base frame in, hand-base frame out).
     pub fn near_palm(&self, robot: &RobotModel, cloud: &[Point3<f64>]) -> Vec<Point3<f64>> {
         let p = self.poses(robot, &vec![0.0; self.dofs.len()]);
-        let palm = Point3::from(p.poses[self.palm].translation.vector);
+        let palm = Point3::from(self.chain.link_pose(&p, self.palm).translation.vector);
         cloud
             .iter()
             .filter(|q| (*q - palm).norm() <= REACH)
@@ -141,7 +142,7 @@ impl FingerGeometry {
         let p = self.poses(robot, a);
         let v: Vec<Point3<f64>> = self.links[f]
             .iter()
-            .map(|&l| Point3::from(p.poses[l].translation.vector))
+            .map(|&l| Point3::from(self.chain.link_pose(&p, l).translation.vector))
             .collect();
         let mut nearest = f64::INFINITY;
         for q in cloud {

@@ -314,7 +314,13 @@ pub fn parse_shard(s: &str) -> Result<(u64, u64), RunError> {
 /// (`JOB_COMPLETION_INDEX` of `OBJR_SHARDS`, since the job's completion count is not exposed
 /// to the pod).
 pub fn shard_from_env() -> Result<Option<(u64, u64)>, RunError> {
-    let get = |k: &str| std::env::var(k).ok();
+    shard_from_vars(|k| std::env::var(k).ok())
+}
+
+/// [`shard_from_env`] with the variables read through `get`.
+pub fn shard_from_vars(
+    get: impl Fn(&str) -> Option<String>,
+) -> Result<Option<(u64, u64)>, RunError> {
     let pair = match (get("SLURM_ARRAY_TASK_ID"), get("SLURM_ARRAY_TASK_COUNT")) {
         (Some(i), Some(n)) => Some((i, n)),
         _ => match (get("JOB_COMPLETION_INDEX"), get("OBJR_SHARDS")) {
@@ -737,6 +743,46 @@ mod tests {
         let o: Provenance = serde_json::from_str(old).unwrap();
         assert_eq!(o.binary_matches_tree, None);
         assert!(o.sources_fnv1a.is_empty());
+    }
+
+    #[test]
+    fn the_shard_comes_from_slurm_or_kubernetes_variables() {
+        fn vars<'a>(pairs: &'a [(&'a str, &'a str)]) -> impl Fn(&str) -> Option<String> + 'a {
+            move |k: &str| {
+                pairs
+                    .iter()
+                    .find(|(n, _)| *n == k)
+                    .map(|(_, v)| v.to_string())
+            }
+        }
+        assert_eq!(shard_from_vars(vars(&[])).unwrap(), None);
+        let slurm = [
+            ("SLURM_ARRAY_TASK_ID", "2"),
+            ("SLURM_ARRAY_TASK_COUNT", "4"),
+        ];
+        assert_eq!(shard_from_vars(vars(&slurm)).unwrap(), Some((2, 4)));
+        let k8s = [("JOB_COMPLETION_INDEX", "7"), ("OBJR_SHARDS", "8")];
+        assert_eq!(shard_from_vars(vars(&k8s)).unwrap(), Some((7, 8)));
+        // Slurm first when both are set.
+        let both = [
+            ("JOB_COMPLETION_INDEX", "7"),
+            ("OBJR_SHARDS", "8"),
+            ("SLURM_ARRAY_TASK_ID", "1"),
+            ("SLURM_ARRAY_TASK_COUNT", "4"),
+        ];
+        assert_eq!(shard_from_vars(vars(&both)).unwrap(), Some((1, 4)));
+        // A Kubernetes index without OBJR_SHARDS is not a shard.
+        assert_eq!(
+            shard_from_vars(vars(&[("JOB_COMPLETION_INDEX", "3")])).unwrap(),
+            None
+        );
+        // An array numbered from 1 ends on an index equal to the count: refused.
+        let from_one = [
+            ("SLURM_ARRAY_TASK_ID", "4"),
+            ("SLURM_ARRAY_TASK_COUNT", "4"),
+        ];
+        let e = shard_from_vars(vars(&from_one)).unwrap_err();
+        assert!(e.is_bad_input() && e.to_string().contains("4/4"), "{e}");
     }
 
     #[test]

@@ -445,7 +445,7 @@ pub fn execute(
         }
         let mut behind = false;
         if let Some(h) = hand.as_mut() {
-            h.tick(world, q, None, &mut command, &mut qd);
+            h.tick(world, q, &mut command, &mut qd);
             let previous = (k > 0).then(|| plan.targets[k - 1].as_slice());
             behind = opts.wait_for_hand && cursor < n && h.behind(world, q, previous, &command);
         }

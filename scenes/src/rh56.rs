@@ -239,13 +239,13 @@ impl Rh56Controller {
 
     /// One control tick. `target` is the plan's target of every dof, `command` and `velocity`
     /// what the executor is about to send (rate-limited); the hand entries are replaced by what
-    /// the firmware sends. `limits` are the force limits of this tick (fraction of rated, in
-    /// [`Self::dofs`] order), or `None` for [`Rh56Options::force_limit`].
+    /// the firmware sends. Every actuator stops at [`Rh56Options::force_limit`]. A hand
+    /// actuator closes towards larger joint values (the robot description's convention: 0 open,
+    /// its upper limit closed), so a target above the command is a closing one.
     pub fn tick(
         &mut self,
         world: &World,
         target: &[f64],
-        limits: Option<&[f64]>,
         command: &mut [f64],
         velocity: &mut [f64],
     ) {
@@ -275,10 +275,7 @@ impl Rh56Controller {
             // The reading the firmware acts on now: `lag` ticks old (the oldest one kept
             // while an episode is younger than the latency).
             let seen = h[0];
-            let limit = limits
-                .and_then(|l| l.get(i).copied())
-                .unwrap_or(self.opts.force_limit);
-            let reached = seen >= limit;
+            let reached = seen >= self.opts.force_limit;
             match self.status[i] {
                 DriveStatus::Moving => {
                     let closing = target[d] >= command[d] - SAME_COMMAND;

@@ -1318,21 +1318,6 @@ impl World {
         tau.clamp(-max, max)
     }
 
-    /// The force limit [N·m] of the position motor of configuration index `dof` (infinite
-    /// when it has none).
-    pub fn dof_motor_max_force(&self, dof: usize) -> f64 {
-        self.dof_motor(dof)
-            .and_then(|m| {
-                let (mb, link_id) = self.pw.multibody_joints.get(m.handle)?;
-                mb.link(link_id)?
-                    .joint
-                    .data
-                    .motor(m.axis)
-                    .map(|x| x.max_force as f64)
-            })
-            .unwrap_or(f64::INFINITY)
-    }
-
     /// Sets the force limit [N·m] of the position motor of configuration index `dof` (its
     /// source joint's; mimic joints keep theirs). A hand drive that stops and locks holds
     /// more than it can push with (see [`crate::rh56`]).

@@ -45,6 +45,24 @@ fn closing_plan(
     (setup.world, plan, close)
 }
 
+/// Plays `plan` with the hand controller at `opts`, recording every control tick.
+fn play_with_controller(
+    world: &mut scenes::world::World,
+    plan: &RobotPlan,
+    opts: Rh56Options,
+) -> scenes::executor::EpisodeLog {
+    execute(
+        world,
+        plan,
+        &ExecOptions {
+            record_every: 1,
+            hand: Some(opts),
+            ..ExecOptions::default()
+        },
+    )
+    .expect("plays")
+}
+
 fn heavy_block() -> GraspScenario {
     // 50 kg: seven newtons at a fingertip do not move it, so it is a rigid block.
     GraspScenario {
@@ -81,16 +99,7 @@ fn a_finger_closing_on_a_rigid_block_stops_at_its_force_limit_and_holds() {
     let target = plan.targets.last().unwrap()[index_dof];
     let speed = world.robot().kinematics.dof_joint(index_dof).velocity * opts.speed;
     let bound = overshoot_bound(&world, speed, &opts);
-    let log = execute(
-        &mut world,
-        &plan,
-        &ExecOptions {
-            record_every: 1,
-            hand: Some(opts),
-            ..ExecOptions::default()
-        },
-    )
-    .expect("plays");
+    let log = play_with_controller(&mut world, &plan, opts);
     assert!(log.health.is_none(), "{:?}", log.health);
     let reading: Vec<f64> = log
         .frames
@@ -141,16 +150,7 @@ fn a_fast_closure_overshoots_more_than_a_slow_one() {
     };
     let peak = |close_time: f64| {
         let (mut world, plan, _) = closing_plan(&heavy_block(), close_time, 1.0);
-        let log = execute(
-            &mut world,
-            &plan,
-            &ExecOptions {
-                record_every: 1,
-                hand: Some(opts),
-                ..ExecOptions::default()
-            },
-        )
-        .expect("plays");
+        let log = play_with_controller(&mut world, &plan, opts);
         log.frames
             .iter()
             .map(|f| f.hand_force[RIGHT_INDEX])
@@ -187,19 +187,14 @@ fn a_finger_closing_on_nothing_reaches_its_target() {
         targets,
         phases: vec![],
     };
-    let log = execute(
+    let log = play_with_controller(
         &mut world,
         &plan,
-        &ExecOptions {
-            record_every: 1,
-            hand: Some(Rh56Options {
-                force_limit: 0.3,
-                ..Rh56Options::default()
-            }),
-            ..ExecOptions::default()
+        Rh56Options {
+            force_limit: 0.3,
+            ..Rh56Options::default()
         },
-    )
-    .expect("plays");
+    );
     let last = log.frames.last().unwrap();
     for (i, &d) in right.iter().enumerate() {
         assert!(

@@ -51,7 +51,18 @@ fn median(mut v: Vec<f64>) -> Option<f64> {
 }
 
 impl ArmMap {
+    /// The map of an observed demonstration (what a method may read).
     pub fn new(demo: &ObservedDemo, robot: &RobotModel) -> Option<Self> {
+        Self::from_bodies(demo.frames().iter().map(|f| f.body()), robot)
+    }
+
+    /// The map of any sequence of body keypoint frames ([`scenes::human::BODY_KEYPOINTS`]
+    /// order): the same construction as [`ArmMap::new`], used by the harness on the true
+    /// demonstration for its method-independent arm metrics. `None` without frames.
+    pub fn from_bodies<'a>(
+        bodies: impl Iterator<Item = &'a [Point3<f64>]> + Clone,
+        robot: &RobotModel,
+    ) -> Option<Self> {
         let home = robot.kinematics.fk(&robot.home_configuration());
         let mut out = ArmMap {
             human_shoulder: [Point3::origin(); 2],
@@ -66,16 +77,12 @@ impl ArmMap {
                 + (p(c.wrist) - p(c.elbow)).norm()
                 + (p(c.hand_base) - p(c.wrist)).norm();
             let s = shoulder_index(side);
-            let frames = demo.frames();
-            let coord = |k: usize| median(frames.iter().map(|f| f.body()[s][k]).collect());
+            let coord = |k: usize| median(bodies.clone().map(|b| b[s][k]).collect());
             out.human_shoulder[h] = Point3::new(coord(0)?, coord(1)?, coord(2)?);
             let human_len = median(
-                frames
-                    .iter()
-                    .map(|f| {
-                        let b = f.body();
-                        (b[s + 1] - b[s]).norm() + (b[s + 2] - b[s + 1]).norm()
-                    })
+                bodies
+                    .clone()
+                    .map(|b| (b[s + 1] - b[s]).norm() + (b[s + 2] - b[s + 1]).norm())
                     .collect(),
             )?;
             out.robot_shoulder[h] = p(c.shoulder);
@@ -84,6 +91,7 @@ impl ArmMap {
         Some(out)
     }
 
+    /// A human point mapped into the robot's frame for `side`.
     pub fn point(&self, side: Side, p: &Point3<f64>) -> Point3<f64> {
         let h = side_index(side);
         self.robot_shoulder[h] + (p - self.human_shoulder[h]) * self.scale[h]

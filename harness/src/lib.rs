@@ -8,8 +8,10 @@
 pub mod check;
 pub mod demo;
 pub mod merge;
+pub mod metric_tests;
 pub mod metrics;
 pub mod paper;
+pub mod plan_compare;
 pub mod progress;
 pub mod record;
 pub mod replay;
@@ -18,4 +20,5 @@ pub mod run;
 pub mod scene;
 pub mod selfcheck;
 pub mod source_hash;
+pub mod stats;
 pub mod trial;

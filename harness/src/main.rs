@@ -62,9 +62,16 @@ enum Command {
         /// First trial index.
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// Fig. 5's tasks, comma-separated.
+        /// Fig. 5's tasks, comma-separated (empty: no Fig. 5 trials).
         #[arg(long, default_value = "fruit_place,pour_water,drawer_close")]
         fig5_tasks: String,
+        /// Table I's methods, comma-separated (default: every registered one of okami, orion,
+        /// objretarget, direct); the ablations and Fig. 5 need objretarget.
+        #[arg(long)]
+        methods: Option<String>,
+        /// `default`, `ideal` or a perception TOML file, as for `objr run`.
+        #[arg(long, default_value = "default")]
+        perception: String,
         /// Worker threads (results do not depend on it); default: all cores.
         #[arg(long)]
         threads: Option<usize>,
@@ -248,10 +255,13 @@ fn split_list(s: &str) -> Vec<String> {
         .collect()
 }
 
+#[allow(clippy::too_many_arguments)]
 fn paper(
     trials: u64,
     seed: u64,
     fig5_tasks: &str,
+    methods: Option<&str>,
+    perception: &str,
     threads_arg: Option<usize>,
     resume: bool,
     shard: Option<&str>,
@@ -266,6 +276,31 @@ fn paper(
         return fail(e);
     }
     let mut config = harness::paper::PaperConfig::new(trials, seed, split_list(fig5_tasks));
+    if let Some(m) = methods {
+        let registered = &config.methods;
+        let asked = split_list(m);
+        if let Some(bad) = asked.iter().find(|x| !registered.contains(x)) {
+            return fail(harness::run::RunError::BadInput(format!(
+                "--methods: '{bad}' is not a registered Table I method (expected some of: {})",
+                registered.join(", ")
+            )));
+        }
+        if asked.is_empty() {
+            return fail(harness::run::RunError::BadInput(
+                "--methods: expected at least one method".into(),
+            ));
+        }
+        // In Table I's order, whatever order they were given in.
+        config.methods.retain(|x| asked.contains(x));
+    }
+    config.perception = match tasks::perception::PerceptionConfig::load(perception) {
+        Ok(p) => p,
+        Err(e) => {
+            return fail(harness::run::RunError::BadInput(format!(
+                "--perception: {e}"
+            )));
+        }
+    };
     config.shard = match shard.map(harness::run::parse_shard).transpose() {
         Ok(Some(s)) => s,
         Ok(None) => match harness::run::shard_from_env() {
@@ -520,6 +555,8 @@ fn main() -> ExitCode {
             trials,
             seed,
             fig5_tasks,
+            methods,
+            perception,
             threads,
             resume,
             shard,
@@ -528,6 +565,8 @@ fn main() -> ExitCode {
             trials,
             seed,
             &fig5_tasks,
+            methods.as_deref(),
+            &perception,
             threads,
             resume,
             shard.as_deref(),

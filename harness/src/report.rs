@@ -15,12 +15,19 @@
 //!   bars with Wilson whiskers.
 //! - `mcnemar.md`/`.csv`: every pair of Table I methods, and each ablation against the full
 //!   method, on the trials both ran (same task, demonstrator and trial index).
+//! - `metric_tests.csv` (and its section of `report.md`): the same comparisons on every metric
+//!   column, as mean paired differences with bootstrap intervals and Wilcoxon p-values
+//!   ([`crate::metric_tests`]).
 //!
 //! Metric means are over the trials that have a value (a trial with no grasp has no slip)
 //! and exclude `physics_invalid` trials (their episode was cut short); each cell says how many
 //! trials it averages. Every artifact is written atomically.
 
-use crate::run::{COLUMNS, RunError, read_csv, write_atomic};
+use crate::metric_tests::{
+    CSV_COLUMNS as METRIC_TEST_COLUMNS, MetricTest, compare, csv_row, direction, format_p,
+};
+use crate::run::{COLUMNS, RunError, read_csv_any, write_atomic};
+use crate::stats::BOOTSTRAP_RESAMPLES;
 use crate::trial::TrialKey;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -41,45 +48,20 @@ pub const FIG5_TASKS: [&str; 3] = ["fruit_place", "pour_water", "drawer_close"];
 /// The paper's Table I methods, in its column order.
 pub const PAPER_METHODS: [&str; 3] = ["okami", "orion", "objretarget"];
 
-/// z for a two-sided 95 % interval.
-const Z95: f64 = 1.959_963_984_540_054;
+pub use crate::stats::{mcnemar_exact, wilson};
 
-/// The Wilson score interval of k successes in n trials (95 %): `(centre ± half-width)` with
-/// centre (p̂ + z²/2n)/(1 + z²/n) and half-width z·√(p̂(1−p̂)/n + z²/4n²)/(1 + z²/n). `(0, 1)`
-/// for n = 0.
-pub fn wilson(k: u64, n: u64) -> (f64, f64) {
-    if n == 0 {
-        return (0.0, 1.0);
-    }
-    let (k, n) = (k as f64, n as f64);
-    let p = k / n;
-    let z2 = Z95 * Z95;
-    let d = 1.0 + z2 / n;
-    let c = (p + z2 / (2.0 * n)) / d;
-    let h = Z95 * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt() / d;
-    ((c - h).max(0.0), (c + h).min(1.0))
-}
-
-/// The exact two-sided McNemar p-value for `b` and `c` discordant pairs: the binomial test of
-/// b against Binomial(b + c, ½), p = min(1, 2·P[X ≤ min(b, c)]). 1 when there are none.
-pub fn mcnemar_exact(b: u64, c: u64) -> f64 {
-    let n = b + c;
-    if n == 0 {
-        return 1.0;
-    }
-    let k = b.min(c);
-    // Σ_{i≤k} C(n, i) / 2ⁿ in logs (n can be a few hundred).
-    let ln_half_n = -(n as f64) * std::f64::consts::LN_2;
-    let mut ln_c = 0.0; // ln C(n, 0)
-    let mut sum = 0.0;
-    for i in 0..=k {
-        if i > 0 {
-            ln_c += ((n - i + 1) as f64).ln() - (i as f64).ln();
-        }
-        sum += (ln_c + ln_half_n).exp();
-    }
-    (2.0 * sum).min(1.0)
-}
+/// The `trials.csv` metric columns the report reads, in [`TrialRow::metrics`] order.
+pub const METRIC_COLUMNS: [&str; 9] = [
+    "slip_m",
+    "geom_consistency",
+    "mpjpe_m",
+    "quat_rad",
+    "frechet_m",
+    "elbow_plane_rad",
+    "track_mpjpe_m",
+    "track_quat_rad",
+    "track_frechet_m",
+];
 
 /// One trial as the report reads it.
 #[derive(Debug, Clone, PartialEq)]
@@ -87,8 +69,8 @@ pub struct TrialRow {
     pub key: TrialKey,
     pub success: bool,
     pub failure: String,
-    /// slip_m, geom_consistency, mpjpe_m, quat_rad, frechet_m.
-    pub metrics: [Option<f64>; 5],
+    /// The metric columns, in [`METRIC_COLUMNS`] order.
+    pub metrics: [Option<f64>; METRIC_COLUMNS.len()],
 }
 
 fn col(name: &str) -> usize {
@@ -100,8 +82,14 @@ fn col(name: &str) -> usize {
 
 /// Reads `DIR/trials.csv` into report rows; bad cells are errors naming the row and column.
 pub fn load(dir: &Path) -> Result<Vec<TrialRow>, RunError> {
+    load_any(dir).map(|l| l.0)
+}
+
+/// [`load`], also accepting the older 25-column `trials.csv` ([`crate::run::COLUMNS_V1`]);
+/// the second value says the file had that layout (its human-yardstick cells are empty).
+pub fn load_any(dir: &Path) -> Result<(Vec<TrialRow>, bool), RunError> {
     let path = dir.join("trials.csv");
-    let rows = read_csv(&path)?;
+    let (rows, older) = read_csv_any(&path)?;
     let bad = |i: usize, c: &str, v: &str, want: &str| {
         RunError::BadInput(format!(
             "{}: row {}: column {c} = '{v}': expected {want}",
@@ -109,13 +97,6 @@ pub fn load(dir: &Path) -> Result<Vec<TrialRow>, RunError> {
             i + 1
         ))
     };
-    let metric_cols = [
-        "slip_m",
-        "geom_consistency",
-        "mpjpe_m",
-        "quat_rad",
-        "frechet_m",
-    ];
     rows.iter()
         .enumerate()
         .map(|(i, r)| {
@@ -125,8 +106,8 @@ pub fn load(dir: &Path) -> Result<Vec<TrialRow>, RunError> {
                 "false" => false,
                 _ => return Err(bad(i, "success", s, "true or false")),
             };
-            let mut metrics = [None; 5];
-            for (m, c) in metrics.iter_mut().zip(metric_cols) {
+            let mut metrics = [None; METRIC_COLUMNS.len()];
+            for (m, c) in metrics.iter_mut().zip(METRIC_COLUMNS) {
                 let v = &r.0[col(c)];
                 if !v.is_empty() {
                     *m = Some(
@@ -138,13 +119,14 @@ pub fn load(dir: &Path) -> Result<Vec<TrialRow>, RunError> {
                 }
             }
             Ok(TrialRow {
-                key: r.key().expect("read_csv checked the key"),
+                key: r.key().expect("read_csv_any checked the key"),
                 success,
                 failure: r.0[col("failure")].clone(),
                 metrics,
             })
         })
-        .collect()
+        .collect::<Result<Vec<_>, _>>()
+        .map(|rows| (rows, older))
 }
 
 /// Success count of a set of rows.
@@ -622,7 +604,16 @@ pub fn paired(a_name: &str, a: &[&TrialRow], b_name: &str, b: &[&TrialRow]) -> P
     }
 }
 
-fn mcnemar_report(rows: &[TrialRow], opts: &ReportOptions, methods: &[String]) -> (String, String) {
+/// One paired comparison: (A's name, A's rows, B's name, B's rows).
+type Comparison<'a> = (String, Vec<&'a TrialRow>, String, Vec<&'a TrialRow>);
+
+/// The comparisons the paired tests make: every pair of the given methods (variant full), then
+/// ObjRetarget's full method against each of its variants present, at the table demonstrator.
+fn comparisons<'a>(
+    rows: &'a [TrialRow],
+    opts: &ReportOptions,
+    methods: &[String],
+) -> Vec<Comparison<'a>> {
     let select = |m: &str, v: &str| -> Vec<&TrialRow> {
         rows.iter()
             .filter(|r| {
@@ -630,10 +621,10 @@ fn mcnemar_report(rows: &[TrialRow], opts: &ReportOptions, methods: &[String]) -
             })
             .collect()
     };
-    let mut tests = vec![];
+    let mut out = vec![];
     for (i, a) in methods.iter().enumerate() {
         for b in &methods[i + 1..] {
-            tests.push(paired(a, &select(a, "full"), b, &select(b, "full")));
+            out.push((a.clone(), select(a, "full"), b.clone(), select(b, "full")));
         }
     }
     let variants: BTreeSet<&str> = rows
@@ -642,13 +633,21 @@ fn mcnemar_report(rows: &[TrialRow], opts: &ReportOptions, methods: &[String]) -
         .map(|r| r.key.variant.as_str())
         .collect();
     for v in variants {
-        tests.push(paired(
-            "objretarget/full",
-            &select("objretarget", "full"),
-            &format!("objretarget/{v}"),
-            &select("objretarget", v),
+        out.push((
+            "objretarget/full".into(),
+            select("objretarget", "full"),
+            format!("objretarget/{v}"),
+            select("objretarget", v),
         ));
     }
+    out
+}
+
+fn mcnemar_report(rows: &[TrialRow], opts: &ReportOptions, methods: &[String]) -> (String, String) {
+    let tests: Vec<Paired> = comparisons(rows, opts, methods)
+        .iter()
+        .map(|(a, ar, b, br)| paired(a, ar, b, br))
+        .collect();
     let mut md = format!(
         "### Paired comparisons (exact McNemar, demonstrator {})\n\n",
         opts.demonstrator
@@ -718,6 +717,71 @@ fn mcnemar_report(rows: &[TrialRow], opts: &ReportOptions, methods: &[String]) -
         &csv_rows,
     );
     (md, csv)
+}
+
+/// The paired metric differences (`metric_tests.{md,csv}`; see [`crate::metric_tests`]).
+fn metric_tests_report(
+    rows: &[TrialRow],
+    opts: &ReportOptions,
+    methods: &[String],
+) -> (String, String) {
+    let tests: Vec<Vec<MetricTest>> = comparisons(rows, opts, methods)
+        .iter()
+        .map(|(a, ar, b, br)| compare(a, ar, b, br))
+        .filter(|t| !t.is_empty())
+        .collect();
+    let mut md = format!(
+        "### Paired metric differences (B − A, demonstrator {})\n\n\
+         Per comparison and metric: the trials both ran with a value (same task, demonstrator \
+         and trial index: the same layout and observations), the means, the mean paired \
+         difference B − A with its percentile bootstrap 95 % interval ({} resamples, fixed \
+         seed), and the two-sided Wilcoxon signed-rank p. The verdict follows the interval; \
+         below 6 pairs there is none. `mpjpe_m`, `quat_rad`, `frechet_m` \
+         and `elbow_plane_rad` measure the executed arm against the true human demonstration \
+         mapped onto the robot by one fixed map; the `track_*` columns against the method's own \
+         reference. An interval that contains 0 is reported as no measurable difference.\n\n",
+        opts.demonstrator, BOOTSTRAP_RESAMPLES
+    );
+    if tests.is_empty() {
+        md += "No paired metric values in this run.\n";
+    }
+    let header: Vec<String> = [
+        "Metric",
+        "Pairs",
+        "A",
+        "B",
+        "B − A [95 % bootstrap]",
+        "Wilcoxon p",
+        "Verdict",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let mut csv_rows = vec![];
+    for group in &tests {
+        md += &format!("**{}** (A) vs **{}** (B)\n\n", group[0].a, group[0].b);
+        let md_rows: Vec<Vec<String>> = group
+            .iter()
+            .map(|t| {
+                vec![
+                    format!("`{}`", t.metric),
+                    t.pairs.to_string(),
+                    format!("{:.4}", t.mean_a),
+                    format!("{:.4}", t.mean_b),
+                    format!(
+                        "{:+.4} [{:+.4}, {:+.4}]",
+                        t.mean_diff, t.interval.0, t.interval.1
+                    ),
+                    format_p(t.p_value),
+                    direction(t).into(),
+                ]
+            })
+            .collect();
+        md += &md_table(&header, &md_rows);
+        md += "\n";
+        csv_rows.extend(group.iter().map(csv_row));
+    }
+    (md, csv_text(&METRIC_TEST_COLUMNS, &csv_rows))
 }
 
 /// Fig. 5's data: (task, demonstrator, successes, trials).
@@ -895,7 +959,7 @@ pub struct ReportFiles {
 
 /// Builds every table and the figure from `DIR/trials.csv` and writes them into `out`.
 pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFiles, RunError> {
-    let rows = load(dir)?;
+    let (rows, older) = load_any(dir)?;
     let paper = paper_values();
     let (t1, methods) = table1(&rows, opts, &paper);
     let t2 = ablation_table(
@@ -928,6 +992,7 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
         &paper.table3,
     );
     let (mc_md, mc_csv) = mcnemar_report(&rows, opts, &methods);
+    let (mt_md, mt_csv) = metric_tests_report(&rows, opts, &methods);
     let f5 = fig5_data(&rows, opts);
     let svg = fig5_svg(&f5, &opts.fig5_tasks).map_err(|e| RunError::Io(format!("fig5: {e}")))?;
     let f5_csv = csv_text(
@@ -976,7 +1041,15 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
             .collect();
         f5_md += &md_table(&header, &r);
     }
-    let markdown = [t1.md.as_str(), &t2.md, &t3.md, &f5_md, &mc_md].join("\n");
+    let mut markdown = [t1.md.as_str(), &t2.md, &t3.md, &f5_md, &mc_md, &mt_md].join("\n");
+    if older {
+        markdown = format!(
+            "> This `trials.csv` was written before the arm metrics were measured against the \
+             mapped true human (25 columns): its `mpjpe_m`, `quat_rad` and `frechet_m` were the \
+             tracking errors, shown here as `track_*`, and Table III's arm columns are empty. \
+             Run it again to fill them.\n\n{markdown}"
+        );
+    }
     std::fs::create_dir_all(out).map_err(|e| RunError::Io(format!("{}: {e}", out.display())))?;
     let mut files = vec![];
     fig5_png(&f5, &opts.fig5_tasks, &out.join("fig5.png"))
@@ -996,6 +1069,7 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
     put("fig5.csv", f5_csv.as_bytes())?;
     put("mcnemar.md", mc_md.as_bytes())?;
     put("mcnemar.csv", mc_csv.as_bytes())?;
+    put("metric_tests.csv", mt_csv.as_bytes())?;
     put("report.md", markdown.as_bytes())?;
     Ok(ReportFiles { files, markdown })
 }
@@ -1003,41 +1077,6 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn wilson_matches_the_computed_table() {
-        // The n = 20 rows of the harness research report's computed table (3 decimals).
-        for (k, lo, hi) in [
-            (0, 0.000, 0.161),
-            (4, 0.081, 0.416),
-            (10, 0.299, 0.701),
-            (14, 0.481, 0.855),
-            (16, 0.584, 0.919),
-            (18, 0.699, 0.972),
-            (20, 0.839, 1.000),
-        ] {
-            let (a, b) = wilson(k, 20);
-            assert!(
-                (a - lo).abs() < 5e-4 && (b - hi).abs() < 5e-4,
-                "{k}: {a} {b}"
-            );
-        }
-        assert_eq!(wilson(0, 0), (0.0, 1.0));
-    }
-
-    #[test]
-    fn mcnemar_exact_on_hand_computed_cases() {
-        // b = 0, c = 5: 2 · (1/32) = 0.0625.
-        assert!((mcnemar_exact(0, 5) - 0.0625).abs() < 1e-12);
-        // b = 1, c = 6: 2 · (1 + 7)/128 = 0.125.
-        assert!((mcnemar_exact(6, 1) - 0.125).abs() < 1e-12);
-        // Balanced: 1.
-        assert_eq!(mcnemar_exact(3, 3), 1.0);
-        assert_eq!(mcnemar_exact(0, 0), 1.0);
-        // Large n stays finite: b = 0, c = 200 → 2^-199.
-        let p = mcnemar_exact(0, 200);
-        assert!(p > 0.0 && (p.log2() + 199.0).abs() < 1e-9, "{p}");
-    }
 
     fn row(task: &str, method: &str, variant: &str, trial: u64, success: bool) -> TrialRow {
         TrialRow {
@@ -1050,7 +1089,11 @@ mod tests {
             },
             success,
             failure: if success { "" } else { "missed_grasp" }.into(),
-            metrics: [Some(0.01 * trial as f64), None, None, None, None],
+            metrics: {
+                let mut m = [None; METRIC_COLUMNS.len()];
+                m[0] = Some(0.01 * trial as f64);
+                m
+            },
         }
     }
 

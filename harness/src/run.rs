@@ -78,7 +78,7 @@ pub fn ablations() -> Vec<&'static str> {
 }
 
 /// The column names of `trials.csv`.
-pub const COLUMNS: [&str; 25] = [
+pub const COLUMNS: [&str; 29] = [
     "task",
     "method",
     "variant",
@@ -97,6 +97,10 @@ pub const COLUMNS: [&str; 25] = [
     "mpjpe_m",
     "quat_rad",
     "frechet_m",
+    "elbow_plane_rad",
+    "track_mpjpe_m",
+    "track_quat_rad",
+    "track_frechet_m",
     "sim_s",
     "stage_names",
     "plan_error",
@@ -156,6 +160,10 @@ impl Row {
             metric(r.metrics.mpjpe_m),
             metric(r.metrics.quat_rad),
             metric(r.metrics.frechet_m),
+            metric(r.metrics.elbow_plane_rad),
+            metric(r.metrics.track_mpjpe_m),
+            metric(r.metrics.track_quat_rad),
+            metric(r.metrics.track_frechet_m),
             format!("{:.4}", r.sim_s),
             names.join(";"),
             r.plan_error.clone().unwrap_or_default(),
@@ -346,8 +354,71 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
     std::fs::rename(&tmp, path).map_err(|e| io(path, e))
 }
 
-/// Reads the rows of an existing `trials.csv` (for `--resume` and `merge`).
+/// The `trials.csv` columns written before the arm metrics got the human yardstick (issue 32):
+/// 25 columns, whose `mpjpe_m`, `quat_rad` and `frechet_m` were the tracking errors that are
+/// now `track_*`.
+pub const COLUMNS_V1: [&str; 25] = [
+    "task",
+    "method",
+    "variant",
+    "demonstrator",
+    "trial",
+    "seed",
+    "success",
+    "success_once",
+    "stage_1",
+    "stage_2",
+    "stage_3",
+    "stage_4",
+    "failure",
+    "slip_m",
+    "geom_consistency",
+    "mpjpe_m",
+    "quat_rad",
+    "frechet_m",
+    "sim_s",
+    "stage_names",
+    "plan_error",
+    "health",
+    "plan_wall_s",
+    "sim_wall_s",
+    "total_wall_s",
+];
+
+/// A [`COLUMNS_V1`] row in today's layout: its tracking errors under the `track_*` names,
+/// the human-yardstick columns empty.
+fn upgrade_v1(old: Vec<String>) -> Vec<String> {
+    COLUMNS
+        .iter()
+        .map(|c| {
+            let from = match *c {
+                "mpjpe_m" | "quat_rad" | "frechet_m" | "elbow_plane_rad" => None,
+                "track_mpjpe_m" => Some("mpjpe_m"),
+                "track_quat_rad" => Some("quat_rad"),
+                "track_frechet_m" => Some("frechet_m"),
+                other => Some(other),
+            };
+            from.and_then(|f| COLUMNS_V1.iter().position(|v| *v == f))
+                .map(|i| old[i].clone())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+/// Reads the rows of an existing `trials.csv` (for `--resume`, `merge` and `check`): only
+/// today's layout, since a resumed or merged run must not mix rows measured two ways.
 pub fn read_csv(path: &Path) -> Result<Vec<Row>, RunError> {
+    read_csv_with(path, false).map(|r| r.0)
+}
+
+/// Reads a `trials.csv` for a report: today's layout, or the older [`COLUMNS_V1`] one
+/// converted by moving its tracking errors to the `track_*` columns (the second value is
+/// `true` then, and the human-yardstick columns are empty).
+pub fn read_csv_any(path: &Path) -> Result<(Vec<Row>, bool), RunError> {
+    read_csv_with(path, true)
+}
+
+fn read_csv_with(path: &Path, allow_v1: bool) -> Result<(Vec<Row>, bool), RunError> {
     let mut r = csv::Reader::from_path(path).map_err(|e| io(path, e))?;
     let header: Vec<String> = r
         .headers()
@@ -355,7 +426,16 @@ pub fn read_csv(path: &Path) -> Result<Vec<Row>, RunError> {
         .iter()
         .map(String::from)
         .collect();
-    if header != COLUMNS {
+    let v1 = header == COLUMNS_V1;
+    if v1 && !allow_v1 {
+        return Err(RunError::BadInput(format!(
+            "{}: written by an objr before the human-yardstick arm metrics (25 columns, no \
+             elbow_plane_rad or track_* columns): run it again into a new directory (objr report \
+             still reads it)",
+            path.display()
+        )));
+    }
+    if header != COLUMNS && !v1 {
         return Err(RunError::BadInput(format!(
             "{}: header {:?}, expected {:?}",
             path.display(),
@@ -363,21 +443,28 @@ pub fn read_csv(path: &Path) -> Result<Vec<Row>, RunError> {
             COLUMNS
         )));
     }
+    let width = if v1 { COLUMNS_V1.len() } else { COLUMNS.len() };
     let mut rows = vec![];
     for (i, rec) in r.records().enumerate() {
         let rec = rec.map_err(|e| io(path, e))?;
-        let row = Row(rec.iter().map(String::from).collect());
-        if row.key().is_none() || row.0.len() != COLUMNS.len() {
+        let cells: Vec<String> = rec.iter().map(String::from).collect();
+        let ok_width = cells.len() == width;
+        let row = Row(if v1 && ok_width {
+            upgrade_v1(cells)
+        } else {
+            cells
+        });
+        if row.key().is_none() || !ok_width {
             return Err(RunError::BadInput(format!(
                 "{}: row {}: not a trial row (expected {} columns with a numeric trial)",
                 path.display(),
                 i + 1,
-                COLUMNS.len()
+                width
             )));
         }
         rows.push(row);
     }
-    Ok(rows)
+    Ok((rows, v1))
 }
 
 /// Writes rows as `trials.csv` (atomically).

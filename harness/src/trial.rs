@@ -95,8 +95,19 @@ pub fn run_trial(
     run_trial_episode(key, task, method, demo, perception, robot, ablations).map(|r| r.0)
 }
 
-/// Runs one trial and also returns its episode (`None` when the method produced no plan).
-pub fn run_trial_episode(
+/// A trial's world and its method's plan, before anything is played.
+pub struct PlannedTrial {
+    pub scene: tasks::task::TaskScene,
+    /// The layout seed (from task and trial).
+    pub seed: u64,
+    /// The method's plan (its reference validated), or why it produced none.
+    pub planned: Result<baselines::MethodOutput, baselines::MethodError>,
+    pub plan_wall_s: f64,
+}
+
+/// Builds the trial's world at its layout, lets perception observe the demonstration and the
+/// scene, and asks the method for a plan: everything of a trial before the physics.
+pub fn plan_trial(
     key: &TrialKey,
     task: &dyn Task,
     method: &dyn Retargeter,
@@ -104,7 +115,7 @@ pub fn run_trial_episode(
     perception: &PerceptionConfig,
     robot: &Arc<scenes::robot::RobotModel>,
     ablations: &[String],
-) -> Result<(TrialResult, Option<Episode>), TrialError> {
+) -> Result<PlannedTrial, TrialError> {
     let physics = scenes::config::PhysicsConfig::default();
     let layout = task
         .sample_layout(robot, key.trial)
@@ -112,7 +123,7 @@ pub fn run_trial_episode(
             key: key.to_string(),
             source,
         })?;
-    let mut scene = task
+    let scene = task
         .build(robot.clone(), physics.clone(), &layout)
         .map_err(|source| TrialError::World {
             key: key.to_string(),
@@ -136,13 +147,37 @@ pub fn run_trial_episode(
             detail,
         }),
     });
+    Ok(PlannedTrial {
+        scene,
+        seed: layout.seed,
+        planned,
+        plan_wall_s,
+    })
+}
+
+/// Runs one trial and also returns its episode (`None` when the method produced no plan).
+pub fn run_trial_episode(
+    key: &TrialKey,
+    task: &dyn Task,
+    method: &dyn Retargeter,
+    demo: &HumanDemo,
+    perception: &PerceptionConfig,
+    robot: &Arc<scenes::robot::RobotModel>,
+    ablations: &[String],
+) -> Result<(TrialResult, Option<Episode>), TrialError> {
+    let PlannedTrial {
+        mut scene,
+        seed,
+        planned,
+        plan_wall_s,
+    } = plan_trial(key, task, method, demo, perception, robot, ablations)?;
     let output = match planned {
         Ok(o) => o,
         Err(e) => {
             return Ok((
                 TrialResult {
                     key: key.clone(),
-                    seed: layout.seed,
+                    seed,
                     outcome: Outcome::all_failed(task.stage_names(), FailureLabel::PlanFailed),
                     success_once: false,
                     plan_error: Some(e.to_string()),
@@ -173,7 +208,7 @@ pub fn run_trial_episode(
     });
     let result = TrialResult {
         key: key.clone(),
-        seed: layout.seed,
+        seed,
         outcome,
         success_once,
         plan_error: None,

@@ -86,6 +86,7 @@ fn tables_hold_counts_intervals_and_paper_values() {
         "fig5.csv",
         "mcnemar.md",
         "mcnemar.csv",
+        "metric_tests.csv",
         "report.md",
     ] {
         assert!(r.files.iter().any(|x| x == f), "{f} not written");
@@ -132,6 +133,34 @@ fn tables_hold_counts_intervals_and_paper_values() {
     );
     assert!(line.contains("fruit_place/1/10"), "{line}");
 
+    // Paired slip: hand-init 0.03 against full 0.01 on all 40 trials: +0.02, an interval of
+    // one point, and 40 tied positive differences: W⁺ = 820 of mean 410 and tie-corrected
+    // variance 40·41·81/24 − (40³ − 40)/48 = 4202.5, z = 6.32, p ≈ 2.5·10⁻¹⁰.
+    let mt = std::fs::read_to_string(d.join("metric_tests.csv")).unwrap();
+    assert!(
+        mt.starts_with("a,b,metric,pairs,mean_a,mean_b,mean_diff,ci_lo,ci_hi,wilcoxon_n,p_value\n")
+    );
+    let line = mt
+        .lines()
+        .find(|l| l.starts_with("objretarget/full,objretarget/hand-init,slip_m,"))
+        .unwrap();
+    assert!(
+        line.starts_with(
+            "objretarget/full,objretarget/hand-init,slip_m,40,1.000000e-2,3.000000e-2,2.000000e-2,2.000000e-2,2.000000e-2,40,"
+        ),
+        "{line}"
+    );
+    let p: f64 = line.rsplit(',').next().unwrap().parse().unwrap();
+    assert!((2.4e-10..2.6e-10).contains(&p), "{p}");
+    let md = std::fs::read_to_string(d.join("report.md")).unwrap();
+    assert!(md.contains("### Paired metric differences"), "{md}");
+    assert!(
+        md.contains(
+            "| `slip_m` | 40 | 0.0100 | 0.0300 | +0.0200 [+0.0200, +0.0200] | 2.5e-10 | B higher |"
+        ),
+        "{md}"
+    );
+
     let fig = std::fs::read_to_string(d.join("fig5.csv")).unwrap();
     assert!(fig.contains("fruit_place,2,18,20"), "{fig}");
     assert!(fig.contains("fruit_place,1,15,20"), "{fig}");
@@ -163,5 +192,51 @@ fn a_bad_cell_is_refused_with_its_row_and_column() {
         "nothing written on bad input"
     );
     // Passed: remove the scratch output (a failing test leaves it to inspect).
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// A `trials.csv` of the 25-column layout written before the human yardstick: the report still
+/// reads it, shows its arm errors as the tracking columns they were, and says so.
+#[test]
+fn an_older_trials_csv_is_reported_with_its_tracking_errors() {
+    let d = dir("v1");
+    let v1 = harness::run::COLUMNS_V1;
+    let mut text = v1.join(",") + "\n";
+    for t in 0..8 {
+        let mut cells = vec![String::new(); v1.len()];
+        let mut set = |c: &str, x: String| {
+            cells[v1.iter().position(|k| *k == c).unwrap()] = x;
+        };
+        set("task", "fruit_place".into());
+        set("method", if t < 4 { "okami" } else { "orion" }.into());
+        set("variant", "full".into());
+        set("demonstrator", "1".into());
+        set("trial", (t % 4).to_string());
+        set("success", "false".into());
+        set("mpjpe_m", format!("{}e-1", 1 + t));
+        text += &(cells.join(",") + "\n");
+    }
+    std::fs::write(d.join("trials.csv"), text).unwrap();
+    // A resume or merge refuses it, naming why.
+    let e = harness::run::read_csv(&d.join("trials.csv"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("before the human-yardstick") && e.contains("trials.csv"),
+        "{e}"
+    );
+    report(&d, &d, &ReportOptions::default()).unwrap();
+    let md = std::fs::read_to_string(d.join("report.md")).unwrap();
+    assert!(
+        md.starts_with("> This `trials.csv` was written before"),
+        "{md}"
+    );
+    // orion's old mpjpe is 0.4 above okami's on each of the 4 paired trials.
+    let mt = std::fs::read_to_string(d.join("metric_tests.csv")).unwrap();
+    assert!(
+        mt.contains("okami,orion,track_mpjpe_m,4,2.500000e-1,6.500000e-1,4.000000e-1,"),
+        "{mt}"
+    );
+    assert!(!mt.contains(",mpjpe_m,"), "{mt}");
     let _ = std::fs::remove_dir_all(&d);
 }

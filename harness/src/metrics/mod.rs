@@ -1,20 +1,31 @@
 //! Trial metrics beyond success, each one function with its definition in its doc comment:
 //! object slip ([`slip_path_length`], [`slip_distance`]), geometric consistency of the contact
 //! tetrahedra ([`tetrahedron_error`], [`geometric_consistency`]), MPJPE ([`mpjpe`]), end-effector
-//! quaternion distance ([`quaternion_distance`]) and the discrete Fréchet distance
-//! ([`discrete_frechet`]); [`evaluate`] computes all of them for one played episode.
+//! quaternion distance ([`quaternion_distance`]), the discrete Fréchet distance
+//! ([`discrete_frechet`]) and the elbow-plane angle ([`yardstick::elbow_plane_angle`]);
+//! [`evaluate`] computes all of them for one played episode.
 //!
 //! Conventions (also in docs/harness.md, "Metrics"):
-//! - The arm metrics compare the *executed* robot (the episode log) with the [`Reference`] the
-//!   method was asked to follow, sampled at the reference's plan times: plan time τ is episode
-//!   time `frames[0].time + τ`, the recorded frame nearest to it is used (task episodes are
-//!   logged at 20 Hz: every `tasks::task::RECORD_EVERY` = 5 control ticks of 10 ms). Samples after the episode's end (a run the health monitor stopped) are dropped.
+//! - Two yardsticks for the arm. The paper's columns (`mpjpe_m`, `quat_rad`, `frechet_m`) and
+//!   `elbow_plane_rad` compare the executed robot with the *true human demonstration* mapped
+//!   onto the robot by one fixed map that no method or variant can change ([`yardstick`]). The
+//!   tracking columns (`track_mpjpe_m`, `track_quat_rad`, `track_frechet_m`) compare it with the
+//!   [`Reference`] the method itself was asked to follow: they say how well execution followed
+//!   the plan's intent, not how human-like the motion was.
+//! - Both are sampled at the reference's samples: plan time τ is episode time
+//!   `frames[0].time + τ`, the recorded frame nearest to it is used (task episodes are logged at
+//!   20 Hz: every `tasks::task::RECORD_EVERY` = 5 control ticks of 10 ms), and the human frame
+//!   of a sample is the demonstration frame the method says the sample follows
+//!   (`Reference::demo_frames`, non-decreasing). Samples after the episode's end (a run the
+//!   health monitor stopped) are dropped.
 //! - Only the arms the human used (any demonstration phase other than idle) count.
 //! - Slip and geometric consistency are computed from the simulated state only (contacts,
 //!   link and object poses); the human side of geometric consistency is the true
 //!   demonstration (the metric asks how well the robot preserved what the human did).
 //! - A metric with nothing to measure (no grasp, no human contact, no sample) is `None` and
 //!   its `trials.csv` cell is empty.
+
+pub mod yardstick;
 
 use baselines::Reference;
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
@@ -68,22 +79,25 @@ pub fn discrete_frechet(p: &[Point3<f64>], q: &[Point3<f64>]) -> Option<f64> {
     row.last().copied()
 }
 
-/// Shoulder, elbow and wrist positions of one arm [m].
+/// Shoulder, elbow and wrist positions of one arm [m] (a method's [`Reference`] keypoints).
 pub type ArmKeypoints = [Point3<f64>; 3];
 
-/// Mean per-joint position error [m]: the mean, over every sample and keypoint, of the
-/// Euclidean distance between robot and reference keypoints. No alignment is applied: both
-/// are in the robot's world frame (the reference is the human arm mapped onto the robot's
-/// shoulder by the method). `None` without samples.
-pub fn mpjpe(pairs: &[(ArmKeypoints, ArmKeypoints)]) -> Option<f64> {
-    if pairs.is_empty() {
+/// N robot points and the N reference points they are matched with, in the same order.
+pub type PointPair<const N: usize> = ([Point3<f64>; N], [Point3<f64>; N]);
+
+/// Mean per-joint position error [m]: the mean, over every sample and matched point, of the
+/// Euclidean distance between robot and reference points. No alignment is applied: both are
+/// in the robot's world frame (the reference is a human arm already mapped onto the robot's
+/// shoulder). `None` without samples.
+pub fn mpjpe<const N: usize>(pairs: &[PointPair<N>]) -> Option<f64> {
+    if pairs.is_empty() || N == 0 {
         return None;
     }
     let sum: f64 = pairs
         .iter()
         .map(|(r, h)| r.iter().zip(h).map(|(a, b)| (a - b).norm()).sum::<f64>())
         .sum();
-    Some(sum / (3 * pairs.len()) as f64)
+    Some(sum / (N * pairs.len()) as f64)
 }
 
 /// Path length [m] of an object reference point expressed in the hand frame over one
@@ -150,9 +164,20 @@ pub fn adjacent_finger(f: usize) -> usize {
 pub struct Metrics {
     pub slip_m: Option<f64>,
     pub geom_consistency: Option<f64>,
+    /// MPJPE against the mapped true human arm (shoulder, elbow, wrist, palm) [m].
     pub mpjpe_m: Option<f64>,
+    /// Hand-base orientation against the true human hand frame [rad].
     pub quat_rad: Option<f64>,
+    /// Fréchet distance of the palm path against the mapped true human palm path [m].
     pub frechet_m: Option<f64>,
+    /// Mean elbow-plane angle against the mapped true human arm [rad].
+    pub elbow_plane_rad: Option<f64>,
+    /// MPJPE (shoulder, elbow, wrist) against the method's own reference [m].
+    pub track_mpjpe_m: Option<f64>,
+    /// Hand-base orientation against the method's own reference wrist [rad].
+    pub track_quat_rad: Option<f64>,
+    /// Fréchet distance of the hand-base path against the method's own reference wrist path [m].
+    pub track_frechet_m: Option<f64>,
 }
 
 /// Everything [`evaluate`] reads: the played episode, the world after it (robot model and
@@ -166,7 +191,7 @@ pub struct MetricInput<'a> {
 }
 
 /// Sides the human used: any phase other than idle.
-fn active_sides(demo: &HumanDemo) -> Vec<Side> {
+pub fn active_sides(demo: &HumanDemo) -> Vec<Side> {
     SIDES
         .into_iter()
         .filter(|&s| {
@@ -306,10 +331,9 @@ fn human_tetrahedra(
     if kp.len() != HAND_KEYPOINTS {
         return vec![];
     }
-    let palm = [0, 5, 9, 13, 17]
-        .iter()
-        .fold(Vector3::zeros(), |a, &i| a + kp[i].coords)
-        / 5.0;
+    let Some(palm) = yardstick::palm_centre(kp) else {
+        return vec![];
+    };
     let scale = (kp[9] - kp[0]).norm();
     let mut out = vec![];
     for f in 0..5 {
@@ -328,7 +352,7 @@ fn human_tetrahedra(
             f,
             demo.objects[i].name.clone(),
             Tetrahedron {
-                palm: Point3::from(palm),
+                palm,
                 tip,
                 adjacent: kp[FINGERTIPS[adjacent_finger(f)]],
                 contact: q.nearest_point(&frame.objects[i], &tip),
@@ -428,41 +452,68 @@ pub fn geometric_consistency(input: &MetricInput) -> Option<f64> {
 pub fn evaluate(input: &MetricInput) -> Metrics {
     let robot = input.world.robot();
     let r = input.reference;
-    let sides = active_sides(input.demo);
-    let mut kp_pairs = vec![];
-    let mut angles = vec![];
-    let mut frechet = vec![];
+    let demo = input.demo;
+    let sides = active_sides(demo);
+    let map = yardstick::true_arm_map(demo, robot);
+    let mut track_pairs = vec![];
+    let mut track_angles = vec![];
+    let mut track_frechet = vec![];
+    let mut human_pairs = vec![];
+    let mut human_angles = vec![];
+    let mut human_frechet = vec![];
+    let mut plane_angles = vec![];
     for &side in &sides {
         let h = hand_index(side);
         let c = robot.side(side);
-        let mut robot_path = vec![];
-        let mut ref_path = vec![];
+        let (mut robot_path, mut ref_path) = (vec![], vec![]);
+        let (mut robot_palm, mut human_palm) = (vec![], vec![]);
         for (k, &tau) in r.times.iter().enumerate() {
             let Some(frame) = frame_at(input.log, tau) else {
                 break;
             };
             let p = |l: usize| Point3::from(frame.links[l].translation.vector);
+            let base = frame.links[c.hand_base];
             if let Some(kp) = r.arm_keypoints[h].get(k) {
-                kp_pairs.push(([p(c.shoulder), p(c.elbow), p(c.wrist)], *kp));
+                track_pairs.push(([p(c.shoulder), p(c.elbow), p(c.wrist)], *kp));
             }
             if let Some(w) = r.wrists[h].get(k) {
-                let base = frame.links[c.hand_base];
-                angles.push(quaternion_distance(&base.rotation, &w.rotation));
+                track_angles.push(quaternion_distance(&base.rotation, &w.rotation));
                 robot_path.push(Point3::from(base.translation.vector));
                 ref_path.push(Point3::from(w.translation.vector));
             }
+            let human = map.as_ref().and_then(|m| {
+                let f = demo.frames.get(*r.demo_frames.get(k)?)?;
+                Some((yardstick::human_points(f, m, side)?, f.wrists[h].rotation))
+            });
+            if let Some((human, wrist)) = human {
+                let rob = [p(c.shoulder), p(c.elbow), p(c.wrist), p(c.palm_center)];
+                human_pairs.push((rob, human));
+                human_angles.push(quaternion_distance(&base.rotation, &wrist));
+                robot_palm.push(rob[3]);
+                human_palm.push(human[3]);
+                if let Some(a) = yardstick::elbow_plane_angle(&rob, &human) {
+                    plane_angles.push(a);
+                }
+            }
         }
         if let Some(d) = discrete_frechet(&robot_path, &ref_path) {
-            frechet.push(d);
+            track_frechet.push(d);
+        }
+        if let Some(d) = discrete_frechet(&robot_palm, &human_palm) {
+            human_frechet.push(d);
         }
     }
     let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
     Metrics {
         slip_m: slip_distance(input.log, input.world, input.roles),
         geom_consistency: geometric_consistency(input),
-        mpjpe_m: mpjpe(&kp_pairs),
-        quat_rad: mean(&angles),
-        frechet_m: mean(&frechet),
+        mpjpe_m: mpjpe(&human_pairs),
+        quat_rad: mean(&human_angles),
+        frechet_m: mean(&human_frechet),
+        elbow_plane_rad: mean(&plane_angles),
+        track_mpjpe_m: mpjpe(&track_pairs),
+        track_quat_rad: mean(&track_angles),
+        track_frechet_m: mean(&track_frechet),
     }
 }
 
@@ -535,7 +586,7 @@ mod tests {
         // Averages over samples too.
         let got = mpjpe(&[(r, h), (r, r)]).unwrap();
         assert!((got - 0.025).abs() < 1e-12, "{got}");
-        assert_eq!(mpjpe(&[]), None);
+        assert_eq!(mpjpe::<3>(&[]), None);
     }
 
     #[test]

@@ -12,7 +12,6 @@
 use crate::metrics::yardstick::{self, ArmPoints};
 use crate::metrics::{active_sides, mpjpe, quaternion_distance};
 use baselines::Reference;
-use nalgebra::Point3;
 use scenes::executor::RobotPlan;
 use scenes::robot::RobotModel;
 use std::collections::BTreeMap;
@@ -146,12 +145,12 @@ pub fn commanded_yardstick(
         };
         for &side in &sides {
             let c = robot.side(side);
-            let p = |l: usize| Point3::from(poses[l].translation.vector);
             let Some(human) = yardstick::human_points(frame, &map, side) else {
                 continue;
             };
-            let rob = [p(c.shoulder), p(c.elbow), p(c.wrist), p(c.palm_center)];
-            if let Some(a) = yardstick::elbow_plane_angle(&rob, &human) {
+            let rob = yardstick::robot_points(&poses, c);
+            let plane = yardstick::robot_plane_points(&poses, c);
+            if let Some(a) = yardstick::elbow_plane_angle(&plane, &human[..3]) {
                 angles.push(a);
             }
             pairs.push((rob, human));

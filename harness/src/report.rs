@@ -976,7 +976,7 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
         ],
         &paper.table2,
     );
-    let t3 = ablation_table(
+    let mut t3 = ablation_table(
         &rows,
         opts,
         &format!(
@@ -991,6 +991,10 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
         ],
         &paper.table3,
     );
+    t3.md += "MPJPE (shoulder, elbow, wrist, palm), Quat (hand base) and Fréchet (palm path): the \
+              executed arm against the true human demonstration mapped onto the robot by one \
+              fixed map, the same for every variant. The elbow-plane angle and the tracking \
+              errors against each variant's own reference are in `metric_tests.csv`.\n";
     let (mc_md, mc_csv) = mcnemar_report(&rows, opts, &methods);
     let (mt_md, mt_csv) = metric_tests_report(&rows, opts, &methods);
     let f5 = fig5_data(&rows, opts);

@@ -164,7 +164,8 @@ pub fn adjacent_finger(f: usize) -> usize {
 pub struct Metrics {
     pub slip_m: Option<f64>,
     pub geom_consistency: Option<f64>,
-    /// MPJPE against the mapped true human arm (shoulder, elbow, wrist, palm) [m].
+    /// MPJPE against the mapped true human arm (shoulder, elbow, wrist at the hand base, palm)
+    /// [m].
     pub mpjpe_m: Option<f64>,
     /// Hand-base orientation against the true human hand frame [rad].
     pub quat_rad: Option<f64>,
@@ -486,12 +487,13 @@ pub fn evaluate(input: &MetricInput) -> Metrics {
                 Some((yardstick::human_points(f, m, side)?, f.wrists[h].rotation))
             });
             if let Some((human, wrist)) = human {
-                let rob = [p(c.shoulder), p(c.elbow), p(c.wrist), p(c.palm_center)];
+                let rob = yardstick::robot_points(&frame.links, c);
                 human_pairs.push((rob, human));
                 human_angles.push(quaternion_distance(&base.rotation, &wrist));
                 robot_palm.push(rob[3]);
                 human_palm.push(human[3]);
-                if let Some(a) = yardstick::elbow_plane_angle(&rob, &human) {
+                let plane = yardstick::robot_plane_points(&frame.links, c);
+                if let Some(a) = yardstick::elbow_plane_angle(&plane, &human[..3]) {
                     plane_angles.push(a);
                 }
             }

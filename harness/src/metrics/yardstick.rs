@@ -7,16 +7,16 @@
 //! the paper's sentence beside each definition.
 
 use baselines::human_map::ArmMap;
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Isometry3, Point3, Vector3};
 use scenes::description::Side;
 use scenes::human::{HAND_KEYPOINTS, shoulder_index};
-use scenes::robot::RobotModel;
+use scenes::robot::{RobotModel, SideChain};
 use tasks::demo::{DemoFrame, HumanDemo, hand_index};
 
 /// Shoulder, elbow, wrist and palm-centre positions of one arm [m]: the points MPJPE matches.
-/// On the robot they are the origins of the `shoulder`, `elbow`, `wrist` and `palm_center`
-/// links; on the human the body keypoints of shoulder, elbow and wrist and the palm centre of
-/// the hand keypoints ([`palm_centre`]).
+/// On the robot they are the origins of the `shoulder`, `elbow`, `hand_base` and `palm_center`
+/// links ([`robot_points`]); on the human the body keypoints of shoulder, elbow and wrist and
+/// the palm centre of the hand keypoints ([`palm_centre`]).
 pub type ArmPoints = [Point3<f64>; 4];
 
 /// The smallest sine of the angle between upper arm and forearm at which the arm plane
@@ -35,6 +35,19 @@ pub fn palm_centre(kp: &[Point3<f64>]) -> Option<Point3<f64>> {
         .iter()
         .fold(Vector3::zeros(), |a, &i| a + kp[i].coords);
     Some(Point3::from(sum / 5.0))
+}
+
+/// The robot's [`ArmPoints`] from its link poses (see the module doc for the hand base).
+pub fn robot_points(links: &[Isometry3<f64>], c: &SideChain) -> ArmPoints {
+    let p = |l: usize| Point3::from(links[l].translation.vector);
+    [p(c.shoulder), p(c.elbow), p(c.hand_base), p(c.palm_center)]
+}
+
+/// The robot arm's own plane points: shoulder, elbow and wrist centre (the links the RM65's
+/// arm plane passes through, and the ones ObjRetarget's arm-plane term uses).
+pub fn robot_plane_points(links: &[Isometry3<f64>], c: &SideChain) -> [Point3<f64>; 3] {
+    let p = |l: usize| Point3::from(links[l].translation.vector);
+    [p(c.shoulder), p(c.elbow), p(c.wrist)]
 }
 
 /// The map of the true demonstration (see the module doc).
@@ -66,10 +79,14 @@ pub fn arm_plane_normal(s: &Point3<f64>, e: &Point3<f64>, w: &Point3<f64>) -> Op
 }
 
 /// The elbow-plane angle between two arms [rad], in [0, π]: the angle between their oriented
-/// arm-plane normals ([`arm_plane_normal`]). An elbow swung about the shoulder–wrist line by α
-/// gives α; an elbow flipped to the other side of that line gives π. `None` if either arm is
-/// straight.
-pub fn elbow_plane_angle(a: &ArmPoints, b: &ArmPoints) -> Option<f64> {
+/// arm-plane normals ([`arm_plane_normal`]) through shoulder, elbow and wrist (the robot's:
+/// [`robot_plane_points`]; the human's: the first three of its [`ArmPoints`]). An elbow swung
+/// about the shoulder–wrist line by α gives α; an elbow flipped to the other side of that line
+/// gives π. `None` if either arm is straight or has fewer than three points.
+pub fn elbow_plane_angle(a: &[Point3<f64>], b: &[Point3<f64>]) -> Option<f64> {
+    if a.len() < 3 || b.len() < 3 {
+        return None;
+    }
     let na = arm_plane_normal(&a[0], &a[1], &a[2])?;
     let nb = arm_plane_normal(&b[0], &b[1], &b[2])?;
     Some(na.cross(&nb).norm().atan2(na.dot(&nb)))
@@ -92,6 +109,59 @@ mod tests {
         }
         assert_eq!(palm_centre(&kp), Some(pt(2.0, 0.0, 1.0)));
         assert_eq!(palm_centre(&kp[..20]), None);
+    }
+
+    /// A frame whose right shoulder, elbow and wrist are at `arm` and whose right hand
+    /// keypoints all sit at `palm` (so the palm centre is `palm`).
+    fn frame(arm: [Point3<f64>; 3], palm: Point3<f64>) -> DemoFrame {
+        let s = shoulder_index(Side::Right);
+        let mut body = vec![pt(0.0, 0.0, 0.0); scenes::human::BODY_KEYPOINTS.len()];
+        body[s..s + 3].copy_from_slice(&arm);
+        DemoFrame {
+            t: 0.0,
+            body,
+            wrists: [nalgebra::Isometry3::identity(); 2],
+            hands: [vec![], vec![palm; HAND_KEYPOINTS]],
+            hand_poses: [scenes::human::HandPose::open(); 2],
+            objects: vec![],
+            contacts: [[false; 5]; 2],
+        }
+    }
+
+    #[test]
+    fn the_mapped_human_gives_mpjpe_zero_and_a_known_offset_that_offset() {
+        let map = ArmMap {
+            human_shoulder: [pt(0.0, 0.3, 1.4), pt(0.0, -0.2, 1.4)],
+            robot_shoulder: [pt(0.0, 0.27, 0.37), pt(0.0, -0.27, 0.37)],
+            scale: [1.0, 0.8],
+        };
+        let f = frame(
+            [
+                pt(0.0, -0.2, 1.4),
+                pt(0.1, -0.25, 1.1),
+                pt(0.35, -0.2, 1.05),
+            ],
+            pt(0.45, -0.2, 1.05),
+        );
+        let h = human_points(&f, &map, Side::Right).unwrap();
+        // robot_shoulder + 0.8 (p − human_shoulder), by hand.
+        let want = [
+            pt(0.0, -0.27, 0.37),
+            pt(0.08, -0.31, 0.13),
+            pt(0.28, -0.27, 0.09),
+            pt(0.36, -0.27, 0.09),
+        ];
+        for (a, b) in h.iter().zip(&want) {
+            assert!((a - b).norm() < 1e-12, "{a} vs {b}");
+        }
+        // A robot exactly at the mapped human: 0. Every point 3 cm off: 0.03.
+        assert_eq!(crate::metrics::mpjpe(&[(h, h)]), Some(0.0));
+        let off = Vector3::new(0.0, 0.03, 0.0);
+        let moved = h.map(|p| p + off);
+        let got = crate::metrics::mpjpe(&[(moved, h), (h, h)]).unwrap();
+        assert!((got - 0.015).abs() < 1e-12, "{got}");
+        // The left hand has no keypoints in this frame: no points.
+        assert_eq!(human_points(&f, &map, Side::Left), None);
     }
 
     #[test]

@@ -10,7 +10,7 @@
 //! trial; one that changes the plans but not the executed metrics is hidden by execution.
 
 use crate::metrics::yardstick::{self, ArmPoints};
-use crate::metrics::{active_sides, mpjpe, quaternion_distance};
+use crate::metrics::{active_sides, mean, mpjpe, quaternion_distance};
 use baselines::Reference;
 use scenes::executor::RobotPlan;
 use scenes::robot::RobotModel;
@@ -158,7 +158,6 @@ pub fn commanded_yardstick(
             quats.push(quaternion_distance(&poses[c.hand_base].rotation, &wrist));
         }
     }
-    let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
     CommandedYardstick {
         mpjpe_m: mpjpe(&pairs),
         elbow_plane_rad: mean(&angles),

@@ -100,6 +100,11 @@ pub fn mpjpe<const N: usize>(pairs: &[PointPair<N>]) -> Option<f64> {
     Some(sum / (N * pairs.len()) as f64)
 }
 
+/// The arithmetic mean of a metric's samples; `None` without samples.
+pub fn mean(v: &[f64]) -> Option<f64> {
+    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+}
+
 /// Path length [m] of an object reference point expressed in the hand frame over one
 /// continuous grasp: Σ ‖p_ho(t_i) − p_ho(t_{i−1})‖ with p_ho = hand⁻¹ · p_object. A rigidly
 /// held object gives 0 whatever the hand does; an object sliding 1 cm through the fingers
@@ -505,7 +510,6 @@ pub fn evaluate(input: &MetricInput) -> Metrics {
             human_frechet.push(d);
         }
     }
-    let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
     Metrics {
         slip_m: slip_distance(input.log, input.world, input.roles),
         geom_consistency: geometric_consistency(input),

@@ -13,28 +13,48 @@
   </link>
   <link name="left_link1">
     <inertial><origin xyz="0 0 -0.06" rpy="0 0 0"/><mass value="1.51"/><inertia ixx="0.006313687" ixy="0" ixz="0" iyy="0.006313687" iyz="0" izz="0.001528875"/></inertial>
-    <visual><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><capsule radius="0.045" length="0.12"/></geometry></visual>
-    <collision><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><capsule radius="0.045" length="0.12"/></geometry></collision>
+    <visual><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.12"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></visual>
+    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></visual>
+    <collision><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.12"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></collision>
   </link>
   <link name="left_link2">
     <inertial><origin xyz="0.128 0 0" rpy="0 0 0"/><mass value="1.653"/><inertia ixx="0.001457946" ixy="0" ixz="0" iyy="0.016652873" iyz="0" izz="0.016652873"/></inertial>
-    <visual><origin xyz="0.128 0 0" rpy="0 1.570796327 0"/><geometry><capsule radius="0.042" length="0.256"/></geometry></visual>
-    <collision><origin xyz="0.128 0 0" rpy="0 1.570796327 0"/><geometry><capsule radius="0.042" length="0.256"/></geometry></collision>
+    <visual><origin xyz="0.128 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.042" length="0.256"/></geometry></visual>
+    <visual><origin xyz="0.256 0 0" rpy="0 1.570796327 0"/><geometry><sphere radius="0.042"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 1.570796327 0"/><geometry><sphere radius="0.042"/></geometry></visual>
+    <collision><origin xyz="0.128 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.042" length="0.256"/></geometry></collision>
+    <collision><origin xyz="0.256 0 0" rpy="0 1.570796327 0"/><geometry><sphere radius="0.042"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 1.570796327 0"/><geometry><sphere radius="0.042"/></geometry></collision>
   </link>
   <link name="left_link3">
     <inertial><origin xyz="0 -0.055 0" rpy="0 0 0"/><mass value="0.726"/><inertia ixx="0.002355144" ixy="0" ixz="0" iyy="0.000524172" iyz="0" izz="0.002355144"/></inertial>
-    <visual><origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/><geometry><capsule radius="0.038" length="0.11"/></geometry></visual>
-    <collision><origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/><geometry><capsule radius="0.038" length="0.11"/></geometry></collision>
+    <visual><origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/><geometry><cylinder radius="0.038" length="0.11"/></geometry></visual>
+    <visual><origin xyz="0 -0.11 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.038"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.038"/></geometry></visual>
+    <collision><origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/><geometry><cylinder radius="0.038" length="0.11"/></geometry></collision>
+    <collision><origin xyz="0 -0.11 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.038"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.038"/></geometry></collision>
   </link>
   <link name="left_link4">
     <inertial><origin xyz="0 0 -0.05" rpy="0 0 0"/><mass value="0.671"/><inertia ixx="0.001418718" ixy="0" ixz="0" iyy="0.001418718" iyz="0" izz="0.000387838"/></inertial>
-    <visual><origin xyz="0 0 -0.05" rpy="0 0 0"/><geometry><capsule radius="0.034" length="0.08"/></geometry></visual>
-    <collision><origin xyz="0 0 -0.05" rpy="0 0 0"/><geometry><capsule radius="0.034" length="0.08"/></geometry></collision>
+    <visual><origin xyz="0 0 -0.05" rpy="0 0 0"/><geometry><cylinder radius="0.034" length="0.08"/></geometry></visual>
+    <visual><origin xyz="0 0 -0.01" rpy="0 0 0"/><geometry><sphere radius="0.034"/></geometry></visual>
+    <visual><origin xyz="0 0 -0.09" rpy="0 0 0"/><geometry><sphere radius="0.034"/></geometry></visual>
+    <collision><origin xyz="0 0 -0.05" rpy="0 0 0"/><geometry><cylinder radius="0.034" length="0.08"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.01" rpy="0 0 0"/><geometry><sphere radius="0.034"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.09" rpy="0 0 0"/><geometry><sphere radius="0.034"/></geometry></collision>
   </link>
   <link name="left_link5">
     <inertial><origin xyz="0 -0.045 0" rpy="0 0 0"/><mass value="0.647"/><inertia ixx="0.001532959" ixy="0" ixz="0" iyy="0.000373966" iyz="0" izz="0.001532959"/></inertial>
-    <visual><origin xyz="0 -0.045 0" rpy="1.570796327 0 0"/><geometry><capsule radius="0.034" length="0.09"/></geometry></visual>
-    <collision><origin xyz="0 -0.045 0" rpy="1.570796327 0 0"/><geometry><capsule radius="0.034" length="0.09"/></geometry></collision>
+    <visual><origin xyz="0 -0.045 0" rpy="1.570796327 0 0"/><geometry><cylinder radius="0.034" length="0.09"/></geometry></visual>
+    <visual><origin xyz="0 -0.09 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.034"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.034"/></geometry></visual>
+    <collision><origin xyz="0 -0.045 0" rpy="1.570796327 0 0"/><geometry><cylinder radius="0.034" length="0.09"/></geometry></collision>
+    <collision><origin xyz="0 -0.09 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.034"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.034"/></geometry></collision>
   </link>
   <link name="left_link6">
     <inertial><origin xyz="0 0 -0.01" rpy="0 0 0"/><mass value="0.104"/><inertia ixx="0.000030091" ixy="0" ixz="0" iyy="0.000030091" iyz="0" izz="0.000053248"/></inertial>
@@ -52,13 +72,21 @@
   </link>
   <link name="left_index_proximal">
     <inertial><origin xyz="0 0 0.01605" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000004176" ixy="0" ixz="0" iyy="0.000004176" iyz="0" izz="0.00000064"/></inertial>
-    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
   </link>
   <link name="left_index_intermediate">
     <inertial><origin xyz="0 0 0.01865" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000003791" ixy="0" ixz="0" iyy="0.000003791" iyz="0" izz="0.00000048"/></inertial>
-    <visual><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0373"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0373"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0373"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0373" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0373"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0373" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
     <visual><origin xyz="0.0075 0 0.0283" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.0075 0 0.0283" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>
@@ -66,13 +94,21 @@
   </link>
   <link name="left_middle_proximal">
     <inertial><origin xyz="0 0 0.01605" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000004176" ixy="0" ixz="0" iyy="0.000004176" iyz="0" izz="0.00000064"/></inertial>
-    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
   </link>
   <link name="left_middle_intermediate">
     <inertial><origin xyz="0 0 0.02015" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000004202" ixy="0" ixz="0" iyy="0.000004202" iyz="0" izz="0.00000048"/></inertial>
-    <visual><origin xyz="0 0 0.02015" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0403"/></geometry></visual>
-    <collision><origin xyz="0 0 0.02015" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0403"/></geometry></collision>
+    <visual><origin xyz="0 0 0.02015" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0403"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0403" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.02015" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0403"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0403" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
     <visual><origin xyz="0.0075 0 0.0313" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.0075 0 0.0313" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>
@@ -80,13 +116,21 @@
   </link>
   <link name="left_ring_proximal">
     <inertial><origin xyz="0 0 0.01605" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000004176" ixy="0" ixz="0" iyy="0.000004176" iyz="0" izz="0.00000064"/></inertial>
-    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
   </link>
   <link name="left_ring_intermediate">
     <inertial><origin xyz="0 0 0.01865" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000003791" ixy="0" ixz="0" iyy="0.000003791" iyz="0" izz="0.00000048"/></inertial>
-    <visual><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0373"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0373"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0373"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0373" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0373"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0373" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
     <visual><origin xyz="0.0075 0 0.0283" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.0075 0 0.0283" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>
@@ -94,13 +138,21 @@
   </link>
   <link name="left_pinky_proximal">
     <inertial><origin xyz="0 0 0.01605" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000004176" ixy="0" ixz="0" iyy="0.000004176" iyz="0" izz="0.00000064"/></inertial>
-    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
   </link>
   <link name="left_pinky_intermediate">
     <inertial><origin xyz="0 0 0.01465" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000002805" ixy="0" ixz="0" iyy="0.000002805" iyz="0" izz="0.00000048"/></inertial>
-    <visual><origin xyz="0 0 0.01465" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0293"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01465" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0293"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01465" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0293"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0293" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01465" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0293"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0293" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
     <visual><origin xyz="0.0075 0 0.0203" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.0075 0 0.0203" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>
@@ -111,18 +163,30 @@
   </link>
   <link name="left_thumb_proximal">
     <inertial><origin xyz="0 0 0.028" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000009243" ixy="0" ixz="0" iyy="0.000009243" iyz="0" izz="0.000000723"/></inertial>
-    <visual><origin xyz="0 0 0.028" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.056"/></geometry></visual>
-    <collision><origin xyz="0 0 0.028" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.056"/></geometry></collision>
+    <visual><origin xyz="0 0 0.028" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.056"/></geometry></visual>
+    <visual><origin xyz="0 0 0.056" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <collision><origin xyz="0 0 0.028" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.056"/></geometry></collision>
+    <collision><origin xyz="0 0 0.056" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
   </link>
   <link name="left_thumb_intermediate">
     <inertial><origin xyz="0 0 0.01135" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000002241" ixy="0" ixz="0" iyy="0.000002241" iyz="0" izz="0.000000542"/></inertial>
-    <visual><origin xyz="0 0 0.01135" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.0227"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01135" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.0227"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01135" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.0227"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0227" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01135" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.0227"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0227" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
   </link>
   <link name="left_thumb_distal">
     <inertial><origin xyz="0 0 0.0084" rpy="0 0 0"/><mass value="0.01"/><inertia ixx="0.000001133" ixy="0" ixz="0" iyy="0.000001133" iyz="0" izz="0.000000361"/></inertial>
-    <visual><origin xyz="0 0 0.0084" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.0168"/></geometry></visual>
-    <collision><origin xyz="0 0 0.0084" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.0168"/></geometry></collision>
+    <visual><origin xyz="0 0 0.0084" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.0168"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0168" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <collision><origin xyz="0 0 0.0084" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.0168"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0168" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
     <visual><origin xyz="0.008 0 0.0078" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.008 0 0.0078" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>
@@ -135,28 +199,48 @@
   </link>
   <link name="right_link1">
     <inertial><origin xyz="0 0 -0.06" rpy="0 0 0"/><mass value="1.51"/><inertia ixx="0.006313687" ixy="0" ixz="0" iyy="0.006313687" iyz="0" izz="0.001528875"/></inertial>
-    <visual><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><capsule radius="0.045" length="0.12"/></geometry></visual>
-    <collision><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><capsule radius="0.045" length="0.12"/></geometry></collision>
+    <visual><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.12"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></visual>
+    <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></visual>
+    <collision><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.12"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></collision>
   </link>
   <link name="right_link2">
     <inertial><origin xyz="0.128 0 0" rpy="0 0 0"/><mass value="1.653"/><inertia ixx="0.001457946" ixy="0" ixz="0" iyy="0.016652873" iyz="0" izz="0.016652873"/></inertial>
-    <visual><origin xyz="0.128 0 0" rpy="0 1.570796327 0"/><geometry><capsule radius="0.042" length="0.256"/></geometry></visual>
-    <collision><origin xyz="0.128 0 0" rpy="0 1.570796327 0"/><geometry><capsule radius="0.042" length="0.256"/></geometry></collision>
+    <visual><origin xyz="0.128 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.042" length="0.256"/></geometry></visual>
+    <visual><origin xyz="0.256 0 0" rpy="0 1.570796327 0"/><geometry><sphere radius="0.042"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 1.570796327 0"/><geometry><sphere radius="0.042"/></geometry></visual>
+    <collision><origin xyz="0.128 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.042" length="0.256"/></geometry></collision>
+    <collision><origin xyz="0.256 0 0" rpy="0 1.570796327 0"/><geometry><sphere radius="0.042"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 1.570796327 0"/><geometry><sphere radius="0.042"/></geometry></collision>
   </link>
   <link name="right_link3">
     <inertial><origin xyz="0 -0.055 0" rpy="0 0 0"/><mass value="0.726"/><inertia ixx="0.002355144" ixy="0" ixz="0" iyy="0.000524172" iyz="0" izz="0.002355144"/></inertial>
-    <visual><origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/><geometry><capsule radius="0.038" length="0.11"/></geometry></visual>
-    <collision><origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/><geometry><capsule radius="0.038" length="0.11"/></geometry></collision>
+    <visual><origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/><geometry><cylinder radius="0.038" length="0.11"/></geometry></visual>
+    <visual><origin xyz="0 -0.11 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.038"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.038"/></geometry></visual>
+    <collision><origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/><geometry><cylinder radius="0.038" length="0.11"/></geometry></collision>
+    <collision><origin xyz="0 -0.11 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.038"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.038"/></geometry></collision>
   </link>
   <link name="right_link4">
     <inertial><origin xyz="0 0 -0.05" rpy="0 0 0"/><mass value="0.671"/><inertia ixx="0.001418718" ixy="0" ixz="0" iyy="0.001418718" iyz="0" izz="0.000387838"/></inertial>
-    <visual><origin xyz="0 0 -0.05" rpy="0 0 0"/><geometry><capsule radius="0.034" length="0.08"/></geometry></visual>
-    <collision><origin xyz="0 0 -0.05" rpy="0 0 0"/><geometry><capsule radius="0.034" length="0.08"/></geometry></collision>
+    <visual><origin xyz="0 0 -0.05" rpy="0 0 0"/><geometry><cylinder radius="0.034" length="0.08"/></geometry></visual>
+    <visual><origin xyz="0 0 -0.01" rpy="0 0 0"/><geometry><sphere radius="0.034"/></geometry></visual>
+    <visual><origin xyz="0 0 -0.09" rpy="0 0 0"/><geometry><sphere radius="0.034"/></geometry></visual>
+    <collision><origin xyz="0 0 -0.05" rpy="0 0 0"/><geometry><cylinder radius="0.034" length="0.08"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.01" rpy="0 0 0"/><geometry><sphere radius="0.034"/></geometry></collision>
+    <collision><origin xyz="0 0 -0.09" rpy="0 0 0"/><geometry><sphere radius="0.034"/></geometry></collision>
   </link>
   <link name="right_link5">
     <inertial><origin xyz="0 -0.045 0" rpy="0 0 0"/><mass value="0.647"/><inertia ixx="0.001532959" ixy="0" ixz="0" iyy="0.000373966" iyz="0" izz="0.001532959"/></inertial>
-    <visual><origin xyz="0 -0.045 0" rpy="1.570796327 0 0"/><geometry><capsule radius="0.034" length="0.09"/></geometry></visual>
-    <collision><origin xyz="0 -0.045 0" rpy="1.570796327 0 0"/><geometry><capsule radius="0.034" length="0.09"/></geometry></collision>
+    <visual><origin xyz="0 -0.045 0" rpy="1.570796327 0 0"/><geometry><cylinder radius="0.034" length="0.09"/></geometry></visual>
+    <visual><origin xyz="0 -0.09 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.034"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.034"/></geometry></visual>
+    <collision><origin xyz="0 -0.045 0" rpy="1.570796327 0 0"/><geometry><cylinder radius="0.034" length="0.09"/></geometry></collision>
+    <collision><origin xyz="0 -0.09 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.034"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="1.570796327 0 0"/><geometry><sphere radius="0.034"/></geometry></collision>
   </link>
   <link name="right_link6">
     <inertial><origin xyz="0 0 -0.01" rpy="0 0 0"/><mass value="0.104"/><inertia ixx="0.000030091" ixy="0" ixz="0" iyy="0.000030091" iyz="0" izz="0.000053248"/></inertial>
@@ -174,13 +258,21 @@
   </link>
   <link name="right_index_proximal">
     <inertial><origin xyz="0 0 0.01605" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000004176" ixy="0" ixz="0" iyy="0.000004176" iyz="0" izz="0.00000064"/></inertial>
-    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
   </link>
   <link name="right_index_intermediate">
     <inertial><origin xyz="0 0 0.01865" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000003791" ixy="0" ixz="0" iyy="0.000003791" iyz="0" izz="0.00000048"/></inertial>
-    <visual><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0373"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0373"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0373"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0373" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0373"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0373" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
     <visual><origin xyz="0.0075 0 0.0283" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.0075 0 0.0283" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>
@@ -188,13 +280,21 @@
   </link>
   <link name="right_middle_proximal">
     <inertial><origin xyz="0 0 0.01605" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000004176" ixy="0" ixz="0" iyy="0.000004176" iyz="0" izz="0.00000064"/></inertial>
-    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
   </link>
   <link name="right_middle_intermediate">
     <inertial><origin xyz="0 0 0.02015" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000004202" ixy="0" ixz="0" iyy="0.000004202" iyz="0" izz="0.00000048"/></inertial>
-    <visual><origin xyz="0 0 0.02015" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0403"/></geometry></visual>
-    <collision><origin xyz="0 0 0.02015" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0403"/></geometry></collision>
+    <visual><origin xyz="0 0 0.02015" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0403"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0403" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.02015" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0403"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0403" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
     <visual><origin xyz="0.0075 0 0.0313" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.0075 0 0.0313" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>
@@ -202,13 +302,21 @@
   </link>
   <link name="right_ring_proximal">
     <inertial><origin xyz="0 0 0.01605" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000004176" ixy="0" ixz="0" iyy="0.000004176" iyz="0" izz="0.00000064"/></inertial>
-    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
   </link>
   <link name="right_ring_intermediate">
     <inertial><origin xyz="0 0 0.01865" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000003791" ixy="0" ixz="0" iyy="0.000003791" iyz="0" izz="0.00000048"/></inertial>
-    <visual><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0373"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0373"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0373"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0373" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01865" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0373"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0373" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
     <visual><origin xyz="0.0075 0 0.0283" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.0075 0 0.0283" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>
@@ -216,13 +324,21 @@
   </link>
   <link name="right_pinky_proximal">
     <inertial><origin xyz="0 0 0.01605" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000004176" ixy="0" ixz="0" iyy="0.000004176" iyz="0" izz="0.00000064"/></inertial>
-    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0321"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01605" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0321"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0321" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
   </link>
   <link name="right_pinky_intermediate">
     <inertial><origin xyz="0 0 0.01465" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000002805" ixy="0" ixz="0" iyy="0.000002805" iyz="0" izz="0.00000048"/></inertial>
-    <visual><origin xyz="0 0 0.01465" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0293"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01465" rpy="0 0 0"/><geometry><capsule radius="0.008" length="0.0293"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01465" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0293"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0293" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01465" rpy="0 0 0"/><geometry><cylinder radius="0.008" length="0.0293"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0293" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.008"/></geometry></collision>
     <visual><origin xyz="0.0075 0 0.0203" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.0075 0 0.0203" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>
@@ -233,18 +349,30 @@
   </link>
   <link name="right_thumb_proximal">
     <inertial><origin xyz="0 0 0.028" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="0.000009243" ixy="0" ixz="0" iyy="0.000009243" iyz="0" izz="0.000000723"/></inertial>
-    <visual><origin xyz="0 0 0.028" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.056"/></geometry></visual>
-    <collision><origin xyz="0 0 0.028" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.056"/></geometry></collision>
+    <visual><origin xyz="0 0 0.028" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.056"/></geometry></visual>
+    <visual><origin xyz="0 0 0.056" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <collision><origin xyz="0 0 0.028" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.056"/></geometry></collision>
+    <collision><origin xyz="0 0 0.056" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
   </link>
   <link name="right_thumb_intermediate">
     <inertial><origin xyz="0 0 0.01135" rpy="0 0 0"/><mass value="0.015"/><inertia ixx="0.000002241" ixy="0" ixz="0" iyy="0.000002241" iyz="0" izz="0.000000542"/></inertial>
-    <visual><origin xyz="0 0 0.01135" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.0227"/></geometry></visual>
-    <collision><origin xyz="0 0 0.01135" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.0227"/></geometry></collision>
+    <visual><origin xyz="0 0 0.01135" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.0227"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0227" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <collision><origin xyz="0 0 0.01135" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.0227"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0227" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
   </link>
   <link name="right_thumb_distal">
     <inertial><origin xyz="0 0 0.0084" rpy="0 0 0"/><mass value="0.01"/><inertia ixx="0.000001133" ixy="0" ixz="0" iyy="0.000001133" iyz="0" izz="0.000000361"/></inertial>
-    <visual><origin xyz="0 0 0.0084" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.0168"/></geometry></visual>
-    <collision><origin xyz="0 0 0.0084" rpy="0 0 0"/><geometry><capsule radius="0.0085" length="0.0168"/></geometry></collision>
+    <visual><origin xyz="0 0 0.0084" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.0168"/></geometry></visual>
+    <visual><origin xyz="0 0 0.0168" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></visual>
+    <collision><origin xyz="0 0 0.0084" rpy="0 0 0"/><geometry><cylinder radius="0.0085" length="0.0168"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0168" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.0085"/></geometry></collision>
     <visual><origin xyz="0.008 0 0.0078" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></visual>
     <collision><origin xyz="0.008 0 0.0078" rpy="0 0 0"/><geometry><box size="0.003 0.012 0.018"/></geometry></collision>
   </link>

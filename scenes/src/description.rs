@@ -15,8 +15,9 @@
 //!   lengths and MCP positions computed by FK of that URDF; palm box sizes from its collision
 //!   primitives; fingertip forces from the Correll lab RH56DFX characterization.
 //!
-//! Geometry uses boxes, cylinders and capsules. `<capsule>` is the one extension to
-//! URDF 1.0 used (urdf-rs, PyBullet and Drake read it).
+//! Geometry uses boxes, cylinders and capsules, written in URDF 1.0's own shapes only (box,
+//! cylinder, sphere), so that urdfdom-based tools load all of it: a capsule is its cylinder and
+//! its two end spheres ([`crate::kinematics`] fuses the three back into one capsule collider).
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
@@ -617,20 +618,37 @@ fn origin_xml(i: &Isometry3<f64>) -> String {
     )
 }
 
-fn prim_xml(p: &Prim) -> String {
+/// The URDF 1.0 geometries of a primitive at `iso`, each with its origin. A capsule is written
+/// as what it is, a cylinder and the two spheres of its radius centred on the cylinder's end
+/// faces (their union is exactly the capsule), in that order, so that parsers without the
+/// `<capsule>` extension (urdfdom, hence ROS and Pinocchio) keep its whole geometry;
+/// [`crate::kinematics`] reads the three back as one capsule.
+fn prim_xml(iso: &Isometry3<f64>, p: &Prim) -> Vec<(Isometry3<f64>, String)> {
+    let cylinder =
+        |r: f64, len: f64| format!("<cylinder radius=\"{}\" length=\"{}\"/>", f(r), f(len));
     match p {
-        Prim::Box(s) => format!("<box size=\"{}\"/>", fmt3(*s)),
-        Prim::Cylinder { r, len } => {
-            format!("<cylinder radius=\"{}\" length=\"{}\"/>", f(*r), f(*len))
-        }
+        Prim::Box(s) => vec![(*iso, format!("<box size=\"{}\"/>", fmt3(*s)))],
+        Prim::Cylinder { r, len } => vec![(*iso, cylinder(*r, *len))],
         Prim::Capsule { r, len } => {
-            format!("<capsule radius=\"{}\" length=\"{}\"/>", f(*r), f(*len))
+            let sphere = format!("<sphere radius=\"{}\"/>", f(*r));
+            let end = |sign: f64| iso * Translation3::new(0.0, 0.0, sign * len * 0.5);
+            vec![
+                (*iso, cylinder(*r, *len)),
+                (end(1.0), sphere.clone()),
+                (end(-1.0), sphere),
+            ]
         }
     }
 }
 
 /// The URDF text of the dual-arm robot for the given mount.
 pub fn robot_urdf(mount: &MountParams) -> String {
+    let (links, joints) = robot_spec(mount);
+    write_urdf(mount, &links, &joints)
+}
+
+/// The links and joints of the dual-arm robot for the given mount.
+fn robot_spec(mount: &MountParams) -> (Vec<LinkSpec>, Vec<JointSpec>) {
     let mut links = vec![];
     let mut joints = vec![];
     let torso_c = [
@@ -706,7 +724,11 @@ pub fn robot_urdf(mount: &MountParams) -> String {
         });
         hand(p, side, &mut links, &mut joints);
     }
+    (links, joints)
+}
 
+/// The URDF text of `links` and `joints` (the mount goes into the header comment).
+fn write_urdf(mount: &MountParams, links: &[LinkSpec], joints: &[JointSpec]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "<?xml version=\"1.0\"?>");
     let _ = writeln!(
@@ -719,7 +741,7 @@ pub fn robot_urdf(mount: &MountParams) -> String {
         f(mount.base_yaw)
     );
     let _ = writeln!(s, "<robot name=\"realman_dual_rm65b_inspire\">");
-    for l in &links {
+    for l in links {
         let _ = writeln!(s, "  <link name=\"{}\">", l.name);
         if l.mass > 0.0 {
             let _ = writeln!(
@@ -733,18 +755,20 @@ pub fn robot_urdf(mount: &MountParams) -> String {
             );
         }
         for (iso, prim) in &l.shapes {
+            let parts = prim_xml(iso, prim);
             for tag in ["visual", "collision"] {
-                let _ = writeln!(
-                    s,
-                    "    <{tag}>{}<geometry>{}</geometry></{tag}>",
-                    origin_xml(iso),
-                    prim_xml(prim)
-                );
+                for (at, geometry) in &parts {
+                    let _ = writeln!(
+                        s,
+                        "    <{tag}>{}<geometry>{geometry}</geometry></{tag}>",
+                        origin_xml(at),
+                    );
+                }
             }
         }
         let _ = writeln!(s, "  </link>");
     }
-    for j in &joints {
+    for j in joints {
         let _ = writeln!(s, "  <joint name=\"{}\" type=\"{}\">", j.name, j.kind);
         let _ = writeln!(s, "    {}", origin_xml(&j.origin));
         let _ = writeln!(
@@ -792,6 +816,101 @@ mod tests {
             "scenes/robots/realman_dual_inspire.urdf is stale: regenerate it with \
              `cargo run -p scenes --example write_urdf`"
         );
+    }
+
+    /// URDF 1.0's geometries, the ones urdfdom (ROS, Pinocchio) parses.
+    const URDF_1_0_GEOMETRIES: [&str; 4] = ["box", "cylinder", "sphere", "mesh"];
+
+    #[test]
+    fn committed_urdf_uses_only_standard_geometries() {
+        let mut count = 0;
+        for (i, _) in DEFAULT_URDF.match_indices("<geometry>") {
+            let inner = &DEFAULT_URDF[i + "<geometry>".len()..];
+            let tag: String = inner
+                .trim_start()
+                .trim_start_matches('<')
+                .chars()
+                .take_while(|c| c.is_ascii_alphanumeric())
+                .collect();
+            assert!(
+                URDF_1_0_GEOMETRIES.contains(&tag.as_str()),
+                "geometry <{tag}> at byte {i} is not URDF 1.0 (expected one of {URDF_1_0_GEOMETRIES:?})"
+            );
+            count += 1;
+        }
+        // 51 shapes (32 of them capsules, each written as 3), visual and collision.
+        assert_eq!(count, 2 * (51 + 2 * 32));
+    }
+
+    /// The model read from the committed URDF has the generator's shapes, capsules included,
+    /// one collider each, at the generator's poses.
+    #[test]
+    fn the_model_reads_back_the_generators_shapes() {
+        use crate::kinematics::{KinematicModel, Shape};
+        let model = KinematicModel::from_urdf_str(DEFAULT_URDF, "committed URDF").unwrap();
+        let (links, _) = robot_spec(&MountParams::default());
+        let mut capsules = 0;
+        for spec in &links {
+            let link = model
+                .links()
+                .iter()
+                .find(|l| l.name == spec.name)
+                .expect("link in model");
+            assert_eq!(link.collisions.len(), spec.shapes.len(), "{}", spec.name);
+            for ((want_pose, want), (pose, got)) in spec.shapes.iter().zip(&link.collisions) {
+                let want = match *want {
+                    Prim::Box(s) => Shape::Box {
+                        half_extents: Vector3::from(s) * 0.5,
+                    },
+                    Prim::Cylinder { r, len } => Shape::Cylinder {
+                        radius: r,
+                        length: len,
+                    },
+                    Prim::Capsule { r, len } => {
+                        capsules += 1;
+                        Shape::Capsule {
+                            radius: r,
+                            length: len,
+                        }
+                    }
+                };
+                let close = |a: f64, b: f64| (a - b).abs() < 1e-8;
+                let same_shape = match (want, *got) {
+                    (Shape::Box { half_extents: a }, Shape::Box { half_extents: b }) => {
+                        (a - b).norm() < 1e-8
+                    }
+                    (
+                        Shape::Cylinder {
+                            radius: r1,
+                            length: l1,
+                        },
+                        Shape::Cylinder {
+                            radius: r2,
+                            length: l2,
+                        },
+                    )
+                    | (
+                        Shape::Capsule {
+                            radius: r1,
+                            length: l1,
+                        },
+                        Shape::Capsule {
+                            radius: r2,
+                            length: l2,
+                        },
+                    ) => close(r1, r2) && close(l1, l2),
+                    _ => false,
+                };
+                assert!(same_shape, "{}: {want:?} read as {got:?}", spec.name);
+                assert!(
+                    (want_pose.translation.vector - pose.translation.vector).norm() < 1e-8
+                        && want_pose.rotation.angle_to(&pose.rotation) < 1e-8,
+                    "{}: pose of {want:?}",
+                    spec.name
+                );
+            }
+        }
+        assert_eq!(capsules, 32);
     }
 
     #[test]

@@ -137,7 +137,9 @@ pub enum JointDrive {
     },
 }
 
-/// A collision primitive in its link's frame. Cylinders and capsules lie along the local z axis;
+/// A collision primitive in its link's frame (a cylinder followed by the two spheres of its
+/// radius on its end faces is read as the capsule they make). Cylinders and capsules lie along
+/// the local z axis;
 /// a capsule's `length` is the distance between its two hemisphere centres.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shape {
@@ -263,6 +265,46 @@ fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
     )
 }
 
+/// How far [m] a sphere's centre may lie from a cylinder's end-face centre, and its radius from
+/// the cylinder's, for the three to be read as one capsule: the URDF text's 1e-9 m resolution
+/// with room for the rounding of the origins' angles.
+const CAPSULE_FUSE_TOLERANCE: f64 = 1e-7;
+
+/// Reads a cylinder followed by two spheres of its radius centred on its two end faces as the
+/// one capsule they make (their union is exactly that capsule): how a capsule is written in
+/// URDF 1.0's own shapes (`description`), read back as one collider. Other shapes pass as they
+/// are, in their order.
+fn fuse_capsules(shapes: Vec<(Isometry3<f64>, Shape)>) -> Vec<(Isometry3<f64>, Shape)> {
+    let end_sphere = |pose: &Isometry3<f64>,
+                      radius: f64,
+                      end: Point3<f64>,
+                      s: &(Isometry3<f64>, Shape)| {
+        matches!(s.1, Shape::Sphere { radius: r } if (r - radius).abs() <= CAPSULE_FUSE_TOLERANCE)
+            && (s.0.translation.vector - (pose * end).coords).norm() <= CAPSULE_FUSE_TOLERANCE
+    };
+    let mut out = Vec::with_capacity(shapes.len());
+    let mut i = 0;
+    while i < shapes.len() {
+        if let (Shape::Cylinder { radius, length }, Some(a), Some(b)) =
+            (shapes[i].1, shapes.get(i + 1), shapes.get(i + 2))
+        {
+            let pose = &shapes[i].0;
+            let top = Point3::new(0.0, 0.0, length * 0.5);
+            let bottom = Point3::new(0.0, 0.0, -length * 0.5);
+            if end_sphere(pose, radius, top, a) && end_sphere(pose, radius, bottom, b)
+                || end_sphere(pose, radius, bottom, a) && end_sphere(pose, radius, top, b)
+            {
+                out.push((*pose, Shape::Capsule { radius, length }));
+                i += 3;
+                continue;
+            }
+        }
+        out.push(shapes[i]);
+        i += 1;
+    }
+    out
+}
+
 impl KinematicModel {
     /// Builds the model from URDF text; `source_name` (a path or label) prefixes every error.
     pub fn from_urdf_str(text: &str, source_name: &str) -> Result<Self, KinematicsError> {
@@ -351,7 +393,7 @@ impl KinematicModel {
                     com: iso(&l.inertial.origin),
                     inertia,
                 },
-                collisions,
+                collisions: fuse_capsules(collisions),
             });
         }
         let mut joints = Vec::with_capacity(robot.joints.len());
@@ -695,6 +737,66 @@ mod tests {
     use crate::description::DEFAULT_URDF;
     use nalgebra::Point3;
     use rand::{Rng, SeedableRng};
+
+    #[test]
+    fn a_cylinder_and_its_two_end_spheres_are_read_as_one_capsule() {
+        let pose = Isometry3::from_parts(
+            Translation3::new(0.1, -0.02, 0.3),
+            UnitQuaternion::from_euler_angles(0.3, -0.7, 1.1),
+        );
+        let cylinder = Shape::Cylinder {
+            radius: 0.01,
+            length: 0.05,
+        };
+        let sphere = |r: f64, z: f64| {
+            (
+                pose * Translation3::new(0.0, 0.0, z),
+                Shape::Sphere { radius: r },
+            )
+        };
+        let cube = (
+            Isometry3::identity(),
+            Shape::Box {
+                half_extents: Vector3::repeat(0.01),
+            },
+        );
+        let fused = fuse_capsules(vec![
+            cube,
+            (pose, cylinder),
+            sphere(0.01, 0.025),
+            sphere(0.01, -0.025),
+            cube,
+        ]);
+        assert_eq!(fused.len(), 3);
+        assert_eq!(
+            fused[1],
+            (
+                pose,
+                Shape::Capsule {
+                    radius: 0.01,
+                    length: 0.05
+                }
+            )
+        );
+        assert_eq!(fused[2], cube);
+        // The spheres in the other order fuse too.
+        let swapped = fuse_capsules(vec![
+            (pose, cylinder),
+            sphere(0.01, -0.025),
+            sphere(0.01, 0.025),
+        ]);
+        assert!(matches!(swapped[..], [(_, Shape::Capsule { .. })]));
+        // Not a capsule: a sphere of another radius, one off the end face, or only one sphere.
+        for shapes in [
+            vec![(pose, cylinder), sphere(0.012, 0.025), sphere(0.01, -0.025)],
+            vec![(pose, cylinder), sphere(0.01, 0.026), sphere(0.01, -0.025)],
+            vec![(pose, cylinder), sphere(0.01, 0.025), cube],
+        ] {
+            let n = shapes.len();
+            let out = fuse_capsules(shapes.clone());
+            assert_eq!(out, shapes, "fused {n} shapes that are no capsule");
+        }
+    }
 
     /// Points on a shape's surface in its frame, on a regular parameter grid.
     fn surface_samples(shape: &Shape) -> Vec<Vector3<f64>> {

@@ -12,7 +12,8 @@
 //!   quaternion distance, Fréchet distance, success.
 //! - Fig. 5 (`fig5.svg`, `fig5.png`, `fig5.csv`): ObjRetarget's success per demonstrator on
 //!   three tasks (default fruit_place, pour_water, drawer_close; the paper does not name them),
-//!   bars with Wilson whiskers.
+//!   bars with Wilson whiskers. With no Fig. 5 tasks (`--fig5-tasks ''`, an ablation run) the
+//!   figure and its section are left out.
 //! - `mcnemar.md`/`.csv`: every pair of Table I methods, and each ablation against the full
 //!   method, on the trials both ran (same task, demonstrator and trial index).
 //! - `metric_tests.csv` (and its section of `report.md`): the same comparisons on every metric
@@ -998,7 +999,13 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
     let (mc_md, mc_csv) = mcnemar_report(&rows, opts, &methods);
     let (mt_md, mt_csv) = metric_tests_report(&rows, opts, &methods);
     let f5 = fig5_data(&rows, opts);
-    let svg = fig5_svg(&f5, &opts.fig5_tasks).map_err(|e| RunError::Io(format!("fig5: {e}")))?;
+    // No Fig. 5 tasks (`--fig5-tasks ''`): no figure, no section.
+    let with_fig5 = !opts.fig5_tasks.is_empty();
+    let svg = if with_fig5 {
+        fig5_svg(&f5, &opts.fig5_tasks).map_err(|e| RunError::Io(format!("fig5: {e}")))?
+    } else {
+        String::new()
+    };
     let f5_csv = csv_text(
         &[
             "task",
@@ -1026,7 +1033,9 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
         "### Fig. 5: ObjRetarget success per demonstrator ({})\n\n![Fig. 5](fig5.svg)\n\n",
         opts.fig5_tasks.join(", ")
     );
-    if f5.is_empty() {
+    if !with_fig5 {
+        f5_md.clear();
+    } else if f5.is_empty() {
         f5_md += "No ObjRetarget full-variant trials on these tasks in this run.\n";
     } else {
         let header: Vec<String> = ["Task", "Demonstrator", "Success [Wilson 95 %]"]
@@ -1045,7 +1054,13 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
             .collect();
         f5_md += &md_table(&header, &r);
     }
-    let mut markdown = [t1.md.as_str(), &t2.md, &t3.md, &f5_md, &mc_md, &mt_md].join("\n");
+    let sections = [t1.md.as_str(), &t2.md, &t3.md, &f5_md, &mc_md, &mt_md];
+    let mut markdown = sections
+        .iter()
+        .filter(|s| !s.is_empty())
+        .copied()
+        .collect::<Vec<_>>()
+        .join("\n");
     if older {
         markdown = format!(
             "> This `trials.csv` was written before the arm metrics were measured against the \
@@ -1056,9 +1071,11 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
     }
     std::fs::create_dir_all(out).map_err(|e| RunError::Io(format!("{}: {e}", out.display())))?;
     let mut files = vec![];
-    fig5_png(&f5, &opts.fig5_tasks, &out.join("fig5.png"))
-        .map_err(|e| RunError::Io(format!("fig5.png: {e}")))?;
-    files.push("fig5.png".into());
+    if with_fig5 {
+        fig5_png(&f5, &opts.fig5_tasks, &out.join("fig5.png"))
+            .map_err(|e| RunError::Io(format!("fig5.png: {e}")))?;
+        files.push("fig5.png".into());
+    }
     let mut put = |name: &str, bytes: &[u8]| -> Result<(), RunError> {
         write_atomic(&out.join(name), bytes)?;
         files.push(name.to_string());
@@ -1069,8 +1086,10 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
         put(&format!("table{}.tex", i + 1), t.tex.as_bytes())?;
         put(&format!("table{}.csv", i + 1), t.csv.as_bytes())?;
     }
-    put("fig5.svg", svg.as_bytes())?;
-    put("fig5.csv", f5_csv.as_bytes())?;
+    if with_fig5 {
+        put("fig5.svg", svg.as_bytes())?;
+        put("fig5.csv", f5_csv.as_bytes())?;
+    }
     put("mcnemar.md", mc_md.as_bytes())?;
     put("mcnemar.csv", mc_csv.as_bytes())?;
     put("metric_tests.csv", mt_csv.as_bytes())?;

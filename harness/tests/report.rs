@@ -240,3 +240,23 @@ fn an_older_trials_csv_is_reported_with_its_tracking_errors() {
     assert!(!mt.contains(",mpjpe_m,"), "{mt}");
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// `--fig5-tasks ''` (an ablation run has no Fig. 5 trials): no figure files, no Fig. 5
+/// section, and the tables as usual.
+#[test]
+fn no_fig5_tasks_writes_no_figure() {
+    let d = dir("nofig5");
+    write_csv(&d.join("trials.csv"), &rows()).unwrap();
+    let opts = ReportOptions {
+        fig5_tasks: vec![],
+        ..ReportOptions::default()
+    };
+    let r = report(&d, &d, &opts).unwrap();
+    for f in ["fig5.svg", "fig5.png", "fig5.csv"] {
+        assert!(!r.files.iter().any(|x| x == f), "{f} listed");
+        assert!(!d.join(f).exists(), "{f} written");
+    }
+    assert!(!r.markdown.contains("Fig. 5"), "{}", r.markdown);
+    assert!(r.markdown.contains("Table I"), "{}", r.markdown);
+    assert!(d.join("table3.md").exists());
+}

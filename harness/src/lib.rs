@@ -5,14 +5,17 @@
 //! ([`merge`]) and the CI regression gate ([`check`]). Trials are
 //! recorded as Foxglove MCAP by [`record`] and replayed by key
 //! ([`replay`]); [`progress`] shows a run's progress on stderr.
+mod atomic;
 pub mod check;
 pub mod demo;
+pub mod error;
 pub mod merge;
 pub mod metric_tests;
 pub mod metrics;
 pub mod paper;
 pub mod plan_compare;
 pub mod progress;
+pub mod provenance;
 pub mod record;
 pub mod replay;
 pub mod report;
@@ -22,3 +25,4 @@ pub mod selfcheck;
 pub mod source_hash;
 pub mod stats;
 pub mod trial;
+pub mod trials_csv;

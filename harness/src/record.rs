@@ -20,8 +20,9 @@
 //!   `*_wall_s` timings, so a replay writes a byte-identical file);
 //! - metadata `provenance`: the trial key and seed plus the build's provenance.
 
-use crate::run::{COLUMNS, Provenance, Row};
+use crate::provenance::Provenance;
 use crate::trial::{Episode, TrialKey};
+use crate::trials_csv::{COLUMNS, Row};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion};
 use scenes::kinematics::Shape;
 use serde_json::{Value, json};

@@ -10,8 +10,16 @@
 //!
 //! The metric columns come from [`crate::metrics`] (empty where there was nothing to measure).
 //! [`execute`] runs any list of keys (a run's plan, or `objr paper`'s several cells).
+//! The trials.csv schema ([`crate::trials_csv`]), the provenance ([`crate::provenance`]) and
+//! the error type ([`crate::error`]) have homes of their own and are re-exported here.
 
-use crate::trial::{TrialKey, TrialResult, run_trial_episode};
+pub use crate::atomic::write_atomic;
+pub use crate::error::RunError;
+pub use crate::provenance::{Provenance, provenance};
+pub use crate::trials_csv::{COLUMNS, COLUMNS_V1, Row, read_csv, read_csv_any, write_csv};
+
+use crate::atomic::io;
+use crate::trial::{TrialKey, run_trial_episode};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -46,23 +54,6 @@ pub struct RunConfig {
     pub shard: (u64, u64),
 }
 
-/// Bad input or an infrastructure failure.
-#[derive(Debug, thiserror::Error)]
-pub enum RunError {
-    #[error("{0}")]
-    BadInput(String),
-    #[error("{0}")]
-    Io(String),
-    #[error(transparent)]
-    Trial(#[from] Box<crate::trial::TrialError>),
-}
-
-impl RunError {
-    pub fn is_bad_input(&self) -> bool {
-        matches!(self, RunError::BadInput(_))
-    }
-}
-
 /// Every ablation switch some method of the registry understands (each method declares its
 /// own in `Retargeter::ablations`), in registry order without repeats.
 pub fn ablations() -> Vec<&'static str> {
@@ -75,128 +66,6 @@ pub fn ablations() -> Vec<&'static str> {
         }
     }
     out
-}
-
-/// The column names of `trials.csv`.
-pub const COLUMNS: [&str; 29] = [
-    "task",
-    "method",
-    "variant",
-    "demonstrator",
-    "trial",
-    "seed",
-    "success",
-    "success_once",
-    "stage_1",
-    "stage_2",
-    "stage_3",
-    "stage_4",
-    "failure",
-    "slip_m",
-    "geom_consistency",
-    "mpjpe_m",
-    "quat_rad",
-    "frechet_m",
-    "elbow_plane_rad",
-    "track_mpjpe_m",
-    "track_quat_rad",
-    "track_frechet_m",
-    "sim_s",
-    "stage_names",
-    "plan_error",
-    "health",
-    "plan_wall_s",
-    "sim_wall_s",
-    "total_wall_s",
-];
-
-/// A metric cell: six significant digits in scientific notation (a stable, exact-enough text
-/// form for comparing runs), empty when there was nothing to measure.
-fn metric(v: Option<f64>) -> String {
-    v.map(|x| format!("{x:.6e}")).unwrap_or_default()
-}
-
-/// One `trials.csv` row (strings as written).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Row(pub Vec<String>);
-
-impl Row {
-    pub fn key(&self) -> Option<TrialKey> {
-        Some(TrialKey {
-            task: self.0.first()?.clone(),
-            method: self.0.get(1)?.clone(),
-            variant: self.0.get(2)?.clone(),
-            demonstrator: self.0.get(3)?.clone(),
-            trial: self.0.get(4)?.parse().ok()?,
-        })
-    }
-
-    /// The row of a trial result.
-    pub fn from_result(r: &TrialResult) -> Self {
-        let stage = |i: usize| {
-            r.outcome
-                .stages
-                .get(i)
-                .map(|s| s.success.to_string())
-                .unwrap_or_default()
-        };
-        let names: Vec<&str> = r.outcome.stages.iter().map(|s| s.name.as_str()).collect();
-        Row(vec![
-            r.key.task.clone(),
-            r.key.method.clone(),
-            r.key.variant.clone(),
-            r.key.demonstrator.clone(),
-            r.key.trial.to_string(),
-            format!("{:#018x}", r.seed),
-            r.outcome.success.to_string(),
-            r.success_once.to_string(),
-            stage(0),
-            stage(1),
-            stage(2),
-            stage(3),
-            r.outcome.failure.map(|f| f.as_str()).unwrap_or("").into(),
-            metric(r.metrics.slip_m),
-            metric(r.metrics.geom_consistency),
-            metric(r.metrics.mpjpe_m),
-            metric(r.metrics.quat_rad),
-            metric(r.metrics.frechet_m),
-            metric(r.metrics.elbow_plane_rad),
-            metric(r.metrics.track_mpjpe_m),
-            metric(r.metrics.track_quat_rad),
-            metric(r.metrics.track_frechet_m),
-            format!("{:.4}", r.sim_s),
-            names.join(";"),
-            r.plan_error.clone().unwrap_or_default(),
-            match &r.health {
-                Some(h) => format!("{:?} at {:.2} s: {}", h.kind, h.time, h.detail),
-                None => "ok".into(),
-            },
-            format!("{:.3}", r.plan_wall_s),
-            format!("{:.3}", r.sim_wall_s),
-            format!("{:.3}", r.plan_wall_s + r.sim_wall_s),
-        ])
-    }
-
-    /// The columns (timings aside) where `other` differs from this row, as
-    /// "column: <self_name> 'a', <other_name> 'b'".
-    pub fn differences(&self, other: &Row, self_name: &str, other_name: &str) -> Vec<String> {
-        COLUMNS
-            .iter()
-            .zip(self.0.iter().zip(&other.0))
-            .filter(|(c, (a, b))| !c.ends_with("_wall_s") && a != b)
-            .map(|(c, (a, b))| format!("{c}: {self_name} '{a}', {other_name} '{b}'"))
-            .collect()
-    }
-
-    /// The row without its timing (`*_wall_s`) columns: what must be identical across runs.
-    pub fn deterministic_part(&self) -> Vec<String> {
-        self.0
-            .iter()
-            .zip(COLUMNS)
-            .filter(|(_, c)| !c.ends_with("_wall_s"))
-            .map(|(v, _)| v.clone())
-            .collect()
-    }
 }
 
 /// Checks that trials `first .. first + trials` are trial indices (u64): `--seed` names the
@@ -338,195 +207,6 @@ pub fn shard_from_vars(
     };
     pair.map(|(i, n)| parse_shard(&format!("{i}/{n}")))
         .transpose()
-}
-
-fn io(path: &Path, e: impl std::fmt::Display) -> RunError {
-    RunError::Io(format!("{}: {e}", path.display()))
-}
-
-/// Writes `text` to `path` atomically (a temporary file renamed into place).
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
-    let tmp = path.with_extension(format!(
-        "{}.partial",
-        path.extension().and_then(|e| e.to_str()).unwrap_or("")
-    ));
-    std::fs::write(&tmp, bytes).map_err(|e| io(&tmp, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| io(path, e))
-}
-
-/// The `trials.csv` columns written before the arm metrics got the human yardstick (issue 32):
-/// 25 columns, whose `mpjpe_m`, `quat_rad` and `frechet_m` were the tracking errors that are
-/// now `track_*`.
-pub const COLUMNS_V1: [&str; 25] = [
-    "task",
-    "method",
-    "variant",
-    "demonstrator",
-    "trial",
-    "seed",
-    "success",
-    "success_once",
-    "stage_1",
-    "stage_2",
-    "stage_3",
-    "stage_4",
-    "failure",
-    "slip_m",
-    "geom_consistency",
-    "mpjpe_m",
-    "quat_rad",
-    "frechet_m",
-    "sim_s",
-    "stage_names",
-    "plan_error",
-    "health",
-    "plan_wall_s",
-    "sim_wall_s",
-    "total_wall_s",
-];
-
-/// A [`COLUMNS_V1`] row in today's layout: its tracking errors under the `track_*` names,
-/// the human-yardstick columns empty.
-fn upgrade_v1(old: Vec<String>) -> Vec<String> {
-    COLUMNS
-        .iter()
-        .map(|c| {
-            let from = match *c {
-                "mpjpe_m" | "quat_rad" | "frechet_m" | "elbow_plane_rad" => None,
-                "track_mpjpe_m" => Some("mpjpe_m"),
-                "track_quat_rad" => Some("quat_rad"),
-                "track_frechet_m" => Some("frechet_m"),
-                other => Some(other),
-            };
-            from.and_then(|f| COLUMNS_V1.iter().position(|v| *v == f))
-                .map(|i| old[i].clone())
-                .unwrap_or_default()
-        })
-        .collect()
-}
-
-/// Reads the rows of an existing `trials.csv` (for `--resume`, `merge` and `check`): only
-/// today's layout, since a resumed or merged run must not mix rows measured two ways.
-pub fn read_csv(path: &Path) -> Result<Vec<Row>, RunError> {
-    read_csv_with(path, false).map(|r| r.0)
-}
-
-/// Reads a `trials.csv` for a report: today's layout, or the older [`COLUMNS_V1`] one
-/// converted by moving its tracking errors to the `track_*` columns (the second value is
-/// `true` then, and the human-yardstick columns are empty).
-pub fn read_csv_any(path: &Path) -> Result<(Vec<Row>, bool), RunError> {
-    read_csv_with(path, true)
-}
-
-fn read_csv_with(path: &Path, allow_v1: bool) -> Result<(Vec<Row>, bool), RunError> {
-    let mut r = csv::Reader::from_path(path).map_err(|e| io(path, e))?;
-    let header: Vec<String> = r
-        .headers()
-        .map_err(|e| io(path, e))?
-        .iter()
-        .map(String::from)
-        .collect();
-    let v1 = header == COLUMNS_V1;
-    if v1 && !allow_v1 {
-        return Err(RunError::BadInput(format!(
-            "{}: written by an objr before the human-yardstick arm metrics (25 columns, no \
-             elbow_plane_rad or track_* columns): run it again into a new directory (objr report \
-             still reads it)",
-            path.display()
-        )));
-    }
-    if header != COLUMNS && !v1 {
-        return Err(RunError::BadInput(format!(
-            "{}: header {:?}, expected {:?}",
-            path.display(),
-            header,
-            COLUMNS
-        )));
-    }
-    let width = if v1 { COLUMNS_V1.len() } else { COLUMNS.len() };
-    let mut rows = vec![];
-    for (i, rec) in r.records().enumerate() {
-        let rec = rec.map_err(|e| io(path, e))?;
-        let cells: Vec<String> = rec.iter().map(String::from).collect();
-        let ok_width = cells.len() == width;
-        let row = Row(if v1 && ok_width {
-            upgrade_v1(cells)
-        } else {
-            cells
-        });
-        if row.key().is_none() || !ok_width {
-            return Err(RunError::BadInput(format!(
-                "{}: row {}: not a trial row (expected {} columns with a numeric trial)",
-                path.display(),
-                i + 1,
-                width
-            )));
-        }
-        rows.push(row);
-    }
-    Ok((rows, v1))
-}
-
-/// Writes rows as `trials.csv` (atomically).
-pub fn write_csv(path: &Path, rows: &[Row]) -> Result<(), RunError> {
-    let mut w = csv::Writer::from_writer(vec![]);
-    w.write_record(COLUMNS).map_err(|e| io(path, e))?;
-    for r in rows {
-        w.write_record(&r.0).map_err(|e| io(path, e))?;
-    }
-    let bytes = w.into_inner().map_err(|e| io(path, e))?;
-    write_atomic(path, &bytes)
-}
-
-/// Provenance of a run (`provenance.json`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Provenance {
-    pub crate_version: String,
-    pub git_commit: String,
-    pub git_dirty: Option<bool>,
-    /// FNV-1a of the Cargo.lock this binary was built with.
-    pub cargo_lock_fnv1a: String,
-    pub rustc: String,
-    pub features: Vec<String>,
-    /// Fingerprint of the sources the binary was built from ([`crate::source_hash`]).
-    #[serde(default)]
-    pub sources_fnv1a: String,
-    /// Whether the checkout the run started in has exactly those sources (`None`: no
-    /// checkout where the binary was built). `false`: `git_commit` and `git_dirty` describe
-    /// the tree, not the code that ran (a stale or experimental build).
-    #[serde(default)]
-    pub binary_matches_tree: Option<bool>,
-}
-
-pub fn provenance() -> Provenance {
-    let dir = env!("CARGO_MANIFEST_DIR");
-    let git = |args: &[&str]| {
-        std::process::Command::new("git")
-            .arg("-C")
-            .arg(dir)
-            .args(args)
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
-    let lock = include_str!("../../Cargo.lock");
-    let h = tasks::layout::fnv1a(lock.as_bytes());
-    Provenance {
-        crate_version: env!("CARGO_PKG_VERSION").into(),
-        git_commit: git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into()),
-        // Tracked files only: a run directory inside the checkout (results/paper) is untracked
-        // output, not a modified source.
-        git_dirty: git(&["status", "--porcelain", "--untracked-files=no"]).map(|s| !s.is_empty()),
-        cargo_lock_fnv1a: format!("{h:016x}"),
-        rustc: env!("OBJR_RUSTC").into(),
-        features: vec!["scenes/enhanced-determinism".into()],
-        sources_fnv1a: env!("OBJR_SOURCES_FNV1A").into(),
-        binary_matches_tree: std::path::Path::new(dir)
-            .parent()
-            .and_then(|root| crate::source_hash::sources_fnv1a(root).ok())
-            .map(|tree| tree == env!("OBJR_SOURCES_FNV1A")),
-    }
 }
 
 /// Options of a run that do not change its results.

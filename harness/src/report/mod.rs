@@ -37,7 +37,8 @@ pub use rows::{
     FIG5_TASKS, METRIC_COLUMNS, PAPER_METHODS, PAPER_TASKS, ReportOptions, TrialRow, load, load_any,
 };
 
-use crate::run::{RunError, write_atomic};
+use crate::atomic::write_atomic;
+use crate::error::RunError;
 use fig5::{fig5_data, fig5_png, fig5_svg};
 use format::{csv_text, interval, md_table, pct};
 use paired::{mcnemar_report, metric_tests_report};

@@ -2,8 +2,9 @@
 //! [`TrialRow`] per trials.csv line, the report's options, and the counts and means the tables
 //! take from a set of rows.
 
-use crate::run::{COLUMNS, RunError, read_csv_any};
+use crate::error::RunError;
 use crate::trial::TrialKey;
+use crate::trials_csv::{COLUMNS, read_csv_any};
 use std::collections::BTreeSet;
 use std::path::Path;
 

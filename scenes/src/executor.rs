@@ -4,60 +4,14 @@
 //!
 //! The privileged oracle (tasks) and every retargeting method share this one executor.
 
+pub use crate::plan::{Phase, PlanError, RobotPlan};
+
 use crate::world::{Tag, World};
 use nalgebra::{Isometry3, Vector3};
 use serde::{Deserialize, Serialize};
 
-/// A named segment of a plan (reach, grasp, lift, …) starting at a control tick.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Phase {
-    pub name: String,
-    pub start_tick: usize,
-}
-
-/// What a method returns: joint targets (one configuration vector per control tick, in the
-/// robot model's configuration order) and the phases it planned.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct RobotPlan {
-    /// Time between consecutive targets [s].
-    pub control_dt: f64,
-    pub targets: Vec<Vec<f64>>,
-    pub phases: Vec<Phase>,
-}
-
-/// A plan the executor refuses to play.
-#[derive(Debug, thiserror::Error, PartialEq)]
-pub enum PlanError {
-    #[error("plan: control_dt {got} s: expected the world's control period {expected} s")]
-    ControlDt { got: f64, expected: f64 },
-    #[error("plan: tick {tick}: expected {expected} joint targets, got {got}")]
-    Width {
-        tick: usize,
-        expected: usize,
-        got: usize,
-    },
-    #[error("plan: tick {tick}, joint '{joint}': target {value} is not a finite number")]
-    NonFinite {
-        tick: usize,
-        joint: String,
-        value: f64,
-    },
-    #[error("plan: has no targets")]
-    Empty,
-    #[error("executor options: field '{field}' = {value}: expected {expected}")]
-    Options {
-        field: &'static str,
-        value: String,
-        expected: &'static str,
-    },
-}
-
+/// Checking a plan needs the world; the plan's types live below it ([`crate::plan`]).
 impl RobotPlan {
-    /// Duration [s].
-    pub fn duration(&self) -> f64 {
-        self.targets.len() as f64 * self.control_dt
-    }
-
     /// Checks the plan against the world's robot and control rate.
     pub fn validate(&self, world: &World) -> Result<(), PlanError> {
         let expected = world.config().control_dt();

@@ -27,6 +27,7 @@ pub mod ik;
 pub mod kinematics;
 pub mod library;
 pub mod objects;
+pub mod plan;
 pub mod rh56;
 pub mod robot;
 pub mod scenario;

@@ -75,9 +75,9 @@ impl Default for Rh56Options {
 
 impl Rh56Options {
     /// Checks the settings.
-    pub fn validate(&self) -> Result<(), crate::executor::PlanError> {
+    pub fn validate(&self) -> Result<(), crate::plan::PlanError> {
         let bad = |field: &'static str, value: f64, expected: &'static str| {
-            Err(crate::executor::PlanError::Options {
+            Err(crate::plan::PlanError::Options {
                 field,
                 value: value.to_string(),
                 expected,

@@ -1242,11 +1242,11 @@ impl World {
     /// Robot bodies never sleep (see docs/physics.md: letting them sleep put holding
     /// arms to sleep, and even a stricter idle-arm policy went with more slipped grasps). A
     /// changed target still wakes a sleeping body, should one ever sleep.
-    pub fn set_targets(&mut self, q: &[f64], qd: &[f64]) -> Result<(), crate::executor::PlanError> {
+    pub fn set_targets(&mut self, q: &[f64], qd: &[f64]) -> Result<(), crate::plan::PlanError> {
         let n = self.robot.ndof();
         for v in [q, qd] {
             if v.len() != n {
-                return Err(crate::executor::PlanError::Width {
+                return Err(crate::plan::PlanError::Width {
                     tick: 0,
                     expected: n,
                     got: v.len(),

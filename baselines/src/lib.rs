@@ -14,6 +14,7 @@ pub mod objretarget;
 pub mod okami;
 pub mod orion;
 pub mod registration;
+pub mod registry;
 pub mod retargeter;
 pub mod se3_fit;
 pub mod segment;
@@ -21,7 +22,6 @@ pub mod solver;
 pub mod timeline;
 pub mod vector_hand;
 
-pub use retargeter::{
-    MethodError, MethodInput, MethodOutput, Reference, Retargeter, all, by_id, ids,
-};
+pub use registry::{all, by_id, ids};
+pub use retargeter::{MethodError, MethodInput, MethodOutput, Reference, Retargeter};
 pub use tasks;

@@ -109,21 +109,3 @@ pub trait Retargeter: Send + Sync {
     /// Turns the observations into a robot plan.
     fn plan(&self, input: &MethodInput) -> Result<MethodOutput, MethodError>;
 }
-
-/// Every registered method (add yours here).
-pub fn all() -> Vec<Box<dyn Retargeter>> {
-    vec![
-        Box::new(crate::direct::Direct),
-        Box::new(crate::objretarget::ObjRetarget::default()),
-        Box::new(crate::okami::Okami::default()),
-        Box::new(crate::orion::Orion::default()),
-    ]
-}
-
-pub fn ids() -> Vec<&'static str> {
-    all().iter().map(|m| m.id()).collect()
-}
-
-pub fn by_id(id: &str) -> Option<Box<dyn Retargeter>> {
-    all().into_iter().find(|m| m.id() == id)
-}

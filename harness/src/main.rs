@@ -65,8 +65,9 @@ enum Command {
         /// Fig. 5's tasks, comma-separated (empty: no Fig. 5 trials).
         #[arg(long, default_value = "fruit_place,pour_water,drawer_close")]
         fig5_tasks: String,
-        /// Table I's methods, comma-separated (default: every registered one of okami, orion,
-        /// objretarget, direct); the ablations and Fig. 5 need objretarget.
+        /// Table I's methods, comma-separated: any registered ones, a user's too (default: every
+        /// registered one of okami, orion, objretarget, direct); the ablations and Fig. 5 need
+        /// objretarget.
         #[arg(long)]
         methods: Option<String>,
         /// `default`, `ideal` or a perception TOML file, as for `objr run`.
@@ -277,11 +278,11 @@ fn paper(
     }
     let mut config = harness::paper::PaperConfig::new(trials, seed, split_list(fig5_tasks));
     if let Some(m) = methods {
-        let registered = &config.methods;
+        let registered = baselines::ids();
         let asked = split_list(m);
-        if let Some(bad) = asked.iter().find(|x| !registered.contains(x)) {
+        if let Some(bad) = asked.iter().find(|x| !registered.contains(&x.as_str())) {
             return fail(harness::run::RunError::BadInput(format!(
-                "--methods: '{bad}' is not a registered Table I method (expected some of: {})",
+                "--methods: '{bad}' is not a registered method (expected some of: {})",
                 registered.join(", ")
             )));
         }
@@ -290,8 +291,14 @@ fn paper(
                 "--methods: expected at least one method".into(),
             ));
         }
-        // In Table I's order, whatever order they were given in.
+        // The paper's methods in Table I's order, whatever order they were given in, then any
+        // other registered method (a user's) in the order given.
         config.methods.retain(|x| asked.contains(x));
+        for a in &asked {
+            if !config.methods.contains(a) {
+                config.methods.push(a.clone());
+            }
+        }
     }
     config.perception = match tasks::perception::PerceptionConfig::load(perception) {
         Ok(p) => p,

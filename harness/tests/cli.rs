@@ -134,3 +134,25 @@ fn trials_past_the_last_trial_index_exit_2() {
     assert!(err.contains("--seed") && err.contains("--trials"), "{err}");
     assert!(!out.join("trials.csv").exists());
 }
+
+#[test]
+fn paper_with_an_unregistered_method_exits_2_and_names_the_registered_ones() {
+    let out = std::env::temp_dir().join(format!("objr-cli-paper-{}", std::process::id()));
+    let o = objr(&[
+        "paper",
+        "--methods",
+        "okami,juggler",
+        "--trials",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("'juggler'") && err.contains("direct") && err.contains("objretarget"),
+        "{err}"
+    );
+    assert!(!out.join("trials.csv").exists());
+}

@@ -10,7 +10,7 @@ fn main() {
     let trial: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(0);
     let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
     let d = tasks::demonstrator::Demonstrator::load("1").expect("built-in demonstrator");
-    for task in tasks::task::all() {
+    for task in tasks::registry::all() {
         if args.get(1).is_some_and(|t| t != task.id()) {
             continue;
         }

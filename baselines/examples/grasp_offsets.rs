@@ -11,7 +11,7 @@ use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let task = tasks::task::by_id(&args[1]).expect("task");
+    let task = tasks::registry::by_id(&args[1]).expect("task");
     let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
     let d = tasks::demonstrator::Demonstrator::load("1").expect("demonstrator");
     let human = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");

@@ -11,7 +11,7 @@ use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let method = baselines::by_id(&args[1]).expect("method");
-    let task = tasks::task::by_id(&args[2]).expect("task");
+    let task = tasks::registry::by_id(&args[2]).expect("task");
     let trial: u64 = args[3].parse().expect("trial");
     let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
     let d = tasks::demonstrator::Demonstrator::load("1").expect("demonstrator");

@@ -26,7 +26,7 @@ fn main() {
             },
         ),
     ];
-    for task in tasks::task::all() {
+    for task in tasks::registry::all() {
         let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
         for (name, params) in &variants {
             let method = Okami {

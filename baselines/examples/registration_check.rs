@@ -13,7 +13,7 @@ fn main() {
         .unwrap_or(0);
     let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
     let d = tasks::demonstrator::Demonstrator::load("1").expect("demonstrator");
-    for task in tasks::task::all() {
+    for task in tasks::registry::all() {
         let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
         let od = observe_demo(&demo, trial, &PerceptionConfig::default());
         let layout = task.sample_layout(&robot, trial).expect("layout");

@@ -22,7 +22,7 @@ struct Setup {
 }
 
 fn setup(task_id: &str) -> Setup {
-    let task = tasks::task::by_id(task_id).unwrap();
+    let task = tasks::registry::by_id(task_id).unwrap();
     let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
     let robot = Arc::new(RobotModel::project_default());
     let physics = scenes::config::PhysicsConfig::default();
@@ -138,7 +138,7 @@ fn grip_closure_only_closes_held_fingers() {
 /// (`cargo run --release -p baselines --example method_trace objretarget TASK 1000000` with
 /// `IDEAL=1` shows an episode), and carries the apple and the lemon to their mats together.
 fn completes_on_the_demo_layout(task_id: &str) {
-    let task = tasks::task::by_id(task_id).unwrap();
+    let task = tasks::registry::by_id(task_id).unwrap();
     let s = setup(task_id);
     let none: Vec<String> = vec![];
     let out = ObjRetarget::default().plan(&input(&s, &none)).unwrap();

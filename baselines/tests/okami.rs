@@ -111,7 +111,7 @@ fn remap_stretches_the_band_and_clips() {
 
 fn observed(task_id: &str, trial: u64) -> (Arc<RobotModel>, ObservedDemo, ObservedScene) {
     let robot = Arc::new(RobotModel::project_default());
-    let task = tasks::task::by_id(task_id).unwrap();
+    let task = tasks::registry::by_id(task_id).unwrap();
     let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
     let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
     let layout = task.sample_layout(&robot, trial).unwrap();

@@ -13,7 +13,7 @@ use std::sync::Arc;
 use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
 
 fn demo_cloud(task: &str, object: &str) -> Vec<Point3<f64>> {
-    let task = tasks::task::by_id(task).unwrap();
+    let task = tasks::registry::by_id(task).unwrap();
     let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
     let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
     let od = observe_demo(&demo, 0, &PerceptionConfig::ideal());
@@ -107,7 +107,7 @@ fn orion_plans_are_deterministic_within_limits_and_rated_speeds() {
     let robot = Arc::new(RobotModel::project_default());
     // The first drawer_close trial ORION plans (its IK or registration fails on some; see
     // results/reference).
-    let task = tasks::task::by_id("drawer_close").unwrap();
+    let task = tasks::registry::by_id("drawer_close").unwrap();
     let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
     let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
     let observed = |trial: u64| {

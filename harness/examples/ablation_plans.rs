@@ -21,7 +21,10 @@ use tasks::perception::PerceptionConfig;
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let tasks: Vec<String> = if args[1] == "all" {
-        tasks::task::ids().iter().map(|s| s.to_string()).collect()
+        tasks::registry::ids()
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
     } else {
         args[1].split(',').map(String::from).collect()
     };
@@ -45,7 +48,7 @@ fn main() {
         "task trial variant mean_dist_rad max_dist_rad mean_palm_dist_m cmd_mpjpe_m cmd_elbow_plane_rad cmd_quat_rad"
     );
     for t in &tasks {
-        let task = tasks::task::by_id(t).expect("task");
+        let task = tasks::registry::by_id(t).expect("task");
         let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
         let dofs = used_arm_dofs(&robot, &demo);
         let sides = harness::metrics::active_sides(&demo);

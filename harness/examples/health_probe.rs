@@ -23,7 +23,7 @@ fn main() {
         vec![4.0, 10.0, 1e9]
     };
     let ids: Vec<&str> = if tasks_arg == "all" {
-        tasks::task::ids()
+        tasks::registry::ids()
     } else {
         vec![tasks_arg.as_str()]
     };
@@ -31,7 +31,7 @@ fn main() {
     let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
     let perception = PerceptionConfig::default();
     for id in ids {
-        let task = tasks::task::by_id(id).unwrap();
+        let task = tasks::registry::by_id(id).unwrap();
         let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
         for trial in first..first + n {
             let layout = task.sample_layout(&robot, trial).unwrap();

@@ -45,8 +45,8 @@ pub fn run(
     seed: u64,
     out: &Path,
 ) -> Result<DemoSummary, DemoCmdError> {
-    let t = tasks::task::by_id(task)
-        .ok_or_else(|| DemoCmdError::UnknownTask(task.into(), tasks::task::ids().join(", ")))?;
+    let t = tasks::registry::by_id(task)
+        .ok_or_else(|| DemoCmdError::UnknownTask(task.into(), tasks::registry::ids().join(", ")))?;
     let d = Demonstrator::load(demonstrator)?;
     let demo = tasks::demo::synthesize(t.as_ref(), &d, seed)?;
     tasks::demo_file::write(out, &demo)?;

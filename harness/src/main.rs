@@ -417,7 +417,7 @@ struct RunArgs {
 fn run(a: RunArgs) -> ExitCode {
     use harness::run::*;
     let resolved = (|| -> Result<RunConfig, RunError> {
-        let tasks = resolve_ids(&a.task, &tasks::task::ids(), "task")?;
+        let tasks = resolve_ids(&a.task, &tasks::registry::ids(), "task")?;
         let methods = resolve_ids(&a.method, &baselines::ids(), "method")?;
         let ablate = resolve_ablations(a.ablate.as_deref(), &methods)?;
         let perception = tasks::perception::PerceptionConfig::load(&a.perception)

@@ -63,7 +63,7 @@ impl PaperConfig {
 
 /// The paper's trial keys, in a fixed order.
 pub fn plan(config: &PaperConfig) -> Vec<TrialKey> {
-    let tasks = tasks::task::ids();
+    let tasks = tasks::registry::ids();
     let trials = config.first_trial..config.first_trial + config.trials;
     let key =
         |task: &str, method: &str, variant: String, demonstrator: &str, trial: u64| TrialKey {
@@ -105,14 +105,17 @@ pub fn plan(config: &PaperConfig) -> Vec<TrialKey> {
 /// Runs the paper's plan into `opts.out` and writes the report there.
 pub fn run(config: &PaperConfig, opts: &RunOptions) -> Result<RunSummary, RunError> {
     for t in &config.fig5_tasks {
-        if tasks::task::by_id(t).is_none() {
+        if tasks::registry::by_id(t).is_none() {
             return Err(RunError::BadInput(format!(
                 "--fig5-tasks: unknown task '{t}' (expected one of: {})",
-                tasks::task::ids().join(", ")
+                tasks::registry::ids().join(", ")
             )));
         }
     }
-    let all: Vec<String> = tasks::task::ids().iter().map(|s| s.to_string()).collect();
+    let all: Vec<String> = tasks::registry::ids()
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     let mut demos: Demos = synthetic_demos(&all, "1")?.1;
     if config.methods.iter().any(|m| m == "objretarget") {
         for d in FIG5_DEMONSTRATORS {

@@ -175,7 +175,7 @@ mod tests {
     /// The direct method's plan of fruit_place trial 0 (noise-free), with its demonstration.
     fn direct_plan() -> (Arc<RobotModel>, HumanDemo, baselines::MethodOutput) {
         let robot = Arc::new(RobotModel::project_default());
-        let task = tasks::task::by_id("fruit_place").unwrap();
+        let task = tasks::registry::by_id("fruit_place").unwrap();
         let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
         let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
         let physics = scenes::config::PhysicsConfig::default();

@@ -21,7 +21,7 @@ pub fn parse_key(s: &str) -> Result<TrialKey, RunError> {
     let [task, method, variant, demonstrator, trial] = parts[..] else {
         return Err(bad("not five fields"));
     };
-    if tasks::task::by_id(task).is_none() {
+    if tasks::registry::by_id(task).is_none() {
         return Err(bad(&format!("unknown task '{task}'")));
     }
     let Some(m) = baselines::by_id(method) else {
@@ -74,7 +74,7 @@ pub fn replay(key: &str, mcap: &Path, run_dir: Option<&Path>) -> Result<Replayed
             demo.task, demo.demonstrator.id
         )));
     }
-    let task = tasks::task::by_id(&key.task).expect("checked");
+    let task = tasks::registry::by_id(&key.task).expect("checked");
     let method = baselines::by_id(&key.method).expect("checked");
     let robot = Arc::new(scenes::robot::RobotModel::project_default());
     let (result, episode) = run_trial_episode(

@@ -238,7 +238,7 @@ pub fn synthetic_demos(tasks: &[String], demonstrator: &str) -> Result<(String, 
         .map_err(|e| RunError::BadInput(e.to_string()))?;
     let mut out = BTreeMap::new();
     for t in tasks {
-        let task = tasks::task::by_id(t)
+        let task = tasks::registry::by_id(t)
             .ok_or_else(|| RunError::BadInput(format!("unknown task '{t}'")))?;
         let demo = tasks::demo::synthesize(task.as_ref(), &d, 0)
             .map_err(|e| RunError::Io(e.to_string()))?;
@@ -330,7 +330,7 @@ pub fn execute(
     opts: &RunOptions,
 ) -> Result<RunSummary, RunError> {
     for k in keys {
-        if tasks::task::by_id(&k.task).is_none() || baselines::by_id(&k.method).is_none() {
+        if tasks::registry::by_id(&k.task).is_none() || baselines::by_id(&k.method).is_none() {
             return Err(RunError::BadInput(format!(
                 "trial {k}: unknown task or method"
             )));
@@ -443,7 +443,7 @@ pub fn execute(
         use rayon::prelude::*;
         todo.par_iter()
             .map(|key| {
-                let task = tasks::task::by_id(&key.task).expect("resolved ids");
+                let task = tasks::registry::by_id(&key.task).expect("resolved ids");
                 let method = baselines::by_id(&key.method).expect("resolved ids");
                 let demo = demos
                     .get(&(key.task.clone(), key.demonstrator.clone()))

@@ -30,8 +30,8 @@ pub enum SceneError {
 
 /// Runs the oracle on trial `seed` of `task`.
 pub fn run(task: &str, seed: u64) -> Result<SceneReport, SceneError> {
-    let t = tasks::task::by_id(task)
-        .ok_or_else(|| SceneError::UnknownTask(task.into(), tasks::task::ids().join(", ")))?;
+    let t = tasks::registry::by_id(task)
+        .ok_or_else(|| SceneError::UnknownTask(task.into(), tasks::registry::ids().join(", ")))?;
     let physics = scenes::config::PhysicsConfig::default();
     let run = tasks::task::run_oracle(t.as_ref(), seed, &physics)?;
     let Outcome {

@@ -10,14 +10,17 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let tasks: Vec<String> = match args.get(1) {
         Some(t) => vec![t.clone()],
-        None => tasks::task::ids().iter().map(|s| s.to_string()).collect(),
+        None => tasks::registry::ids()
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
     };
     let ds: Vec<String> = match args.get(2) {
         Some(d) => vec![d.clone()],
         None => vec!["1".into(), "2".into(), "3".into()],
     };
     for t in &tasks {
-        let task = tasks::task::by_id(t).unwrap();
+        let task = tasks::registry::by_id(t).unwrap();
         for d in &ds {
             let dem = Demonstrator::load(d).unwrap();
             let t0 = std::time::Instant::now();

@@ -8,7 +8,7 @@ use tasks::task;
 
 fn main() {
     let a: Vec<String> = std::env::args().skip(1).collect();
-    let t = task::by_id(&a[0]).expect("task id");
+    let t = tasks::registry::by_id(&a[0]).expect("task id");
     let from: u64 = a.get(1).map(|s| s.parse().unwrap()).unwrap_or(0);
     let to: u64 = a.get(2).map(|s| s.parse().unwrap()).unwrap_or(19);
     let robot = Arc::new(scenes::robot::RobotModel::project_default());

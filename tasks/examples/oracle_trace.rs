@@ -13,7 +13,7 @@ use tasks::task;
 
 fn main() {
     let a: Vec<String> = std::env::args().skip(1).collect();
-    let t = task::by_id(&a[0]).expect("task id");
+    let t = tasks::registry::by_id(&a[0]).expect("task id");
     let trial: u64 = a.get(1).map(|s| s.parse().unwrap()).unwrap_or(0);
     let robot = Arc::new(scenes::robot::RobotModel::project_default());
     let layout = t.sample_layout(&robot, trial).unwrap();

@@ -10,7 +10,7 @@ use tasks::task;
 
 fn main() {
     let a: Vec<String> = std::env::args().skip(1).collect();
-    let t = task::by_id(&a[0]).expect("task id");
+    let t = tasks::registry::by_id(&a[0]).expect("task id");
     let trial: u64 = a.get(1).map(|s| s.parse().unwrap()).unwrap_or(0);
     let fast: f64 = std::env::var("FAST")
         .map(|v| v.parse().unwrap())

@@ -14,8 +14,8 @@ fn main() {
         a.get(1).copied().unwrap_or(3),
     );
     let robot = Arc::new(scenes::robot::RobotModel::project_default());
-    for id in tasks::task::ids() {
-        let task = tasks::task::by_id(id).unwrap();
+    for id in tasks::registry::ids() {
+        let task = tasks::registry::by_id(id).unwrap();
         for trial in from..to {
             let layout = task.sample_layout(&robot, trial).unwrap();
             let scene = task

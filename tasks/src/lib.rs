@@ -15,6 +15,7 @@ pub mod layout;
 pub mod oracle;
 pub mod perception;
 pub mod pour_water;
+pub mod registry;
 pub mod sequential_place;
 pub mod soft_place;
 pub mod success;

@@ -223,28 +223,6 @@ pub trait Task: Send + Sync {
     }
 }
 
-/// Every task, in the paper's Table I order of the DESIGN (ids are stable).
-pub fn all() -> Vec<Box<dyn Task>> {
-    vec![
-        Box::new(crate::sequential_place::SequentialPlace),
-        Box::new(crate::soft_place::SoftPlace),
-        Box::new(crate::drawer_close::DrawerClose),
-        Box::new(crate::fruit_place::FruitPlace),
-        Box::new(crate::pour_water::PourWater),
-        Box::new(crate::bimanual_place::BimanualPlace),
-    ]
-}
-
-/// The ids of every task.
-pub fn ids() -> Vec<&'static str> {
-    all().iter().map(|t| t.id()).collect()
-}
-
-/// The task with this id.
-pub fn by_id(id: &str) -> Option<Box<dyn Task>> {
-    all().into_iter().find(|t| t.id() == id)
-}
-
 /// Episodes are recorded every this many control ticks (20 Hz at the 100 Hz control rate).
 pub const RECORD_EVERY: usize = 5;
 /// Settle time after a plan ends before success is judged [s].

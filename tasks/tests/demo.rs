@@ -8,7 +8,7 @@ use tasks::demonstrator::{Demonstrator, built_in_ids};
 
 fn all_demos() -> Vec<HumanDemo> {
     let mut out = vec![];
-    for task in tasks::task::all() {
+    for task in tasks::registry::all() {
         for id in built_in_ids() {
             let d = Demonstrator::built_in(id);
             out.push(
@@ -221,7 +221,7 @@ fn demonstrations_are_physically_plausible() {
 
 #[test]
 fn demonstrations_are_deterministic_and_seeded() {
-    let task = tasks::task::by_id("fruit_place").unwrap();
+    let task = tasks::registry::by_id("fruit_place").unwrap();
     let d = Demonstrator::built_in("2");
     let a = synthesize(task.as_ref(), &d, 0).unwrap();
     let b = synthesize(task.as_ref(), &d, 0).unwrap();
@@ -236,7 +236,7 @@ mod perception {
     use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
 
     fn demo() -> HumanDemo {
-        let task = tasks::task::by_id("fruit_place").unwrap();
+        let task = tasks::registry::by_id("fruit_place").unwrap();
         synthesize(task.as_ref(), &Demonstrator::built_in("1"), 0).unwrap()
     }
 
@@ -321,7 +321,7 @@ mod perception {
 
     #[test]
     fn the_scene_is_observed_with_every_object_and_its_cloud() {
-        let task = tasks::task::by_id("pour_water").unwrap();
+        let task = tasks::registry::by_id("pour_water").unwrap();
         let robot = Arc::new(scenes::robot::RobotModel::project_default());
         let layout = task.sample_layout(&robot, 0).unwrap();
         let scene = task
@@ -360,7 +360,7 @@ mod perception {
         // (with the robot's home pose in view, the hands hid the mango, lemon, toy and
         // medicine box down to 0-20 points).
         let robot = Arc::new(scenes::robot::RobotModel::project_default());
-        for task in tasks::task::all() {
+        for task in tasks::registry::all() {
             for trial in 0..2 {
                 let layout = task.sample_layout(&robot, trial).unwrap();
                 let scene = task
@@ -391,7 +391,7 @@ mod perception {
         // is an object of the observed scene, at its layout pose under ideal perception.
         // bimanual_place's targets were once bare layout coordinates, invisible to every method.
         let robot = Arc::new(scenes::robot::RobotModel::project_default());
-        for task in tasks::task::all() {
+        for task in tasks::registry::all() {
             let layout = task.sample_layout(&robot, 0).unwrap();
             let scene = task
                 .build(

@@ -8,7 +8,7 @@ use tasks::demo_file::{self, json_messages, write_messages};
 use tasks::demonstrator::Demonstrator;
 
 fn demo() -> HumanDemo {
-    let task = tasks::task::by_id("bimanual_place").unwrap();
+    let task = tasks::registry::by_id("bimanual_place").unwrap();
     synthesize(task.as_ref(), &Demonstrator::built_in("2"), 0).unwrap()
 }
 

@@ -19,7 +19,7 @@ fn robot() -> Arc<RobotModel> {
 fn every_task_has_a_stable_seeded_layout() {
     let r = robot();
     assert_eq!(
-        task::ids(),
+        tasks::registry::ids(),
         [
             "sequential_place",
             "soft_place",
@@ -29,7 +29,7 @@ fn every_task_has_a_stable_seeded_layout() {
             "bimanual_place"
         ]
     );
-    for t in task::all() {
+    for t in tasks::registry::all() {
         let a = t.sample_layout(&r, 3).unwrap();
         let b = t.sample_layout(&r, 3).unwrap();
         let c = t.sample_layout(&r, 4).unwrap();
@@ -59,9 +59,9 @@ fn every_task_has_a_stable_seeded_layout() {
                 );
             }
         }
-        assert!(task::by_id(t.id()).is_some());
+        assert!(tasks::registry::by_id(t.id()).is_some());
     }
-    assert!(task::by_id("juggling").is_none());
+    assert!(tasks::registry::by_id("juggling").is_none());
 }
 
 /// An idle robot leaves every task undone: no stage that needs the robot succeeds.
@@ -69,7 +69,7 @@ fn every_task_has_a_stable_seeded_layout() {
 fn an_idle_robot_scores_nothing() {
     let r = robot();
     let physics = PhysicsConfig::default();
-    for t in task::all() {
+    for t in tasks::registry::all() {
         let layout = t.sample_layout(&r, 0).unwrap();
         let mut scene = t.build(r.clone(), physics.clone(), &layout).unwrap();
         let plan = task::idle_plan(&r, physics.control_dt(), 1.0);
@@ -97,7 +97,7 @@ fn an_idle_robot_scores_nothing() {
 #[test]
 fn true_poses_belong_to_their_roles() {
     let r = robot();
-    for t in task::all() {
+    for t in tasks::registry::all() {
         let layout = t.sample_layout(&r, 0).unwrap();
         let scene = t
             .build(r.clone(), PhysicsConfig::default(), &layout)
@@ -129,7 +129,7 @@ fn true_poses_belong_to_their_roles() {
 /// `the_oracle_is_deterministic_and_solves_fruit_place`).
 #[test]
 fn releasing_the_mango_mid_air_fails() {
-    let t = task::by_id("fruit_place").unwrap();
+    let t = tasks::registry::by_id("fruit_place").unwrap();
     let run = task::run_oracle_with(t.as_ref(), 0, &PhysicsConfig::default(), |steps| {
         steps
             .into_iter()
@@ -158,7 +158,7 @@ fn releasing_the_mango_mid_air_fails() {
 
 fn drawer_scene(opening: f64) -> (Box<dyn Task>, task::TaskScene) {
     let r = robot();
-    let t = task::by_id("drawer_close").unwrap();
+    let t = tasks::registry::by_id("drawer_close").unwrap();
     let mut layout = t.sample_layout(&r, 1).unwrap();
     layout.params.insert("drawer_opening".into(), opening);
     let scene = t.build(r, PhysicsConfig::default(), &layout).unwrap();
@@ -236,7 +236,7 @@ fn success_once_sees_a_goal_that_held_before_the_end() {
 #[test]
 fn a_tipped_bottle_fails() {
     let r = robot();
-    let t = task::by_id("pour_water").unwrap();
+    let t = tasks::registry::by_id("pour_water").unwrap();
     let layout = t.sample_layout(&r, 0).unwrap();
     let mut scene = t
         .build(r.clone(), PhysicsConfig::default(), &layout)
@@ -281,7 +281,7 @@ fn a_tipped_bottle_fails() {
 fn a_rolled_lemon_on_its_mat_is_at_target() {
     use scenes::library::{LEMON_SEMI_AXES, TARGET_MAT_THICKNESS};
     let r = robot();
-    let t = task::by_id("bimanual_place").unwrap();
+    let t = tasks::registry::by_id("bimanual_place").unwrap();
     let layout = t.sample_layout(&r, 0).unwrap();
     let mut scene = t
         .build(r.clone(), PhysicsConfig::default(), &layout)
@@ -315,7 +315,7 @@ fn a_rolled_lemon_on_its_mat_is_at_target() {
 /// regression guard; the 20-layout rate is measured by `objr scene`, see docs/oracle.md).
 #[test]
 fn the_oracle_is_deterministic_and_solves_fruit_place() {
-    let t = task::by_id("fruit_place").unwrap();
+    let t = tasks::registry::by_id("fruit_place").unwrap();
     let a = task::run_oracle(t.as_ref(), 0, &PhysicsConfig::default()).unwrap();
     let b = task::run_oracle(t.as_ref(), 0, &PhysicsConfig::default()).unwrap();
     assert_eq!(a.final_poses, b.final_poses, "bit-identical final poses");
@@ -328,7 +328,7 @@ fn the_oracle_is_deterministic_and_solves_fruit_place() {
 #[test]
 fn the_oracle_solves_drawer_close_and_sequential_place() {
     for id in ["drawer_close", "sequential_place"] {
-        let t = task::by_id(id).unwrap();
+        let t = tasks::registry::by_id(id).unwrap();
         let run = task::run_oracle(t.as_ref(), 0, &PhysicsConfig::default()).unwrap();
         assert!(
             run.outcome.success && run.outcome.stages.iter().all(|s| s.success),

@@ -12,7 +12,7 @@ use std::path::Path;
 
 /// The suite: what the regeneration command above runs.
 fn suite() -> RunConfig {
-    let tasks = resolve_ids("all", &tasks::task::ids(), "task").unwrap();
+    let tasks = resolve_ids("all", &tasks::registry::ids(), "task").unwrap();
     let methods = resolve_ids("all", &baselines::ids(), "method").unwrap();
     RunConfig {
         tasks,

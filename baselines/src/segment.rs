@@ -17,7 +17,8 @@
 //! object cloud carried by the tracked object pose (the TAP model's role); the signal has one
 //! channel per object (its mean keypoint speed over a 0.5 s window, [`SPEED_WINDOW`]) instead
 //! of OKAMI's K-means clusters of frame-to-frame track speeds; the RBF bandwidth is the median
-//! heuristic of ruptures' `CostRbf`; contact comes from the perception model's contact events
+//! heuristic of ruptures' `CostRbf`, over the pairs of frames that differ (on a noise-free
+//! signal ruptures' median is 0 and its unscaled fallback found no change point in metres); contact comes from the perception model's contact events
 //! (fingertip–surface distance below δ, merged over short gaps) voted per segment, instead of
 //! OKAMI's hand/object point counts; the task-relevant objects (OKAMI/ORION ask a VLM) are
 //! those that moved and their references; speeds and distances are in metres instead of
@@ -63,8 +64,14 @@ pub fn kernel_change_points(signal: &[Vec<f64>], penalty: f64, min_size: usize) 
             all.push(d2(i, j));
         }
     }
+    // The median heuristic over the pairs that differ: on a noise-free signal most frames
+    // are exactly at rest, the median of all pairs is 0, and ruptures' fallback (no scaling)
+    // would make the kernel depend on the signal's unit (in OKAMI's pixels per frame a carry
+    // stands out; in metres per second it does not, and no change point was found). With
+    // any noise no pair is exactly equal and this is ruptures' median.
+    all.retain(|&d| d > 0.0);
     all.sort_by(|a, b| a.total_cmp(b));
-    let med = all[all.len() / 2];
+    let med = all.get(all.len() / 2).copied().unwrap_or(0.0);
     let gamma = if med > 0.0 { 1.0 / med } else { 1.0 };
     // Prefix sums of the Gram matrix: s[a][b] = Σ_{i<a, j<b} k(i, j).
     let w = n + 1;
@@ -456,6 +463,17 @@ mod tests {
             (cps[0] as i32 - 40).abs() <= 1 && (cps[1] as i32 - 80).abs() <= 1,
             "{cps:?}"
         );
+    }
+
+    #[test]
+    fn change_points_found_on_a_noise_free_signal_at_rest_most_of_the_time() {
+        // Noise-free perception: the object is exactly still except for a 0.3 m/s carry, so
+        // most pairs of frames are equal and the median of all pairwise distances is 0.
+        let sig: Vec<Vec<f64>> = (0..120)
+            .map(|k| vec![if (70..90).contains(&k) { 0.3 } else { 0.0 }])
+            .collect();
+        let cps = kernel_change_points(&sig, CPD_PENALTY, CPD_MIN_SIZE);
+        assert_eq!(cps, vec![70, 90]);
     }
 
     #[test]

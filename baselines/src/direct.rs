@@ -163,6 +163,7 @@ impl Retargeter for Direct {
         }
         Ok(MethodOutput {
             plan: RobotPlan {
+                grasps: vec![],
                 control_dt: dt,
                 targets,
                 phases: vec![

@@ -498,6 +498,7 @@ impl Okami {
             let mut open_any = false;
             for h in 0..2 {
                 if closed[h] && matches!(steps[h].kind, StepKind::Release | StepKind::Reach) {
+                    tl.grasp_end(SIDES[h]);
                     let c = robot.side(SIDES[h]);
                     let (lo, _) = robot.kinematics.dof_limits();
                     for &d in &c.hand_dofs {
@@ -582,6 +583,9 @@ impl Okami {
                         for (j, &d) in c.hand_dofs.iter().enumerate() {
                             q[d] = fingers[h][k][j];
                         }
+                        if !closed[h] {
+                            tl.grasp_begin(side);
+                        }
                         closed[h] = true;
                     }
                 }
@@ -599,6 +603,9 @@ impl Okami {
                     for (j, &d) in robot.side(SIDES[h]).hand_dofs.iter().enumerate() {
                         goal[d] = fingers[h][b][j];
                     }
+                    // The execution layer's grasp closure takes over from here (the plan
+                    // says where it grasps; OKAMI's fingers close at the reach's end).
+                    tl.grasp_begin(SIDES[h]);
                     closed[h] = true;
                     close_any = true;
                 }

@@ -445,6 +445,7 @@ impl Retargeter for Orion {
                 let mut goal = tl.q.clone();
                 for g in &starting {
                     set_hand(&mut goal, g.hand, &grasp_posture(robot, SIDES[g.hand]));
+                    tl.grasp_begin(SIDES[g.hand]);
                 }
                 tl.move_to(&goal, 0.0);
             }
@@ -474,6 +475,7 @@ impl Retargeter for Orion {
                 let mut goal = tl.q.clone();
                 for g in &ending {
                     set_hand(&mut goal, g.hand, &open_posture(robot, SIDES[g.hand]));
+                    tl.grasp_end(SIDES[g.hand]);
                 }
                 tl.move_to(&goal, 0.0);
                 let wn = ending.iter().map(|g| g.withdraw.len()).max().unwrap_or(0);

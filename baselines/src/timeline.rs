@@ -34,6 +34,9 @@ pub struct Timeline<'a> {
     phases: Vec<Phase>,
     pub reference: Reference,
     speeds: Vec<f64>,
+    /// Grasps made, and the start tick of each side's open one.
+    grasps: Vec<scenes::executor::Grasp>,
+    open_grasp: [Option<usize>; 2],
 }
 
 impl<'a> Timeline<'a> {
@@ -51,6 +54,8 @@ impl<'a> Timeline<'a> {
             phases: vec![],
             reference: Reference::default(),
             speeds,
+            grasps: vec![],
+            open_grasp: [None; 2],
         }
     }
 
@@ -111,6 +116,28 @@ impl<'a> Timeline<'a> {
         self.t = t1;
     }
 
+    /// `side`'s hand begins to close on an object at the next tick (a grasp already open on
+    /// that side carries on).
+    pub fn grasp_begin(&mut self, side: scenes::description::Side) {
+        let h = usize::from(side == scenes::description::Side::Right);
+        self.open_grasp[h].get_or_insert(self.targets.len());
+    }
+
+    /// `side`'s hand begins to open at the next tick: its grasp ends there.
+    pub fn grasp_end(&mut self, side: scenes::description::Side) {
+        let h = usize::from(side == scenes::description::Side::Right);
+        if let Some(start) = self.open_grasp[h].take() {
+            let end = self.targets.len();
+            if end > start {
+                self.grasps.push(scenes::executor::Grasp {
+                    side,
+                    start_tick: start,
+                    end_tick: end,
+                });
+            }
+        }
+    }
+
     /// Holds the current configuration for `duration` [s].
     pub fn hold(&mut self, duration: f64) {
         let q = self.q.clone();
@@ -137,6 +164,9 @@ impl<'a> Timeline<'a> {
         if self.targets.is_empty() || self.targets.last() != Some(&self.q) {
             self.targets.push(self.q.clone());
         }
+        for side in scenes::description::Side::BOTH {
+            self.grasp_end(side);
+        }
         if self.phases.is_empty() {
             self.phases.push(Phase {
                 name: "plan".into(),
@@ -148,6 +178,7 @@ impl<'a> Timeline<'a> {
                 control_dt: self.dt,
                 targets: self.targets,
                 phases: self.phases,
+                grasps: self.grasps,
             },
             self.reference,
         )

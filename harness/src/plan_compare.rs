@@ -242,6 +242,7 @@ mod tests {
 
     fn plan(targets: Vec<Vec<f64>>) -> RobotPlan {
         RobotPlan {
+            grasps: vec![],
             control_dt: 0.01,
             targets,
             phases: vec![],

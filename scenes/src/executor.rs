@@ -4,7 +4,7 @@
 //!
 //! The privileged oracle (tasks) and every retargeting method share this one executor.
 
-pub use crate::plan::{Phase, PlanError, RobotPlan};
+pub use crate::plan::{Grasp, Phase, PlanError, RobotPlan};
 
 use crate::world::{Tag, World};
 use nalgebra::{Isometry3, Vector3};
@@ -23,6 +23,16 @@ impl RobotPlan {
         }
         if self.targets.is_empty() {
             return Err(PlanError::Empty);
+        }
+        for (index, g) in self.grasps.iter().enumerate() {
+            if !(g.start_tick < g.end_tick && g.end_tick <= self.targets.len()) {
+                return Err(PlanError::Grasp {
+                    index,
+                    start: g.start_tick,
+                    end: g.end_tick,
+                    len: self.targets.len(),
+                });
+            }
         }
         let kin = &world.robot().kinematics;
         for (tick, t) in self.targets.iter().enumerate() {
@@ -248,13 +258,11 @@ pub struct ExecOptions {
     /// the velocity feed-forward is clamped to it. Plans within the ratings play exactly as
     /// written. Off only to test the raw motor response.
     pub actuator_speed_limits: bool,
-    /// The hand's own controller ([`crate::rh56`]): each hand actuator stops and holds where
-    /// its force reading reaches the limit, as the RH56 firmware does. `None` (the default for
-    /// now): the finger motors alone follow the targets with their rated effort and no force
-    /// stop. It is not yet the default because, with it, the self-check's low-friction pinch
-    /// (μ 0.1) no longer fails by the self-check's criterion (it slipped 18.7 mm, the
-    /// criterion wants a drop or > 20 mm): the drives' 1.7× ceiling squeezes harder, as the
-    /// real hand's overshoot does. See docs/hand_controller.md.
+    /// The hand's own controller ([`crate::rh56`]), on by default: each hand actuator stops
+    /// and holds where its force reading reaches the limit, as the RH56 firmware does. `None`:
+    /// the finger motors alone follow the targets with their rated effort and no force stop
+    /// (the self-check's grasp scenarios run so, [`crate::scenario::GraspScenario::hand`]).
+    /// See docs/hand_controller.md.
     pub hand: Option<crate::rh56::Rh56Options>,
     /// Execution layer: the plan waits for the hand. While the plan holds a hand actuator's
     /// target and the drive, still moving, is behind it by more than a tick of its travel (the
@@ -266,6 +274,71 @@ pub struct ExecOptions {
     /// position reached, 3 force reached). Needs [`Self::hand`]; at most [`MAX_HAND_WAIT`] at a
     /// time.
     pub wait_for_hand: bool,
+    /// Execution layer: the grasp closure. In each of the plan's [`RobotPlan::grasps`], every
+    /// closing actuator of that hand (the thumb's bend and the four fingers; not the thumb's
+    /// rotation, which places the thumb) is commanded towards its closed limit with the force
+    /// limit [`GraspClosure::force_limit`]: along the plan's own target at the plan's pace
+    /// (within the rated speed) and, once there, on at [`GraspClosure::speed`]. The
+    /// controller's force stop then ends the closure where the finger holds the object,
+    /// whether the plan's angle fell short of it or inside it, as a robot program closes the
+    /// RH56 ("close until `FORCE_SET`"; Tan, Xie, Correll's hybrid closure: the known part
+    /// fast, the last part slow). At the end of the grasp the plan's targets (and the rated
+    /// limit) take over again. Needs [`Self::hand`]; a plan with no grasps plays its finger
+    /// angles as they are.
+    pub grasp_closure: Option<GraspClosure>,
+}
+
+/// Settings of the execution layer's grasp closure ([`ExecOptions::grasp_closure`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GraspClosure {
+    /// Force limit of each closing actuator during a grasp, as a fraction of its rated force
+    /// (`FORCE_SET` / 1000). 0.5: half the rating, a firm hold that leaves the drive headroom
+    /// for the overshoot (a choice, not a published figure).
+    pub force_limit: f64,
+    /// Closing speed beyond the plan's own target, as a fraction of the rated speed
+    /// (`SPEED_SET` / 1000). 0.025: the slow phase of Tan, Xie, Correll's hybrid closure on a
+    /// real RH56DFX (speed 25), at which they measured the force stop's overshoot at +4.8 % of
+    /// the limit (+115 % at 250, +211 % at full speed). About 0.05 rad/s for a finger: a
+    /// finger the plan left 0.1 rad short of the object gets there in 2 s.
+    pub speed: f64,
+}
+
+impl Default for GraspClosure {
+    fn default() -> Self {
+        Self {
+            force_limit: 0.5,
+            speed: 0.025,
+        }
+    }
+}
+
+impl GraspClosure {
+    /// Checks the settings.
+    pub fn validate(&self) -> Result<(), PlanError> {
+        let bad = |field: &'static str, value: f64, expected: &'static str| {
+            Err(PlanError::Options {
+                field,
+                value: value.to_string(),
+                expected,
+            })
+        };
+        if !(self.force_limit.is_finite() && self.force_limit > 0.0) {
+            return bad(
+                "grasp_closure.force_limit",
+                self.force_limit,
+                "a number > 0",
+            );
+        }
+        if !(self.speed.is_finite() && self.speed > 0.0 && self.speed <= 1.0) {
+            return bad(
+                "grasp_closure.speed",
+                self.speed,
+                "a fraction of the rated speed in (0, 1]",
+            );
+        }
+        Ok(())
+    }
 }
 
 /// The longest the plan waits for the hand at once [s]: twice the slowest full stroke of the
@@ -281,8 +354,9 @@ impl Default for ExecOptions {
             health: HealthLimits::default(),
             health_every: 1,
             actuator_speed_limits: true,
-            hand: None,
+            hand: Some(crate::rh56::Rh56Options::default()),
             wait_for_hand: true,
+            grasp_closure: Some(GraspClosure::default()),
         }
     }
 }
@@ -341,6 +415,9 @@ pub fn execute(
     if let Some(h) = &opts.hand {
         h.validate()?;
     }
+    if let Some(g) = &opts.grasp_closure {
+        g.validate()?;
+    }
     let steps = world.config().steps_per_control();
     let dt = plan.control_dt;
     let settle_ticks = (opts.settle_time / dt).round() as usize;
@@ -373,9 +450,63 @@ pub fn execute(
     let mut waited = 0usize;
     let max_wait = (MAX_HAND_WAIT / dt).round() as usize;
     let mut tick = 0usize;
+    // The grasp closure's actuators: each hand's closing ones (all but the thumb's rotation,
+    // the first of `hand_dofs`), with the side they belong to.
+    let closers: Vec<(crate::description::Side, usize)> = match (&opts.grasp_closure, &hand) {
+        (Some(_), Some(_)) if !plan.grasps.is_empty() => crate::description::Side::BOTH
+            .iter()
+            .flat_map(|&s| {
+                let dofs = &world.robot().side(s).hand_dofs;
+                dofs.iter()
+                    .skip(1)
+                    .map(move |&d| (s, d))
+                    .collect::<Vec<_>>()
+            })
+            .collect(),
+        _ => vec![],
+    };
+    let closed_limit = world.robot().kinematics.dof_limits().1;
+    let in_grasp = |s: crate::description::Side, k: usize| {
+        plan.grasps
+            .iter()
+            .any(|g| g.side == s && g.start_tick <= k && k < g.end_tick)
+    };
+    // The target of tick `k` as the layer sends it: in a grasp, each closer aims at its closed
+    // limit.
+    let goal_of = |k: usize| -> Vec<f64> {
+        let mut g = plan.targets[k].clone();
+        for &(s, d) in &closers {
+            if in_grasp(s, k) {
+                g[d] = closed_limit[d];
+            }
+        }
+        g
+    };
+    let mut grasping = vec![false; closers.len()];
     'outer: while cursor < n + settle_ticks {
         let k = cursor.min(n - 1);
-        let q = &plan.targets[k];
+        let goal = goal_of(k);
+        let q = &goal;
+        // What the rate limit moves each command towards, at `speed_now`: the target, except
+        // for a grasp's closers, which follow the plan's own target at its own pace and,
+        // once there, go on towards the closed limit at the guarded speed.
+        let mut rate_goal = std::borrow::Cow::Borrowed(q);
+        let mut speed_now = std::borrow::Cow::Borrowed(&speed);
+        if let (Some(gc), Some(h)) = (&opts.grasp_closure, hand.as_mut()) {
+            for (i, &(s, d)) in closers.iter().enumerate() {
+                let active = in_grasp(s, k);
+                if active != grasping[i] {
+                    grasping[i] = active;
+                    h.set_force_limit(d, active.then_some(gc.force_limit));
+                }
+                let own = plan.targets[k][d];
+                if active && command[d] < own - 1e-9 {
+                    rate_goal.to_mut()[d] = own;
+                } else if active {
+                    speed_now.to_mut()[d] = speed[d] * gc.speed;
+                }
+            }
+        }
         // Velocity feed-forward: central difference of the targets (zero while settling or
         // while the plan waits).
         let mut qd: Vec<f64> = if cursor >= n - 1 || n < 2 || waited > 0 {
@@ -387,26 +518,32 @@ pub fn execute(
             next.iter().zip(prev).map(|(a, b)| (a - b) / span).collect()
         };
         for d in 0..q.len() {
-            let step = speed[d] * dt;
-            let gap = q[d] - command[d];
+            let v = speed_now[d];
+            let step = v * dt;
+            let gap = rate_goal[d] - command[d];
             if gap.abs() <= step {
-                command[d] = q[d];
-                qd[d] = qd[d].clamp(-speed[d], speed[d]);
+                command[d] = rate_goal[d];
+                qd[d] = qd[d].clamp(-v, v);
             } else {
                 command[d] += step * gap.signum();
-                qd[d] = speed[d] * gap.signum();
+                qd[d] = v * gap.signum();
             }
         }
         let mut behind = false;
         if let Some(h) = hand.as_mut() {
             h.tick(world, q, &mut command, &mut qd);
-            let previous = (k > 0).then(|| plan.targets[k - 1].as_slice());
-            behind = opts.wait_for_hand && cursor < n && h.behind(world, q, previous, &command);
+            let previous = (k > 0).then(|| goal_of(k - 1));
+            behind = opts.wait_for_hand
+                && cursor < n
+                && h.behind(world, q, previous.as_deref(), &command);
         }
+        // A wait that ran out is not started again until the hand has caught up.
         if behind && waited < max_wait {
             waited += 1;
         } else {
-            waited = 0;
+            if !behind {
+                waited = 0;
+            }
             cursor += 1;
         }
         if let Err(e) = world.set_targets(&command, &qd) {

@@ -129,6 +129,9 @@ pub struct Rh56Controller {
     /// The motors' position gain [N·m/rad] (to turn a held torque into a held position).
     stiffness: f64,
     status: Vec<DriveStatus>,
+    /// Each drive's force limit (fraction of rated): [`Rh56Options::force_limit`] unless a
+    /// grasp set another ([`Self::set_force_limit`]).
+    limits: Vec<f64>,
     /// Force readings (fraction of rated), newest last, `lag + 1` of them at most.
     readings: Vec<VecDeque<f64>>,
     lag: usize,
@@ -183,6 +186,7 @@ impl Rh56Controller {
             opts,
             stiffness: world.config().finger.stiffness,
             status: vec![DriveStatus::Moving; dofs.len()],
+            limits: vec![opts.force_limit; dofs.len()],
             readings: vec![VecDeque::with_capacity(lag + 1); dofs.len()],
             rated,
             dofs,
@@ -214,6 +218,15 @@ impl Rh56Controller {
         &self.dofs
     }
 
+    /// Sets the force limit (`FORCE_SET`, a fraction of the rated force) of the drive of
+    /// configuration index `dof`; `None` restores [`Rh56Options::force_limit`]. A dof the
+    /// controller does not drive is ignored.
+    pub fn set_force_limit(&mut self, dof: usize, limit: Option<f64>) {
+        if let Some(i) = self.dofs.iter().position(|&d| d == dof) {
+            self.limits[i] = limit.unwrap_or(self.opts.force_limit);
+        }
+    }
+
     /// Whether a drive is behind a settled command: the plan holds this actuator's `target`
     /// (unchanged from `previous`, the plan's target of the tick before), and the drive, still
     /// moving, is further from it than one tick of its travel after this tick's `command`. A
@@ -239,7 +252,8 @@ impl Rh56Controller {
 
     /// One control tick. `target` is the plan's target of every dof, `command` and `velocity`
     /// what the executor is about to send (rate-limited); the hand entries are replaced by what
-    /// the firmware sends. Every actuator stops at [`Rh56Options::force_limit`]. A hand
+    /// the firmware sends. Every actuator stops at its force limit
+    /// ([`Rh56Options::force_limit`], or what [`Self::set_force_limit`] set). A hand
     /// actuator closes towards larger joint values (the robot description's convention: 0 open,
     /// its upper limit closed), so a target above the command is a closing one.
     pub fn tick(
@@ -275,7 +289,7 @@ impl Rh56Controller {
             // The reading the firmware acts on now: `lag` ticks old (the oldest one kept
             // while an episode is younger than the latency).
             let seen = h[0];
-            let reached = seen >= self.opts.force_limit;
+            let reached = seen >= self.limits[i];
             match self.status[i] {
                 DriveStatus::Moving => {
                     let closing = target[d] >= command[d] - SAME_COMMAND;

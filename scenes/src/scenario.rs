@@ -51,7 +51,14 @@ pub struct GraspScenario {
     pub carry_time: f64,
     /// Shift of the box's start position on the table [m] (the script follows it).
     pub offset: [f64; 2],
-    /// The hand controller the executor runs ([`crate::executor::ExecOptions::hand`]).
+    /// The hand controller the executor runs ([`crate::executor::ExecOptions::hand`]). `None`
+    /// in the protocol: these scenarios check the contact physics (friction holds the box,
+    /// low friction lets it go) with the finger motors pressing as their scripted angles make
+    /// them; the controller's own grasps are tested in `scenes/tests/hand_controller.rs`.
+    /// With the controller the low-friction pinch grips harder (the drives push up to their
+    /// 1.7× ceiling before the force stop, as the real hand's overshoot does) and slides
+    /// 18.7 mm instead of failing by the protocol's drop-or-20-mm criterion
+    /// (docs/hand_controller.md).
     pub hand: Option<crate::rh56::Rh56Options>,
 }
 
@@ -67,7 +74,7 @@ impl GraspScenario {
             carry: 0.30,
             carry_time: 1.8,
             offset: [0.0, 0.0],
-            hand: ExecOptions::default().hand,
+            hand: None,
         }
     }
 
@@ -401,6 +408,7 @@ pub fn grasp_in_progress_with_clutter() -> Result<World, ScenarioError> {
         setup.world.add_object(spec)?;
     }
     let grasped = crate::executor::RobotPlan {
+        grasps: vec![],
         targets: setup.plan.targets[..setup.lift_tick].to_vec(),
         ..setup.plan.clone()
     };

@@ -347,6 +347,7 @@ impl<'a> PlanBuilder<'a> {
     /// The finished plan.
     pub fn build(&self) -> RobotPlan {
         RobotPlan {
+            grasps: vec![],
             control_dt: self.control_dt,
             targets: self.targets.clone(),
             phases: self.phases.clone(),

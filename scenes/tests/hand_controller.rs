@@ -1,8 +1,10 @@
 //! The RH56 hand controller (`scenes::rh56`) in physics: a finger closing on a rigid block stops
 //! at its force limit (within the latency's overshoot) and holds; a grasp with a limit set
-//! holds a box against gravity; a finger closing on nothing reaches its target.
+//! holds a box against gravity; a finger closing on nothing reaches its target; the execution
+//! layer's grasp closure closes a finger the plan left open until it holds at the grasp's
+//! force limit.
 
-use scenes::executor::{ExecOptions, RobotPlan, execute};
+use scenes::executor::{ExecOptions, GraspClosure, RobotPlan, execute};
 use scenes::rh56::{Rh56Options, hand_dofs};
 use scenes::scenario::{Grasp, GraspScenario, run_grasp, setup_grasp};
 
@@ -38,6 +40,7 @@ fn closing_plan(
         targets.push(to.clone());
     }
     let plan = RobotPlan {
+        grasps: vec![],
         control_dt: setup.plan.control_dt,
         targets,
         phases: vec![],
@@ -183,6 +186,7 @@ fn a_finger_closing_on_nothing_reaches_its_target() {
     let mut targets = vec![q0; 10];
     targets.extend(std::iter::repeat_n(closed.clone(), (1.5 / dt) as usize));
     let plan = RobotPlan {
+        grasps: vec![],
         control_dt: dt,
         targets,
         phases: vec![],
@@ -253,6 +257,7 @@ fn thumb_jump(wait_for_hand: bool) -> (scenes::executor::EpisodeLog, RobotPlan, 
     let mut targets = vec![q0; 10];
     targets.extend(std::iter::repeat_n(closed, 10));
     let plan = RobotPlan {
+        grasps: vec![],
         control_dt: dt,
         targets,
         phases: vec![],
@@ -292,4 +297,108 @@ fn the_plan_waits_for_a_hand_slower_than_it_assumed() {
     let end = |l: &scenes::executor::EpisodeLog| l.frames.last().unwrap().measured[pitch];
     assert!(end(&waited) > 0.55, "thumb at {:.3} rad", end(&waited));
     assert!(end(&rushed) < 0.3, "thumb at {:.3} rad", end(&rushed));
+}
+
+/// The power-grasp script up to its closure, then the fingers held at their preshape (the
+/// plan names no closing angle) for `hold` [s], inside one grasp of the right hand; played
+/// with the grasp closure `closure`.
+fn preshape_grasp(
+    closure: Option<GraspClosure>,
+    hold: f64,
+) -> (scenes::world::World, scenes::executor::EpisodeLog, usize) {
+    let setup = setup_grasp(&heavy_block()).expect("setup");
+    let close = setup
+        .plan
+        .phases
+        .iter()
+        .find(|p| p.name == "close")
+        .expect("close phase")
+        .start_tick;
+    let mut targets = setup.plan.targets[..close].to_vec();
+    let last = targets.last().expect("ticks").clone();
+    targets.extend(std::iter::repeat_n(
+        last,
+        (hold / setup.plan.control_dt) as usize,
+    ));
+    let plan = RobotPlan {
+        grasps: vec![scenes::executor::Grasp {
+            side: scenes::description::Side::Right,
+            start_tick: close,
+            end_tick: targets.len(),
+        }],
+        control_dt: setup.plan.control_dt,
+        targets,
+        phases: vec![],
+    };
+    let mut world = setup.world;
+    let log = execute(
+        &mut world,
+        &plan,
+        &ExecOptions {
+            record_every: 1,
+            hand: Some(Rh56Options::default()),
+            grasp_closure: closure,
+            ..ExecOptions::default()
+        },
+    )
+    .expect("plays");
+    (world, log, close)
+}
+
+#[test]
+fn the_grasp_closure_closes_a_finger_the_plan_left_open_to_its_force_limit() {
+    let closure = GraspClosure::default();
+    let (world, with, close) = preshape_grasp(Some(closure), 4.0);
+    let (_, without, _) = preshape_grasp(None, 4.0);
+    assert!(with.health.is_none(), "{:?}", with.health);
+    let index_dof = hand_dofs(world.robot())[RIGHT_INDEX];
+    let speed = world.robot().kinematics.dof_joint(index_dof).velocity * closure.speed;
+    let bound = overshoot_bound(&world, speed, &Rh56Options::default());
+    let peak = |l: &scenes::executor::EpisodeLog| {
+        l.frames
+            .iter()
+            .map(|f| f.hand_force[RIGHT_INDEX])
+            .fold(f64::MIN, f64::max)
+    };
+    // Without the closure the plan's open fingers press on nothing.
+    assert!(
+        peak(&without) < 0.1,
+        "the index pressed with {:.3} of its rating without the closure",
+        peak(&without)
+    );
+    // With it the index closes onto the block, stops at the grasp's force limit within the
+    // overshoot of its guarded speed, and holds there.
+    let p = peak(&with);
+    assert!(
+        p >= closure.force_limit && p <= closure.force_limit + bound,
+        "index peak {p:.3}: expected the limit {} up to its overshoot {bound:.3}",
+        closure.force_limit
+    );
+    let start = with.frames[close].measured[index_dof];
+    let end = with.frames.last().unwrap().measured[index_dof];
+    assert!(
+        end > start + 0.2,
+        "the index did not close: {start:.3} -> {end:.3} rad"
+    );
+    let hold_from = with.frames.len() - 100;
+    let q_hold = with.frames[hold_from].measured[index_dof];
+    for f in &with.frames[hold_from..] {
+        assert!((f.measured[index_dof] - q_hold).abs() < 2e-3);
+    }
+}
+
+#[test]
+fn a_grasp_outside_the_plan_is_refused() {
+    let setup = setup_grasp(&heavy_block()).expect("setup");
+    let mut plan = setup.plan.clone();
+    plan.grasps = vec![scenes::executor::Grasp {
+        side: scenes::description::Side::Left,
+        start_tick: 5,
+        end_tick: plan.targets.len() + 1,
+    }];
+    let err = plan.validate(&setup.world).unwrap_err();
+    assert!(
+        matches!(err, scenes::executor::PlanError::Grasp { index: 0, .. }),
+        "{err:?}"
+    );
 }

@@ -42,6 +42,7 @@ fn every_joint_tracks_a_smooth_trajectory() {
         })
         .collect();
     let plan = RobotPlan {
+        grasps: vec![],
         control_dt: dt,
         targets,
         phases: vec![],
@@ -193,6 +194,7 @@ fn idle_plan(w: &World, seconds: f64) -> RobotPlan {
     let q = w.configuration();
     let dt = w.config().control_dt();
     RobotPlan {
+        grasps: vec![],
         control_dt: dt,
         targets: vec![q; (seconds / dt) as usize],
         phases: vec![],

@@ -121,6 +121,7 @@ fn main() {
     for &ts in &snaps {
         let k = ((ts / plan.control_dt) as usize).min(plan.targets.len() - 1);
         let part = scenes::executor::RobotPlan {
+            grasps: vec![],
             control_dt: plan.control_dt,
             targets: plan.targets[cut..=k].to_vec(),
             phases: vec![],
@@ -181,6 +182,7 @@ fn main() {
         }
     }
     let rest = scenes::executor::RobotPlan {
+        grasps: vec![],
         control_dt: plan.control_dt,
         targets: plan.targets[cut.min(plan.targets.len() - 1)..].to_vec(),
         phases: vec![],

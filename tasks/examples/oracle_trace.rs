@@ -83,6 +83,7 @@ fn main() {
         for &ts in &snaps {
             let k = ((ts / plan.control_dt) as usize).min(plan.targets.len() - 1);
             let part = RobotPlan {
+                grasps: vec![],
                 control_dt: plan.control_dt,
                 targets: plan.targets[cut..=k].to_vec(),
                 phases: vec![],

@@ -1387,6 +1387,7 @@ pub fn run_script(
     let mut q = robot.home_configuration();
     let mut held: Vec<(String, Held)> = vec![];
     let mut all = RobotPlan {
+        grasps: vec![],
         control_dt: dt,
         targets: vec![],
         phases: vec![],

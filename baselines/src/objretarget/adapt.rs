@@ -105,6 +105,12 @@ pub struct Adapted {
     /// `holds`) to the frame before its contact event ends (the grip closure's window, see
     /// `grip`).
     pub grip: [Vec<bool>; 2],
+    /// Per frame: whether the side carries the object, from its grasp frame to its place:
+    /// the first frame from which no point of the object's observed cloud, carried by its
+    /// track, is further than `config::LIFT_MOTION` from where the contact event leaves it
+    /// (the human has set it down; the hand may linger near it until the event ends). The
+    /// plan's grasps.
+    pub carry: [Vec<bool>; 2],
 }
 
 /// A contact event's object (demo index) and the map from its demo frame to its trial pose.
@@ -175,6 +181,7 @@ pub fn adapt(
         active: [false; 2],
         holds: vec![],
         grip: [vec![false; n], vec![false; n]],
+        carry: [vec![false; n], vec![false; n]],
     };
     let mut palm_t_base = [Isometry3::identity(); 2];
     for side in SIDES {
@@ -267,6 +274,26 @@ pub fn adapt(
             out.holds.push(k);
             for g in &mut out.grip[e.side][k..e.end] {
                 *g = true;
+            }
+            // The place: back from the event's end while no point of the object's cloud is
+            // further than `LIFT_MOTION` from where the event leaves it (a turn counts: the
+            // bottle is turned upright where it is set down).
+            let cloud = demo.objects()[o].cloud();
+            let first = demo.objects()[o].pose().inverse();
+            let end_pose = frames[e.end].objects()[o];
+            let displaced = |j: usize| {
+                let m = frames[j].objects()[o];
+                cloud
+                    .iter()
+                    .map(|p| (m * (first * p) - end_pose * (first * p)).norm())
+                    .fold(0.0, f64::max)
+            };
+            let mut place = e.end;
+            while place > k && displaced(place - 1) < LIFT_MOTION {
+                place -= 1;
+            }
+            for c in &mut out.carry[e.side][k..place.max(k + 1)] {
+                *c = true;
             }
         }
         out.holds.push(e.end);

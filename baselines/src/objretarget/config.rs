@@ -121,11 +121,6 @@ pub const LAMBDA_TABLE: f64 = 100.0;
 /// observed points may reach this far [m] into a finger (the grip closure's finger model,
 /// `super::grip`): the finger on the object's surface, not through it.
 pub const APPROACH_PENETRATION: f64 = 0.002;
-/// Grip: fraction of a contacting finger's rated effort (URDF) its command asks for once the
-/// object stops it, through the finger servo's stiffness (`scenes::config::PhysicsConfig`:
-/// the robot's hand controller gain, not an observation of the trial). Half the rating: a
-/// firm hold that leaves the servo headroom.
-pub const GRIP_EFFORT_FRACTION: f64 = 0.5;
 /// A carried object has been lifted once its tracked demo pose moved this far from where its
 /// contact event began [m] (a third of `CARRY_MOTION`); the grasp is where that motion began
 /// (`adapt::Adapted::holds`).
@@ -179,8 +174,8 @@ pub struct ObjRetargetConfig {
     pub hand_geometry: bool,
     /// The arm-plane term (off: λ_p = 0).
     pub arm_plane: bool,
-    /// Close held fingers onto the observed object (`super::grip`; ours, off: the squeeze
-    /// from the solved command only).
+    /// Close held fingers onto the observed object (`super::grip`; ours, off: the solved
+    /// command only).
     pub grip_closure: bool,
     /// Set the thumb's yaw to its value at each hold from the end of the previous hold
     /// (ours, off: the yaw follows the hand modules throughout).
@@ -213,7 +208,6 @@ pub struct ObjRetargetConfig {
     pub lambda_pose: f64,
     pub finger_weights: [f64; 5],
     pub lambda_hand_previous: f64,
-    pub grip_effort_fraction: f64,
     /// Fraction of the hand's rated speed during grasp and release holds
     /// ([`HOLD_HAND_SPEED`]), in (0, 1].
     pub hold_hand_speed: f64,
@@ -248,7 +242,6 @@ impl Default for ObjRetargetConfig {
             lambda_pose: LAMBDA_POSE,
             finger_weights: FINGER_WEIGHTS,
             lambda_hand_previous: LAMBDA_HAND_PREVIOUS,
-            grip_effort_fraction: GRIP_EFFORT_FRACTION,
             hold_hand_speed: HOLD_HAND_SPEED,
             vector_hand: VectorHandConfig::default(),
             frame_options: LmOptions {

@@ -1,16 +1,17 @@
 //! Grip closure (ours, not in the paper): while a hand holds a carried object, each finger the
 //! demonstration has in contact is closed from its commanded flexion until the robot finger's
-//! surface meets the observed object, and the squeeze (`config::GRIP_EFFORT_FRACTION`) is
-//! added from there.
+//! surface meets the observed object (how hard it then presses is the execution layer's
+//! grasp closure, `scenes::executor::GraspClosure`).
 //!
 //! Why: the polytope solve matches the tetrahedra of the human grasp, but the robot's 1-DoF
 //! coupled fingers are longer and thicker than the human's and can only approximate the human
 //! fingertip positions; measured on the noise-free demo layouts, the solved fingertips ended
 //! 1–2 cm off the object (`cargo run --release -p baselines --example grasp_offsets TASK`),
 //! so a position-controlled hand commanded there touched with no force and the object slid
-//! out. A real Inspire hand is closed under a force limit until its fingers stop on the object;
-//! this is the position-controlled equivalent, computed from the observed object points at
-//! the planned palm pose (no trial ground truth).
+//! out. The closure aims each finger's command at the observed object, computed from the
+//! observed object points at the planned palm pose (no trial ground truth); the execution
+//! layer then closes the hand on the real object under a force limit, as an Inspire hand is
+//! closed, whether this aim fell short of it or not.
 //!
 //! The finger's surface is its phalanx polyline (link origins proximal → tip; the thumb's
 //! proximal → intermediate → distal → tip) swept by the robot's finger collision radius

@@ -51,18 +51,14 @@
 //!    tetrahedra (palm centre, fingertip, adjacent fingertip, contact centroid), `Σ_f w_f
 //!    (L_edge + λ L_pose)` over the 6 actuators within limits, with the robot palm where the
 //!    refined arm puts it and the human vertices carried to the trial object. **Choice:** the
-//!    local frames of L_pose are per tetrahedron (see `polytope`). **Addition (grip), in
-//!    every contact frame whichever hand module made the command:** a position-controlled
-//!    hand commanded to where its fingers touch presses with no force, so each finger the
-//!    demonstration has in contact (the thumb through its pitch) is commanded
-//!    `config::GRIP_EFFORT_FRACTION` × its rated effort / the finger servo stiffness past the
-//!    command (≈ 0.09 rad for the index): the squeeze the servo turns into half its rated
-//!    torque once the object stops the finger. **Addition (grip closure, [`grip`]):** while a
-//!    carried object is held (from its grasp frame to the end of its contact event), each
-//!    contacting finger is first closed from its solved command until the robot finger meets
-//!    the observed object at the planned palm pose, and squeezed from there: the solved robot
+//!    local frames of L_pose are per tetrahedron (see `polytope`). **Addition (grip closure,
+//!    [`grip`]):** while a carried object is held (from its grasp frame to the end of its
+//!    contact event), each contacting finger is closed from its solved command until the
+//!    robot finger meets the observed object at the planned palm pose: the solved robot
 //!    fingertips ended 1–2 cm off the object (the robot's coupled fingers only approximate the
-//!    human tips), so the squeeze alone pressed on nothing.
+//!    human tips). The same window is each of the plan's grasps
+//!    ([`scenes::executor::Grasp`]), in which the shared execution layer closes the hand
+//!    under a force limit; the method no longer adds an angle "squeeze" of its own.
 //! 6. Scheduler: one clock for both arms and hands. Arms follow step 4. Each hand follows
 //!    step 2 outside contact and step 5 inside each contact event of the demo (the perception
 //!    model's events: interaction distance below δ), switching back after release, for every
@@ -222,6 +218,9 @@ pub struct Retargeted {
     pub polytope_frames: [Vec<usize>; 2],
     /// Frames where the scheduler holds the arm for the hand (grasps and releases).
     pub holds: Vec<usize>,
+    /// Per side and frame: whether the hand carries an object (`adapt::Adapted::carry`),
+    /// which makes the plan's grasps.
+    pub carry: [Vec<bool>; 2],
     /// Table-clearance lift of the reference per side and frame [m].
     pub lift: [Vec<f64>; 2],
     /// The approach's waypoint: the join frame's (`start`) configuration with each hand base
@@ -577,14 +576,6 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
             arm.base_pose(&arm.poses(robot, &home, &arm_q)).inverse() * delta
         };
         // Step 5 + scheduler: hand commands.
-        let finger_stiffness = scenes::config::PhysicsConfig::default().finger.stiffness;
-        let squeeze: Vec<f64> = c
-            .hand_dofs
-            .iter()
-            .map(|&d| {
-                cfg.grip_effort_fraction * robot.kinematics.dof_joint(d).effort / finger_stiffness
-            })
-            .collect();
         let fingers = grip::FingerGeometry::new(robot, side);
         let s = shoulder_index(side);
         let mut last_poly: Option<(usize, Vec<f64>)> = None;
@@ -637,10 +628,10 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                     cmd = sol.x;
                     poly_frames[h].push(k);
                 }
-                // Grip (whichever hand module made the command): while a carried object is
-                // held, each finger the demonstration has in contact is closed onto the
-                // observed object (`grip`), and every contacting finger is commanded past
-                // that by the squeeze.
+                // Grip closure (whichever hand module made the command): while a carried
+                // object is held, each finger the demonstration has in contact is closed onto
+                // the observed object (`grip`). How hard it then presses is the execution
+                // layer's grasp closure (the plan's grasps, `schedule`).
                 let held: Vec<Point3<f64>> = if cfg.grip_closure && adapted.grip[h][k] {
                     let cl: Vec<Point3<f64>> = cloud.iter().map(|p| to_base * p).collect();
                     fingers.near_palm(robot, &cl)
@@ -656,7 +647,6 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
                     {
                         cmd[a] = x;
                     }
-                    cmd[a] = (cmd[a] + squeeze[a]).min(hand.upper[a]);
                 }
             }
             for (i, &d) in c.hand_dofs.iter().enumerate() {
@@ -817,6 +807,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         refinement: [left, right],
         polytope_frames: poly_frames,
         holds: adapted.holds,
+        carry: adapted.carry.clone(),
         lift,
         approach_route: route,
         start,
@@ -1036,6 +1027,8 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
     };
     let follow_ticks = (((t_end - t0) * scale + total_hold) / dt).floor() as usize;
     let mut j = r.start;
+    // Per side, whether each tick is in a grasp (the frame it plays carries an object).
+    let mut gripping: [Vec<bool>; 2] = [vec![false; approach_ticks], vec![false; approach_ticks]];
     for k in 0..=follow_ticks {
         let (t, in_hold) = to_demo(k as f64 * dt);
         let t = t.min(t_end);
@@ -1044,6 +1037,10 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         }
         let (ta, tb) = (r.times[j], r.times[j + 1]);
         let u = ((t - ta) / (tb - ta).max(1e-12)).clamp(0.0, 1.0);
+        let frame = if u >= 1.0 { j + 1 } else { j };
+        for (h, g) in gripping.iter_mut().enumerate() {
+            g.push(r.carry[h].get(frame).copied().unwrap_or(false));
+        }
         let (a, b) = (&r.frames[j], &r.frames[j + 1]);
         let mut q: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + (y - x) * u).collect();
         // Hand slew limit, slower during a hold.
@@ -1074,8 +1071,28 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         wrists: r.base_ref.clone(),
         arm_keypoints: r.arm_keypoints.clone(),
     };
+    let mut grasps = vec![];
+    for (h, g) in gripping.iter().enumerate() {
+        let mut k = 0;
+        while k < g.len() {
+            if g[k] {
+                let start = k;
+                while k < g.len() && g[k] {
+                    k += 1;
+                }
+                grasps.push(scenes::executor::Grasp {
+                    side: SIDES[h],
+                    start_tick: start,
+                    end_tick: k.min(targets.len()),
+                });
+            } else {
+                k += 1;
+            }
+        }
+    }
     MethodOutput {
         plan: RobotPlan {
+            grasps,
             control_dt: dt,
             targets,
             phases: vec![

@@ -347,7 +347,12 @@ fn preshape_grasp(
 
 #[test]
 fn the_grasp_closure_closes_a_finger_the_plan_left_open_to_its_force_limit() {
-    let closure = GraspClosure::default();
+    // SPEED_SET 250 beyond the plan's target (the default, 25, takes longer to get there):
+    // the bound below follows the speed.
+    let closure = GraspClosure {
+        speed: 0.25,
+        ..GraspClosure::default()
+    };
     let (world, with, close) = preshape_grasp(Some(closure), 4.0);
     let (_, without, _) = preshape_grasp(None, 4.0);
     assert!(with.health.is_none(), "{:?}", with.health);

@@ -18,6 +18,7 @@ pub mod pour_water;
 pub mod registry;
 pub mod sequential_place;
 pub mod soft_place;
+pub mod step;
 pub mod success;
 pub mod task;
 pub use scenes;

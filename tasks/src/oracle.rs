@@ -545,7 +545,7 @@ pub fn chain_reachable(robot: &RobotModel, side: Side, poses: &[Isometry3<f64>])
 pub enum Later {
     /// Carried (upright, the hand keeping its orientation) to this object pose.
     At(Isometry3<f64>),
-    /// Poured: see [`crate::task::Step::Pour`].
+    /// Poured: see [`crate::step::Step::Pour`].
     Pour {
         mouth: Vector3<f64>,
         over: nalgebra::Point3<f64>,
@@ -1376,12 +1376,12 @@ pub struct ScriptRun {
 pub fn run_script(
     robot: &RobotModel,
     world: &mut scenes::world::World,
-    steps: &[crate::task::Step],
+    steps: &[crate::step::Step],
     pose: &dyn Fn(&scenes::world::World, &str) -> Isometry3<f64>,
     grip: &dyn Fn(&str) -> Grip,
     opts: &scenes::executor::ExecOptions,
 ) -> Result<ScriptRun, OracleError> {
-    use crate::task::Step;
+    use crate::step::Step;
     use scenes::executor::{EpisodeLog, ExecOptions, RobotPlan, execute};
     let dt = world.config().control_dt();
     let mut q = robot.home_configuration();
@@ -1552,8 +1552,8 @@ fn shifts(slack: f64) -> Vec<[f64; 2]> {
 }
 
 /// Where a script takes an object after grasping it, in order.
-pub fn later_steps(steps: &[&crate::task::Step], object: &str) -> Vec<Later> {
-    use crate::task::Step;
+pub fn later_steps(steps: &[&crate::step::Step], object: &str) -> Vec<Later> {
+    use crate::step::Step;
     steps
         .iter()
         .filter_map(|s| match s {

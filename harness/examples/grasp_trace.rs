@@ -5,10 +5,10 @@
 //! (IDEAL=1: noise-free perception). Runs with the RH56 controller and the grasp closure on;
 //! NOHAND=1 turns the controller off, NOCLOSE=1 the grasp closure.
 
-use baselines::MethodInput;
+use harness::trial::{TrialKey, plan_trial};
 use scenes::executor::{ExecOptions, execute};
 use std::sync::Arc;
-use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+use tasks::perception::PerceptionConfig;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
@@ -27,20 +27,25 @@ fn main() {
         PerceptionConfig::default()
     };
     let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
-    let layout = task.sample_layout(&robot, trial).unwrap();
-    let physics = scenes::config::PhysicsConfig::default();
-    let od = observe_demo(&demo, trial, &perception);
-    let scene0 = task.build(robot.clone(), physics.clone(), &layout).unwrap();
-    let os = observe_scene(task.as_ref(), &scene0, "1", &perception);
-    let out = method
-        .plan(&MethodInput {
-            demo: &od,
-            scene: &os,
-            robot: &robot,
-            control_dt: physics.control_dt(),
-            ablations: &[],
-        })
-        .expect("plan");
+    let key = TrialKey {
+        task: task.id().into(),
+        method: method.id().into(),
+        variant: "full".into(),
+        demonstrator: d.id.clone(),
+        trial,
+    };
+    let planned = plan_trial(
+        &key,
+        task.as_ref(),
+        method.as_ref(),
+        &demo,
+        &perception,
+        &robot,
+        &[],
+    )
+    .expect("trial");
+    let out = planned.planned.expect("plan");
+    let mut scene = planned.scene;
     let dt = out.plan.control_dt;
     for g in &out.plan.grasps {
         println!(
@@ -53,7 +58,6 @@ fn main() {
     for p in &out.plan.phases {
         println!("phase {:.2} s {}", p.start_tick as f64 * dt, p.name);
     }
-    let mut scene = task.build(robot.clone(), physics.clone(), &layout).unwrap();
     let log = execute(
         &mut scene.world,
         &out.plan,

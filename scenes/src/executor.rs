@@ -473,11 +473,11 @@ pub fn execute(
     };
     // The target of tick `k` as the layer sends it: in a grasp, each closer aims at its closed
     // limit.
-    let goal_of = |k: usize| -> Vec<f64> {
-        let mut g = plan.targets[k].clone();
+    let goal_of = |k: usize| -> std::borrow::Cow<'_, [f64]> {
+        let mut g = std::borrow::Cow::Borrowed(plan.targets[k].as_slice());
         for &(s, d) in &closers {
             if in_grasp(s, k) {
-                g[d] = closed_limit[d];
+                g.to_mut()[d] = closed_limit[d];
             }
         }
         g
@@ -486,7 +486,7 @@ pub fn execute(
     'outer: while cursor < n + settle_ticks {
         let k = cursor.min(n - 1);
         let goal = goal_of(k);
-        let q = &goal;
+        let q: &[f64] = &goal;
         // What the rate limit moves each command towards, at `speed_now`: the target, except
         // for a grasp's closers, which follow the plan's own target at its own pace and,
         // once there, go on towards the closed limit at the guarded speed.

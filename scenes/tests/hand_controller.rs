@@ -21,13 +21,7 @@ fn closing_plan(
     hold: f64,
 ) -> (scenes::world::World, RobotPlan, usize) {
     let setup = setup_grasp(s).expect("setup");
-    let close = setup
-        .plan
-        .phases
-        .iter()
-        .find(|p| p.name == "close")
-        .expect("close phase")
-        .start_tick;
+    let close = close_tick(&setup.plan);
     let mut targets = setup.plan.targets[..close].to_vec();
     let from = targets.last().expect("ticks").clone();
     let to = setup.plan.targets[setup.lift_tick - 1].clone();
@@ -46,6 +40,15 @@ fn closing_plan(
         phases: vec![],
     };
     (setup.world, plan, close)
+}
+
+/// The first tick of the power-grasp script's closure.
+fn close_tick(plan: &RobotPlan) -> usize {
+    plan.phases
+        .iter()
+        .find(|p| p.name == "close")
+        .expect("close phase")
+        .start_tick
 }
 
 /// Plays `plan` with the hand controller at `opts`, recording every control tick.
@@ -307,13 +310,7 @@ fn preshape_grasp(
     hold: f64,
 ) -> (scenes::world::World, scenes::executor::EpisodeLog, usize) {
     let setup = setup_grasp(&heavy_block()).expect("setup");
-    let close = setup
-        .plan
-        .phases
-        .iter()
-        .find(|p| p.name == "close")
-        .expect("close phase")
-        .start_tick;
+    let close = close_tick(&setup.plan);
     let mut targets = setup.plan.targets[..close].to_vec();
     let last = targets.last().expect("ticks").clone();
     targets.extend(std::iter::repeat_n(

@@ -278,14 +278,18 @@ pub fn adapt(
             // The place: back from the event's end while no point of the object's cloud is
             // further than `LIFT_MOTION` from where the event leaves it (a turn counts: the
             // bottle is turned upright where it is set down).
-            let cloud = demo.objects()[o].cloud();
             let first = demo.objects()[o].pose().inverse();
+            let local: Vec<Point3<f64>> = demo.objects()[o]
+                .cloud()
+                .iter()
+                .map(|p| first * p)
+                .collect();
             let end_pose = frames[e.end].objects()[o];
             let displaced = |j: usize| {
                 let m = frames[j].objects()[o];
-                cloud
+                local
                     .iter()
-                    .map(|p| (m * (first * p) - end_pose * (first * p)).norm())
+                    .map(|p| (m * p - end_pose * p).norm())
                     .fold(0.0, f64::max)
             };
             let mut place = e.end;

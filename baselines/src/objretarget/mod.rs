@@ -807,7 +807,7 @@ pub fn retarget(input: &MethodInput, cfg: &ObjRetargetConfig) -> Result<Retarget
         refinement: [left, right],
         polytope_frames: poly_frames,
         holds: adapted.holds,
-        carry: adapted.carry.clone(),
+        carry: adapted.carry,
         lift,
         approach_route: route,
         start,

@@ -73,7 +73,7 @@ pub fn ablations() -> Vec<&'static str> {
 pub fn check_trial_range(first: u64, trials: u64) -> Result<(), RunError> {
     if first.checked_add(trials).is_none() {
         return Err(RunError::BadInput(format!(
-            "--seed {first} --trials {trials}: the trials would run past the last trial index              {}; expected --seed + --trials <= {}",
+            "--seed {first} --trials {trials}: the trials would run past the last trial index {}; expected --seed + --trials <= {}",
             u64::MAX - 1,
             u64::MAX
         )));

@@ -19,6 +19,23 @@
 //! - `/trial` (`objr.TrialRow`, once at the end): the trial's `trials.csv` row (without the
 //!   `*_wall_s` timings, so a replay writes a byte-identical file);
 //! - metadata `provenance`: the trial key and seed plus the build's provenance.
+//!
+//! What the method was given, beside what was true (all at t = 0 but the demo keypoints):
+//! - `/camera/depth` (`foxglove.RawImage`, 16UC1 in mm) and `/camera/calibration`
+//!   (`foxglove.CameraCalibration`): the head camera's depth image, with its noise, that the
+//!   object clouds were segmented from, in frame [`CAMERA_FRAME`] (on `/tf`);
+//! - `/observed/clouds` (`foxglove.PointCloud`, world frame): the segmented object clouds,
+//!   field `label` the object's index in `/observed/objects`;
+//! - `/observed/objects` (`foxglove.SceneUpdate`): each object's shape at its observed pose
+//!   (cyan), beside the true ones of `/scene`;
+//! - `/observed/demo` (`foxglove.SceneUpdate`, per reference sample): the observed hand
+//!   keypoints of the demonstration frame the sample follows (magenta), carried to the trial
+//!   layout: by the observed displacement of the object of the hand's current or next contact
+//!   event (observed trial pose times the inverse of its observed demo pose at the event's
+//!   start), so a reach and grasp line up with the trial's object; a hand with no event is
+//!   left where it was;
+//! - `/plan` (`foxglove.SceneUpdate`): each side's palm-centre path of the plan's joint
+//!   targets by forward kinematics (left blue, right red).
 
 use crate::provenance::Provenance;
 use crate::trial::{Episode, TrialKey};
@@ -32,6 +49,9 @@ use tasks::foxglove as fox;
 
 /// Highest rate of the transform, contact and metrics channels [Hz].
 pub const RECORD_RATE: f64 = 30.0;
+
+/// The head camera's optical frame (x right, y down, z forward), a child of `world`.
+pub const CAMERA_FRAME: &str = "head_camera";
 
 fn trial_frame_schema() -> Value {
     json!({"$schema": "https://json-schema.org/draft/2020-12/schema", "title": "objr.TrialFrame",
@@ -138,6 +158,7 @@ pub fn write(
     // Transforms, contacts and per-frame metrics at the record rate.
     let tf_schema = fox::frame_transforms_schema();
     let frame_schema = trial_frame_schema();
+    let camera_pose = episode.observed_scene.depth_image().world_t_camera;
     let mut next = t0;
     for f in &log.frames {
         if f.time + 1e-9 < next {
@@ -157,6 +178,7 @@ pub fn write(
                 .zip(&f.objects)
                 .map(|(n, p)| fox::transform(t, "world", n, p)),
         );
+        tfs.push(fox::transform(t, "world", CAMERA_FRAME, &camera_pose));
         w.put("/tf", &tf_schema, t, &json!({"transforms": tfs}))?;
         let mut prims = fox::Primitives::new();
         for c in &f.contacts {
@@ -259,6 +281,8 @@ pub fn write(
         )?;
     }
 
+    observations(&mut w, episode)?;
+
     // The row without its wall-clock timings, so a replay writes an identical file.
     let row_value: serde_json::Map<String, Value> = COLUMNS
         .iter()
@@ -295,4 +319,150 @@ pub fn write(
     );
     w.metadata("provenance", meta)?;
     w.finish()
+}
+
+/// The channels of what the method was given: depth image, clouds, observed poses, the
+/// observed demonstration carried to the trial layout, and the plan's palm paths.
+fn observations(w: &mut fox::JsonMcap, episode: &Episode) -> Result<(), String> {
+    let image = episode.observed_scene.depth_image();
+    let k = &image.intrinsics;
+    w.put(
+        "/camera/depth",
+        &fox::raw_image_schema(),
+        0.0,
+        &fox::depth_image(0.0, CAMERA_FRAME, k.width, k.height, &image.depth),
+    )?;
+    w.put(
+        "/camera/calibration",
+        &fox::camera_calibration_schema(),
+        0.0,
+        &fox::camera_calibration(0.0, CAMERA_FRAME, k),
+    )?;
+    let scene = &episode.observed_scene;
+    let points: Vec<([f64; 3], f32)> = scene
+        .objects()
+        .iter()
+        .enumerate()
+        .flat_map(|(i, o)| o.cloud().iter().map(move |p| ([p.x, p.y, p.z], i as f32)))
+        .collect();
+    w.put(
+        "/observed/clouds",
+        &fox::point_cloud_schema(),
+        0.0,
+        &fox::point_cloud(0.0, "world", &points),
+    )?;
+    let scene_schema = fox::scene_update_schema();
+    let observed_color = fox::color(0.1, 0.85, 0.95, 0.45);
+    let entities: Vec<Value> = scene
+        .objects()
+        .iter()
+        .map(|o| {
+            let mut prims = fox::Primitives::new();
+            fox::shape_primitives(o.shape(), o.pose(), &observed_color, &mut prims);
+            fox::entity(
+                0.0,
+                "world",
+                &format!("observed/{}", o.name()),
+                false,
+                &prims,
+            )
+        })
+        .collect();
+    w.put(
+        "/observed/objects",
+        &scene_schema,
+        0.0,
+        &json!({"deletions": [], "entities": entities}),
+    )?;
+
+    // The plan's palm paths.
+    let kin = &episode.scene.world.robot().kinematics;
+    let robot = episode.scene.world.robot();
+    let plan = &episode.plan;
+    let every = ((1.0 / RECORD_RATE) / plan.control_dt).round().max(1.0) as usize;
+    let mut prims = fox::Primitives::new();
+    for (side, c) in [
+        (
+            scenes::description::Side::Left,
+            fox::color(0.2, 0.5, 1.0, 1.0),
+        ),
+        (
+            scenes::description::Side::Right,
+            fox::color(1.0, 0.3, 0.3, 1.0),
+        ),
+    ] {
+        let palm = robot.side(side).palm_center;
+        let path: Vec<Value> = plan
+            .targets
+            .iter()
+            .step_by(every)
+            .chain(plan.targets.last())
+            .map(|q| {
+                let p = kin.fk(q)[palm].translation.vector;
+                json!({"x": p.x, "y": p.y, "z": p.z})
+            })
+            .collect();
+        // Type 0: a line strip.
+        prims.entry("lines").or_default().push(json!({"type": 0,
+            "pose": fox::pose(&Isometry3::identity()), "thickness": 2.0,
+            "scale_invariant": true, "points": path, "color": c,
+            "colors": [], "indices": []}));
+    }
+    w.put(
+        "/plan",
+        &scene_schema,
+        0.0,
+        &json!({"deletions": [], "entities": [fox::entity(0.0, "world", "plan/palm_paths", false, &prims)]}),
+    )?;
+
+    // The observed demonstration, carried to the trial layout, at the reference samples.
+    let demo = &episode.observed_demo;
+    let carry = |side: scenes::description::Side, frame: usize| -> Isometry3<f64> {
+        let events: Vec<_> = demo.contacts().iter().filter(|e| e.hand == side).collect();
+        let event = events
+            .iter()
+            .find(|e| e.end >= frame)
+            .or(events.last())
+            .copied();
+        event
+            .and_then(|e| {
+                let i = demo.object_index(&e.object)?;
+                let at_start = demo.frames().get(e.start)?.objects().get(i)?;
+                let trial = scene.object(&e.object)?.pose();
+                Some(trial * at_start.inverse())
+            })
+            .unwrap_or_else(Isometry3::identity)
+    };
+    let r = &episode.reference;
+    let hand_color = fox::color(0.95, 0.2, 0.85, 1.0);
+    for (&tau, &frame) in r.times.iter().zip(&r.demo_frames) {
+        let Some(f) = demo.frames().get(frame) else {
+            break;
+        };
+        let mut prims = fox::Primitives::new();
+        let mut bones: Vec<[f64; 3]> = vec![];
+        for side in tasks::demo::SIDES {
+            let Some(kp) = f.hand(side) else { continue };
+            let t = carry(side, frame);
+            let kp: Vec<Point3<f64>> = kp.iter().map(|p| t * p).collect();
+            for p in &kp {
+                fox::primitive(&mut prims, "spheres", &at(p), [0.008; 3], &hand_color);
+            }
+            for (a, b) in scenes::human::HandModel::bones() {
+                bones.push(kp[a].coords.into());
+                bones.push(kp[b].coords.into());
+            }
+        }
+        prims
+            .entry("lines")
+            .or_default()
+            .push(fox::line_list(&bones, &hand_color, 2.0));
+        w.put(
+            "/observed/demo",
+            &scene_schema,
+            tau,
+            &json!({"deletions": [], "entities": [fox::entity(tau, "world", "observed/demo_hands", false, &prims)]}),
+        )?;
+    }
+    Ok(())
 }

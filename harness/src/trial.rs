@@ -80,6 +80,11 @@ pub struct Episode {
     pub log: scenes::executor::EpisodeLog,
     pub scene: tasks::task::TaskScene,
     pub reference: baselines::Reference,
+    /// The plan that was played.
+    pub plan: scenes::executor::RobotPlan,
+    /// What the method was given: the observed demonstration and the observed trial scene.
+    pub observed_demo: tasks::perception::ObservedDemo,
+    pub observed_scene: tasks::perception::ObservedScene,
 }
 
 /// Runs one trial.
@@ -103,6 +108,9 @@ pub struct PlannedTrial {
     /// The method's plan (its reference validated), or why it produced none.
     pub planned: Result<baselines::MethodOutput, baselines::MethodError>,
     pub plan_wall_s: f64,
+    /// What the method was given.
+    pub observed_demo: tasks::perception::ObservedDemo,
+    pub observed_scene: tasks::perception::ObservedScene,
 }
 
 /// Builds the trial's world at its layout, lets perception observe the demonstration and the
@@ -152,6 +160,8 @@ pub fn plan_trial(
         seed: layout.seed,
         planned,
         plan_wall_s,
+        observed_demo,
+        observed_scene,
     })
 }
 
@@ -170,6 +180,8 @@ pub fn run_trial_episode(
         seed,
         planned,
         plan_wall_s,
+        observed_demo,
+        observed_scene,
     } = plan_trial(key, task, method, demo, perception, robot, ablations)?;
     let output = match planned {
         Ok(o) => o,
@@ -224,6 +236,9 @@ pub fn run_trial_episode(
             log,
             scene,
             reference: output.reference,
+            plan: output.plan,
+            observed_demo,
+            observed_scene,
         }),
     ))
 }

@@ -1,7 +1,8 @@
 //! Replay by trial key: a replayed trial reproduces its `trials.csv` row and writes the same
 //! MCAP bytes as `run --record`; the file passes the mcap crate's reader and has every
-//! channel, every message matches its channel's schema, the viewer can decode every schema,
-//! and Foxglove's are the official ones; bad keys are refused.
+//! channel, including what the method was given; every message matches its channel's schema
+//! (by the `jsonschema` crate), the viewer can decode every schema, and Foxglove's are the
+//! official ones; bad keys are refused.
 
 use harness::replay::{parse_key, replay};
 use harness::run::{DemoSource, RunConfig, RunOptions, run};
@@ -46,6 +47,9 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
 
     let mut topics: BTreeMap<String, usize> = BTreeMap::new();
     let mut schemas: BTreeMap<String, serde_json::Value> = BTreeMap::new();
+    let mut validators: BTreeMap<String, jsonschema::Validator> = BTreeMap::new();
+    let mut depth_pixels = 0;
+    let mut cloud_points = 0;
     for m in mcap::MessageStream::new(&b).unwrap() {
         let m = m.unwrap();
         assert_eq!(m.channel.message_encoding, "json");
@@ -58,8 +62,27 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
         let sv = schemas
             .entry(schema.name.clone())
             .or_insert_with(|| serde_json::from_slice(&schema.data).unwrap());
-        if let Err(e) = tasks::foxglove::validate(sv, &v) {
-            panic!("{} ({}): {e}", m.channel.topic, schema.name);
+        let validator = validators
+            .entry(schema.name.clone())
+            .or_insert_with(|| jsonschema::validator_for(sv).unwrap());
+        if let Err(e) = validator.validate(&v) {
+            panic!(
+                "{} ({}): {} {e}",
+                m.channel.topic,
+                schema.name,
+                e.instance_path()
+            );
+        }
+        // The base64 payloads hold what their headers say.
+        let bytes = |v: &serde_json::Value| v["data"].as_str().unwrap().len() / 4 * 3;
+        if m.channel.topic == "/camera/depth" {
+            assert_eq!(v["encoding"], "16UC1");
+            let (w, h) = (v["width"].as_u64().unwrap(), v["height"].as_u64().unwrap());
+            assert_eq!(bytes(&v) as u64, 2 * w * h);
+            depth_pixels = w * h;
+        }
+        if m.channel.topic == "/observed/clouds" {
+            cloud_points = bytes(&v) / v["point_stride"].as_u64().unwrap() as usize;
         }
         *topics.entry(m.channel.topic.clone()).or_default() += 1;
         if m.channel.topic == "/tf" {
@@ -75,6 +98,12 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
         "/reference",
         "/metrics",
         "/trial",
+        "/camera/depth",
+        "/camera/calibration",
+        "/observed/clouds",
+        "/observed/objects",
+        "/observed/demo",
+        "/plan",
     ] {
         assert!(
             topics.get(t).copied().unwrap_or(0) > 0,
@@ -86,13 +115,13 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
             panic!("{name}: {e}");
         }
     }
-    assert_eq!(
-        schemas["foxglove.SceneUpdate"],
-        tasks::foxglove::scene_update_schema()
-    );
-    assert_eq!(
-        schemas["foxglove.FrameTransforms"],
-        tasks::foxglove::frame_transforms_schema()
+    for official in tasks::foxglove::official_schemas() {
+        let name = official["title"].as_str().unwrap();
+        assert_eq!(schemas[name], official, "{name} is not the official schema");
+    }
+    assert!(
+        depth_pixels > 20_000 && cloud_points > 100,
+        "{depth_pixels} px, {cloud_points} points"
     );
     assert_eq!(topics["/scene"], 1);
     assert_eq!(topics["/trial"], 1);

@@ -1,27 +1,38 @@
 //! The demonstration file format: an MCAP file with JSON-encoded channels, each with a
 //! self-contained JSON schema, so a real video pipeline can feed its own demonstrations and
-//! Foxglove opens the same file as a 3-D scene. [`write`] writes a [`HumanDemo`] atomically;
-//! [`read`] checks everything and names the channel, frame and field of the first problem.
+//! Foxglove opens the same file as a 3-D scene and decodes every channel. [`write`] writes a
+//! [`HumanDemo`] atomically; [`read`] checks everything and names the channel, frame and field
+//! of the first problem.
 //!
-//! Channels (units: m, rad, s; world frame z up, origin on the table top under the torso;
-//! quaternions `x, y, z, w`; hand arrays `[left, right]`; keypoints in MANO order):
-//! - `/demo/info` (schema `objr.DemoInfo`, one message at t = 0): `format` ([`FORMAT`]),
-//!   `units` (`{"length":"m","angle":"rad","time":"s"}`), `task`, `demonstrator` (id and the
-//!   full profile), `seed`, `rate_hz`, `layout`, `objects` (name, movable, shape in the
-//!   object frame, surface points in the object frame), `phases` (hand, kind, object, start,
-//!   end [s]), `body_keypoints` (names).
-//! - `/demo/frame` (schema `objr.DemoFrame`, one message per frame, log time = t): `t`,
-//!   `body` (one `[x,y,z]` per body keypoint), `wrists` (two poses `{translation,
-//!   rotation_xyzw}`: the hand frames, z to the middle MCP, x the palm normal), `hands`
-//!   (2 × 21 `[x,y,z]`), `hand_poses` (finger joint angles, optional for files from a video
-//!   pipeline: missing means unknown), `objects` (name → pose, every object of `info`),
-//!   `contacts` (2 × 5 booleans, thumb … little).
+//! Format [`FORMAT`] (`objretarget-demo/2`). Units: m, rad, s; world frame z up, origin on the
+//! table top under the torso; a point is `{x, y, z}`; a pose is `{translation: [x, y, z],
+//! rotation_xyzw: [x, y, z, w]}`; hand arrays are `[left, right]`; keypoints in MANO order.
+//! - `/demo/info` (schema `objr.DemoInfo`, one message at t = 0): `format`, `units`
+//!   (`{"length":"m","angle":"rad","time":"s"}`), `task`, `demonstrator` (id and the full
+//!   profile), `seed`, `rate_hz`, `layout` (task, trial, seed, `placements` `[{name, pose,
+//!   radius}]`, `params` `[{name, value}]`), `objects` (`[{name, movable, compound, parts,
+//!   surface}]`: the shape as primitive parts `[{pose, primitive: {kind, ...}}]` in the object
+//!   frame, one part at the identity unless `compound`; surface points in the object frame),
+//!   `phases` (`[{hand, kind, object?, start, end}]`, [s]), `body_keypoints` (names).
+//! - `/demo/frame` (schema `objr.DemoFrame`, one message per frame, log time = t): `t`, `body`
+//!   (one point per body keypoint), `wrists` (two poses: the hand frames, z to the middle MCP,
+//!   x the palm normal), `hands` (two `{keypoints: [21 points]}`), `hand_poses` (finger joint
+//!   angles, optional for files from a video pipeline: missing means unknown), `objects`
+//!   (`[{name, pose}]`, every object of `info` once), `contacts` (two `{thumb, index, middle,
+//!   ring, little}` booleans).
 //! - `/demo/scene` (schema `foxglove.SceneUpdate`): spheres for the keypoints, lines for the
 //!   bones, primitives for the objects — for viewing only; [`read`] ignores it.
+//!
+//! Every schema stays inside what the viewer's parser decodes
+//! ([`crate::foxglove::viewer_decodable`]: no arrays of arrays, no maps). [`read`] also reads
+//! format 1 (`objretarget-demo/1`: points as `[x, y, z]`, `hands` as 2 × 21 points, `objects`
+//! and `layout.params` as name-keyed maps, `contacts` as 2 × 5 booleans, shapes as
+//! [`ObjectShape`] values), which the viewer could not decode.
 
 use crate::demo::{DemoFrame, DemoObject, DemoPhase, HumanDemo, PhaseKind};
 use crate::demonstrator::Demonstrator;
 use crate::foxglove as fox;
+use crate::layout::Placement;
 use crate::task::Layout;
 use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion};
 use scenes::description::Side;
@@ -32,8 +43,10 @@ use serde_json::{Value, json};
 use std::collections::BTreeMap;
 use std::path::Path;
 
-/// The format version this build writes and reads.
-pub const FORMAT: &str = "objretarget-demo/1";
+/// The format version this build writes (and reads).
+pub const FORMAT: &str = "objretarget-demo/2";
+/// The earlier format version this build still reads.
+pub const FORMAT_1: &str = "objretarget-demo/1";
 pub const INFO_TOPIC: &str = "/demo/info";
 pub const FRAME_TOPIC: &str = "/demo/frame";
 pub const SCENE_TOPIC: &str = "/demo/scene";
@@ -112,61 +125,544 @@ struct Frame {
     contacts: Vec<[bool; 5]>,
 }
 
-fn p3(p: &Point3<f64>) -> [f64; 3] {
-    [p.x, p.y, p.z]
+// ---- Format 2: what is written, and what the viewer decodes. ----
+
+/// A point `{x, y, z}` [m].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Xyz {
+    x: f64,
+    y: f64,
+    z: f64,
 }
 
+impl From<&Point3<f64>> for Xyz {
+    fn from(p: &Point3<f64>) -> Self {
+        Self {
+            x: p.x,
+            y: p.y,
+            z: p.z,
+        }
+    }
+}
+
+impl From<&[f64; 3]> for Xyz {
+    fn from(p: &[f64; 3]) -> Self {
+        Self {
+            x: p[0],
+            y: p[1],
+            z: p[2],
+        }
+    }
+}
+
+impl Xyz {
+    fn array(self) -> [f64; 3] {
+        [self.x, self.y, self.z]
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlacementV2 {
+    name: String,
+    pose: PoseSpec,
+    radius: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Param {
+    name: String,
+    value: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LayoutV2 {
+    task: String,
+    trial: u64,
+    seed: u64,
+    placements: Vec<PlacementV2>,
+    params: Vec<Param>,
+}
+
+/// A primitive shape in its part's frame (an [`ObjectShape`] that is not a compound).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+enum PrimitiveV2 {
+    Cuboid { half_extents: [f64; 3] },
+    Sphere { radius: f64 },
+    Cylinder { radius: f64, half_height: f64 },
+    Capsule { radius: f64, half_height: f64 },
+    ConvexHull { points: Vec<Xyz> },
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PartV2 {
+    pose: PoseSpec,
+    primitive: PrimitiveV2,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ObjectV2 {
+    name: String,
+    movable: bool,
+    compound: bool,
+    parts: Vec<PartV2>,
+    surface: Vec<Xyz>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PhaseV2 {
+    hand: Side,
+    kind: PhaseKind,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    object: Option<String>,
+    start: f64,
+    end: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct InfoV2 {
+    format: String,
+    units: Units,
+    task: String,
+    demonstrator: DemonstratorInfo,
+    seed: u64,
+    rate_hz: f64,
+    layout: LayoutV2,
+    objects: Vec<ObjectV2>,
+    phases: Vec<PhaseV2>,
+    body_keypoints: Vec<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HandV2 {
+    keypoints: Vec<Xyz>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct NamedPose {
+    name: String,
+    pose: PoseSpec,
+}
+
+/// Which fingertips touch an object.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Fingers {
+    thumb: bool,
+    index: bool,
+    middle: bool,
+    ring: bool,
+    little: bool,
+}
+
+impl From<&[bool; 5]> for Fingers {
+    fn from(c: &[bool; 5]) -> Self {
+        Self {
+            thumb: c[0],
+            index: c[1],
+            middle: c[2],
+            ring: c[3],
+            little: c[4],
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FrameV2 {
+    t: f64,
+    body: Vec<Xyz>,
+    wrists: Vec<PoseSpec>,
+    hands: Vec<HandV2>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    hand_poses: Option<Vec<HandPose>>,
+    objects: Vec<NamedPose>,
+    contacts: Vec<Fingers>,
+}
+
+const IDENTITY: PoseSpec = PoseSpec {
+    translation: [0.0; 3],
+    rotation_xyzw: [0.0, 0.0, 0.0, 1.0],
+};
+
+/// A shape that is not a compound as a format-2 primitive.
+fn primitive_of(shape: &ObjectShape) -> Option<PrimitiveV2> {
+    Some(match shape {
+        ObjectShape::Cuboid { half_extents } => PrimitiveV2::Cuboid {
+            half_extents: *half_extents,
+        },
+        ObjectShape::Sphere { radius } => PrimitiveV2::Sphere { radius: *radius },
+        ObjectShape::Cylinder {
+            radius,
+            half_height,
+        } => PrimitiveV2::Cylinder {
+            radius: *radius,
+            half_height: *half_height,
+        },
+        ObjectShape::Capsule {
+            radius,
+            half_height,
+        } => PrimitiveV2::Capsule {
+            radius: *radius,
+            half_height: *half_height,
+        },
+        ObjectShape::ConvexHull { points } => PrimitiveV2::ConvexHull {
+            points: points.iter().map(Xyz::from).collect(),
+        },
+        ObjectShape::Compound { .. } => return None,
+    })
+}
+
+/// An object's shape as primitive parts in the object frame, and whether it is a compound: a
+/// compound's parts (their poses as written; nested compounds flattened, poses composed), or
+/// the one shape at the identity.
+fn shape_parts(shape: &ObjectShape) -> (bool, Vec<PartV2>) {
+    fn nested(shape: &ObjectShape, at: Isometry3<f64>, out: &mut Vec<PartV2>) {
+        match shape {
+            ObjectShape::Compound { parts } => {
+                for (pose, part) in parts {
+                    nested(part, at * pose.to_isometry(), out);
+                }
+            }
+            s => out.push(PartV2 {
+                pose: PoseSpec::from(at),
+                primitive: primitive_of(s).expect("not a compound"),
+            }),
+        }
+    }
+    match shape {
+        ObjectShape::Compound { parts } => {
+            let mut out = vec![];
+            for (pose, part) in parts {
+                match primitive_of(part) {
+                    Some(primitive) => out.push(PartV2 {
+                        pose: *pose,
+                        primitive,
+                    }),
+                    None => nested(part, pose.to_isometry(), &mut out),
+                }
+            }
+            (true, out)
+        }
+        s => (
+            false,
+            vec![PartV2 {
+                pose: IDENTITY,
+                primitive: primitive_of(s).expect("not a compound"),
+            }],
+        ),
+    }
+}
+
+fn primitive_shape(p: &PrimitiveV2) -> ObjectShape {
+    match p {
+        PrimitiveV2::Cuboid { half_extents } => ObjectShape::Cuboid {
+            half_extents: *half_extents,
+        },
+        PrimitiveV2::Sphere { radius } => ObjectShape::Sphere { radius: *radius },
+        PrimitiveV2::Cylinder {
+            radius,
+            half_height,
+        } => ObjectShape::Cylinder {
+            radius: *radius,
+            half_height: *half_height,
+        },
+        PrimitiveV2::Capsule {
+            radius,
+            half_height,
+        } => ObjectShape::Capsule {
+            radius: *radius,
+            half_height: *half_height,
+        },
+        PrimitiveV2::ConvexHull { points } => ObjectShape::ConvexHull {
+            points: points.iter().map(|p| p.array()).collect(),
+        },
+    }
+}
+
+/// A format-2 object's shape: its one part (which must sit at the identity), or a compound.
+fn object_shape(o: &ObjectV2) -> Result<ObjectShape, String> {
+    if o.compound {
+        return Ok(ObjectShape::Compound {
+            parts: o
+                .parts
+                .iter()
+                .map(|p| (p.pose, primitive_shape(&p.primitive)))
+                .collect(),
+        });
+    }
+    match o.parts.as_slice() {
+        [p] if p.pose == IDENTITY => Ok(primitive_shape(&p.primitive)),
+        [_] => Err(
+            "a single part of an object that is not compound must sit at the identity \
+             pose (translation [0, 0, 0], rotation_xyzw [0, 0, 0, 1])"
+                .into(),
+        ),
+        parts => Err(format!(
+            "{} parts, expected 1 (or \"compound\": true)",
+            parts.len()
+        )),
+    }
+}
+
+/// A layout pose, kept bit for bit when its quaternion is unit to f64 rounding.
+fn placement_pose(p: &PoseSpec) -> Isometry3<f64> {
+    let [x, y, z, w] = p.rotation_xyzw;
+    let q = Quaternion::new(w, x, y, z);
+    let rotation = if (q.norm() - 1.0).abs() < 1e-12 {
+        UnitQuaternion::new_unchecked(q)
+    } else {
+        UnitQuaternion::from_quaternion(q)
+    };
+    Isometry3::from_parts(
+        Translation3::from(nalgebra::Vector3::from(p.translation)),
+        rotation,
+    )
+}
+
+impl InfoV2 {
+    /// The info in the shared form the checks read; `Err(field, message)` names what is wrong.
+    fn into_v1(self) -> Result<Info, (String, String)> {
+        let mut params = BTreeMap::new();
+        for (i, p) in self.layout.params.into_iter().enumerate() {
+            if params.insert(p.name.clone(), p.value).is_some() {
+                return Err((
+                    format!("layout.params[{i}].name"),
+                    format!("'{}' appears twice", p.name),
+                ));
+            }
+        }
+        let mut objects = vec![];
+        for (i, o) in self.objects.into_iter().enumerate() {
+            let shape = object_shape(&o).map_err(|e| (format!("objects[{i}].parts"), e))?;
+            objects.push(ObjectInfo {
+                name: o.name,
+                movable: o.movable,
+                shape,
+                surface: o.surface.into_iter().map(Xyz::array).collect(),
+            });
+        }
+        Ok(Info {
+            format: self.format,
+            units: self.units,
+            task: self.task,
+            demonstrator: self.demonstrator,
+            seed: self.seed,
+            rate_hz: self.rate_hz,
+            layout: Layout {
+                task: self.layout.task,
+                trial: self.layout.trial,
+                seed: self.layout.seed,
+                placements: self
+                    .layout
+                    .placements
+                    .iter()
+                    .map(|p| Placement {
+                        name: p.name.clone(),
+                        pose: placement_pose(&p.pose),
+                        radius: p.radius,
+                    })
+                    .collect(),
+                params,
+            },
+            objects,
+            phases: self
+                .phases
+                .into_iter()
+                .map(|p| PhaseInfo {
+                    hand: p.hand,
+                    kind: p.kind,
+                    object: p.object,
+                    start: p.start,
+                    end: p.end,
+                })
+                .collect(),
+            body_keypoints: self.body_keypoints,
+        })
+    }
+}
+
+impl FrameV2 {
+    /// The frame in the shared form the checks read; `Err(field, message)` names what is wrong.
+    fn into_v1(self) -> Result<Frame, (String, String)> {
+        let mut objects = BTreeMap::new();
+        for (i, o) in self.objects.into_iter().enumerate() {
+            if objects.insert(o.name.clone(), o.pose).is_some() {
+                return Err((
+                    format!("objects[{i}].name"),
+                    format!("'{}' appears twice", o.name),
+                ));
+            }
+        }
+        Ok(Frame {
+            t: self.t,
+            body: self.body.into_iter().map(Xyz::array).collect(),
+            wrists: self.wrists,
+            hands: self
+                .hands
+                .into_iter()
+                .map(|h| h.keypoints.into_iter().map(Xyz::array).collect())
+                .collect(),
+            hand_poses: self.hand_poses,
+            objects,
+            contacts: self
+                .contacts
+                .into_iter()
+                .map(|c| [c.thumb, c.index, c.middle, c.ring, c.little])
+                .collect(),
+        })
+    }
+}
+
+fn number() -> Value {
+    json!({"type": "number"})
+}
+
+fn string() -> Value {
+    json!({"type": "string"})
+}
+
+/// A closed object schema: every property listed is required unless named in `optional`.
+fn object(props: Value, optional: &[&str]) -> Value {
+    let required: Vec<&String> = props
+        .as_object()
+        .expect("properties are an object")
+        .keys()
+        .filter(|k| !optional.contains(&k.as_str()))
+        .collect();
+    json!({"type": "object", "properties": props, "required": required,
+        "additionalProperties": false})
+}
+
+fn array(items: Value) -> Value {
+    json!({"type": "array", "items": items})
+}
+
+fn sized(items: Value, n: usize) -> Value {
+    json!({"type": "array", "items": items, "minItems": n, "maxItems": n})
+}
+
+fn xyz() -> Value {
+    object(json!({"x": number(), "y": number(), "z": number()}), &[])
+}
+
+fn pose_schema() -> Value {
+    object(
+        json!({"translation": sized(number(), 3), "rotation_xyzw": sized(number(), 4)}),
+        &[],
+    )
+}
+
+fn one_of_strings(values: &[&str]) -> Value {
+    json!({"type": "string", "enum": values})
+}
+
+/// `objr.DemoInfo`, format 2.
 fn info_schema() -> Value {
-    let vec3 = json!({"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3});
-    json!({
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "title": "objr.DemoInfo",
-        "description": "A human demonstration's metadata (units m, rad, s; world z up).",
-        "type": "object",
-        "required": ["format", "units", "task", "demonstrator", "seed", "rate_hz", "layout",
-                     "objects", "phases", "body_keypoints"],
-        "properties": {
+    let profile = object(
+        json!({"name": string(), "hand_scale": number(), "upper_arm": number(),
+            "forearm": number(), "shoulder_half_width": number(), "shoulder_height": number(),
+            "shoulder_x": number(), "trunk": number(), "speed": number(),
+            "path_curvature": number(), "elbow_swivel": number(),
+            "grasp": one_of_strings(&["power", "pinch"]), "tremor_amplitude": number(),
+            "tremor_frequency": number()}),
+        &[],
+    );
+    let primitive = json!({"type": "object", "required": ["kind"], "properties": {
+        "kind": one_of_strings(&["cuboid", "sphere", "cylinder", "capsule", "convex_hull"]),
+        "half_extents": sized(number(), 3), "radius": number(), "half_height": number(),
+        "points": array(xyz())}});
+    let mut schema = object(
+        json!({
             "format": {"type": "string", "const": FORMAT},
-            "units": {"type": "object", "properties": {
-                "length": {"const": "m"}, "angle": {"const": "rad"}, "time": {"const": "s"}}},
-            "task": {"type": "string"},
-            "demonstrator": {"type": "object"},
-            "seed": {"type": "integer"},
-            "rate_hz": {"type": "number"},
-            "layout": {"type": "object"},
-            "objects": {"type": "array", "items": {"type": "object", "required":
-                ["name", "movable", "shape", "surface"], "properties": {
-                    "name": {"type": "string"}, "movable": {"type": "boolean"},
-                    "shape": {"type": "object"}, "surface": {"type": "array", "items": vec3}}}},
-            "phases": {"type": "array"},
-            "body_keypoints": {"type": "array", "items": {"type": "string"}}
-        }
-    })
+            "units": object(json!({"length": {"type": "string", "const": "m"},
+                "angle": {"type": "string", "const": "rad"},
+                "time": {"type": "string", "const": "s"}}), &[]),
+            "task": string(),
+            "demonstrator": object(json!({"id": string(), "profile": profile}), &[]),
+            "seed": {"type": "integer", "minimum": 0},
+            "rate_hz": number(),
+            "layout": object(json!({"task": string(),
+                "trial": {"type": "integer", "minimum": 0},
+                "seed": {"type": "integer", "minimum": 0},
+                "placements": array(object(json!({"name": string(), "pose": pose_schema(),
+                    "radius": number()}), &[])),
+                "params": array(object(json!({"name": string(), "value": number()}), &[]))}),
+                &[]),
+            "objects": array(object(json!({"name": string(), "movable": {"type": "boolean"},
+                "compound": {"type": "boolean"},
+                "parts": array(object(json!({"pose": pose_schema(), "primitive": primitive}),
+                    &[])),
+                "surface": array(xyz())}), &[])),
+            "phases": array(object(json!({
+                "hand": one_of_strings(&["left", "right"]),
+                "kind": one_of_strings(&["idle", "reach", "grasp", "transport", "pour",
+                    "release", "push", "retreat"]),
+                "object": string(), "start": number(), "end": number()}), &["object"])),
+            "body_keypoints": array(string())
+        }),
+        &[],
+    );
+    schema["$schema"] = json!("https://json-schema.org/draft/2020-12/schema");
+    schema["title"] = json!("objr.DemoInfo");
+    schema["description"] = json!(format!(
+        "A human demonstration's metadata, format {FORMAT} (units m, rad, s; world z up)."
+    ));
+    schema
 }
 
+/// `objr.DemoFrame`, format 2.
 fn frame_schema() -> Value {
-    let vec3 = json!({"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3});
-    let pose = json!({"type": "object", "required": ["translation", "rotation_xyzw"],
-        "properties": {"translation": vec3,
-            "rotation_xyzw": {"type": "array", "items": {"type": "number"}, "minItems": 4, "maxItems": 4}}});
-    json!({
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "title": "objr.DemoFrame",
-        "description": "One demonstration frame (m, rad, s; hands [left, right]; MANO keypoint order).",
-        "type": "object",
-        "required": ["t", "body", "wrists", "hands", "objects", "contacts"],
-        "properties": {
-            "t": {"type": "number"},
-            "body": {"type": "array", "items": vec3},
-            "wrists": {"type": "array", "items": pose, "minItems": 2, "maxItems": 2},
-            "hands": {"type": "array", "minItems": 2, "maxItems": 2, "items":
-                {"type": "array", "items": vec3, "minItems": 21, "maxItems": 21}},
-            "hand_poses": {"type": "array"},
-            "objects": {"type": "object", "additionalProperties": pose},
-            "contacts": {"type": "array", "minItems": 2, "maxItems": 2, "items":
-                {"type": "array", "items": {"type": "boolean"}, "minItems": 5, "maxItems": 5}}
-        }
-    })
+    let finger = object(
+        json!({"mcp": number(), "abduction": number(), "pip": number()}),
+        &[],
+    );
+    let hand_pose = object(
+        json!({"thumb": object(json!({"abduction": number(), "radial": number(),
+                "mcp": number(), "ip": number()}), &[]),
+            "fingers": sized(finger, 4)}),
+        &[],
+    );
+    let fingers = object(
+        json!({"thumb": {"type": "boolean"}, "index": {"type": "boolean"},
+            "middle": {"type": "boolean"}, "ring": {"type": "boolean"},
+            "little": {"type": "boolean"}}),
+        &[],
+    );
+    let mut schema = object(
+        json!({
+            "t": number(),
+            "body": array(xyz()),
+            "wrists": sized(pose_schema(), 2),
+            "hands": sized(object(json!({"keypoints": sized(xyz(), HAND_KEYPOINTS)}), &[]), 2),
+            "hand_poses": sized(hand_pose, 2),
+            "objects": array(object(json!({"name": string(), "pose": pose_schema()}), &[])),
+            "contacts": sized(fingers, 2)
+        }),
+        &["hand_poses"],
+    );
+    schema["$schema"] = json!("https://json-schema.org/draft/2020-12/schema");
+    schema["title"] = json!("objr.DemoFrame");
+    schema["description"] = json!(format!(
+        "One demonstration frame, format {FORMAT} (m, rad, s; hands [left, right]; MANO \
+         keypoint order)."
+    ));
+    schema
+}
+
+/// The schemas of the demo file's own channels (`objr.DemoInfo`, `objr.DemoFrame`).
+pub fn schemas() -> [Value; 2] {
+    [info_schema(), frame_schema()]
 }
 
 fn scene_update(demo: &HumanDemo, f: &DemoFrame) -> Value {
@@ -246,7 +742,7 @@ fn mcap_err(path: &Path, e: impl std::fmt::Display) -> DemoFileError {
 
 /// The JSON messages of a demo: info, then one frame message per frame.
 fn messages(demo: &HumanDemo) -> (Value, Vec<Value>) {
-    let info = Info {
+    let info = InfoV2 {
         format: FORMAT.into(),
         units: Units {
             length: "m".into(),
@@ -260,21 +756,48 @@ fn messages(demo: &HumanDemo) -> (Value, Vec<Value>) {
         },
         seed: demo.seed,
         rate_hz: demo.rate,
-        layout: demo.layout.clone(),
+        layout: LayoutV2 {
+            task: demo.layout.task.clone(),
+            trial: demo.layout.trial,
+            seed: demo.layout.seed,
+            placements: demo
+                .layout
+                .placements
+                .iter()
+                .map(|p| PlacementV2 {
+                    name: p.name.clone(),
+                    pose: PoseSpec::from(p.pose),
+                    radius: p.radius,
+                })
+                .collect(),
+            params: demo
+                .layout
+                .params
+                .iter()
+                .map(|(name, &value)| Param {
+                    name: name.clone(),
+                    value,
+                })
+                .collect(),
+        },
         objects: demo
             .objects
             .iter()
-            .map(|o| ObjectInfo {
-                name: o.name.clone(),
-                movable: o.movable,
-                shape: o.shape.clone(),
-                surface: o.surface.iter().map(p3).collect(),
+            .map(|o| {
+                let (compound, parts) = shape_parts(&o.shape);
+                ObjectV2 {
+                    name: o.name.clone(),
+                    movable: o.movable,
+                    compound,
+                    parts,
+                    surface: o.surface.iter().map(Xyz::from).collect(),
+                }
             })
             .collect(),
         phases: demo
             .phases
             .iter()
-            .map(|p| PhaseInfo {
+            .map(|p| PhaseV2 {
                 hand: p.hand,
                 kind: p.kind,
                 object: p.object.clone(),
@@ -288,19 +811,28 @@ fn messages(demo: &HumanDemo) -> (Value, Vec<Value>) {
         .frames
         .iter()
         .map(|f| {
-            serde_json::to_value(Frame {
+            serde_json::to_value(FrameV2 {
                 t: f.t,
-                body: f.body.iter().map(p3).collect(),
+                body: f.body.iter().map(Xyz::from).collect(),
                 wrists: f.wrists.iter().map(|w| PoseSpec::from(*w)).collect(),
-                hands: f.hands.iter().map(|h| h.iter().map(p3).collect()).collect(),
+                hands: f
+                    .hands
+                    .iter()
+                    .map(|h| HandV2 {
+                        keypoints: h.iter().map(Xyz::from).collect(),
+                    })
+                    .collect(),
                 hand_poses: Some(f.hand_poses.to_vec()),
                 objects: demo
                     .objects
                     .iter()
                     .zip(&f.objects)
-                    .map(|(o, p)| (o.name.clone(), PoseSpec::from(*p)))
+                    .map(|(o, p)| NamedPose {
+                        name: o.name.clone(),
+                        pose: PoseSpec::from(*p),
+                    })
                     .collect(),
-                contacts: f.contacts.to_vec(),
+                contacts: f.contacts.iter().map(Fingers::from).collect(),
             })
             .expect("frames serialise")
         })
@@ -426,12 +958,12 @@ fn parse<T: serde::de::DeserializeOwned>(data: &[u8]) -> Result<T, (String, Stri
     })
 }
 
-/// Reads and checks a demo file.
+/// Reads and checks a demo file (format 2, or format 1).
 pub fn read(path: &Path) -> Result<HumanDemo, DemoFileError> {
     let c = Checker { path };
     let bytes = std::fs::read(path).map_err(|e| mcap_err(path, e))?;
-    let mut info: Option<Info> = None;
-    let mut frames: Vec<(usize, Frame)> = vec![];
+    let mut info_data: Option<Vec<u8>> = None;
+    let mut frame_data: Vec<Vec<u8>> = vec![];
     let stream = mcap::MessageStream::new(&bytes)
         .map_err(|e| c.err("file".into(), format!("not a readable MCAP file ({e})")))?;
     for m in stream {
@@ -450,33 +982,53 @@ pub fn read(path: &Path) -> Result<HumanDemo, DemoFileError> {
             ));
         }
         if topic == INFO_TOPIC {
-            let i: Info = parse(&m.data)
-                .map_err(|(field, e)| c.err(format!("channel {INFO_TOPIC}, field {field}"), e))?;
-            info = Some(i);
+            info_data = Some(m.data.into_owned());
         } else {
-            let k = frames.len();
-            let f: Frame = parse(&m.data).map_err(|(field, e)| {
-                c.err(
-                    format!("channel {FRAME_TOPIC}, frame {k}, field {field}"),
-                    e,
-                )
-            })?;
-            frames.push((k, f));
+            frame_data.push(m.data.into_owned());
         }
     }
-    let info = info.ok_or_else(|| {
+    let info_data = info_data.ok_or_else(|| {
         c.err(
             format!("channel {INFO_TOPIC}"),
             "missing (expected one info message)",
         )
     })?;
-    let at_info = |field: &str| format!("channel {INFO_TOPIC}, field {field}");
-    if info.format != FORMAT {
-        return Err(c.err(
-            at_info("format"),
-            format!("'{}', expected '{FORMAT}'", info.format),
-        ));
+    let at_info_err =
+        |(field, e): (String, String)| c.err(format!("channel {INFO_TOPIC}, field {field}"), e);
+    // The format decides how the rest reads.
+    #[derive(Deserialize)]
+    struct Format {
+        format: String,
     }
+    let format = parse::<Format>(&info_data).map_err(at_info_err)?.format;
+    let info: Info = match format.as_str() {
+        FORMAT => parse::<InfoV2>(&info_data)
+            .and_then(InfoV2::into_v1)
+            .map_err(at_info_err)?,
+        FORMAT_1 => parse(&info_data).map_err(at_info_err)?,
+        other => {
+            return Err(c.err(
+                format!("channel {INFO_TOPIC}, field format"),
+                format!("'{other}', expected '{FORMAT}' (or the older '{FORMAT_1}')"),
+            ));
+        }
+    };
+    let mut frames: Vec<(usize, Frame)> = vec![];
+    for (k, data) in frame_data.iter().enumerate() {
+        let f = if format == FORMAT {
+            parse::<FrameV2>(data).and_then(FrameV2::into_v1)
+        } else {
+            parse::<Frame>(data)
+        }
+        .map_err(|(field, e)| {
+            c.err(
+                format!("channel {FRAME_TOPIC}, frame {k}, field {field}"),
+                e,
+            )
+        })?;
+        frames.push((k, f));
+    }
+    let at_info = |field: &str| format!("channel {INFO_TOPIC}, field {field}");
     let u = &info.units;
     if (u.length.as_str(), u.angle.as_str(), u.time.as_str()) != ("m", "rad", "s") {
         return Err(c.err(

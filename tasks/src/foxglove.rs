@@ -1,16 +1,19 @@
 //! Foxglove-ready MCAP with JSON messages, in one place for the demo files
 //! ([`crate::demo_file`]) and the trial recordings (`harness::record`): the official JSON
-//! schemas `foxglove.SceneUpdate` and `foxglove.FrameTransforms`,
-//! primitives for object shapes, and [`JsonMcap`], an MCAP writer (lz4 chunks) that logs
-//! JSON values at simulation time and renames its file into place only when complete.
+//! schemas (`foxglove.SceneUpdate`, `FrameTransforms`, `RawImage`, `CameraCalibration`,
+//! `PointCloud`), builders for their messages, and [`JsonMcap`], an MCAP writer (lz4 chunks)
+//! that logs JSON values at simulation time and renames its file into place only when
+//! complete.
 //!
 //! Foxglove recognises a schema by its exact name with encoding `jsonschema` and messages
 //! with encoding `json`, and decodes each channel through the schema embedded in the file.
 //! So the Foxglove channels embed the official schemas verbatim (`tasks/schemas/foxglove/`),
 //! and the project's own channels are checked against what the viewer's parser decodes
-//! ([`viewer_decodable`]); [`validate`] checks a message against its schema.
+//! ([`viewer_decodable`]). The tests validate every message against its schema with the
+//! `jsonschema` crate.
 
 use nalgebra::{Isometry3, Translation3};
+use scenes::camera::Intrinsics;
 use scenes::objects::ObjectShape;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
@@ -19,152 +22,178 @@ use std::path::{Path, PathBuf};
 /// The official `foxglove.SceneUpdate` schema, verbatim from `@foxglove/schemas` 2.1.0 (MIT;
 /// `tasks/schemas/foxglove/README.md`).
 pub fn scene_update_schema() -> Value {
-    serde_json::from_str(include_str!("../schemas/foxglove/SceneUpdate.json"))
-        .expect("the vendored SceneUpdate schema is JSON")
+    vendored(include_str!("../schemas/foxglove/SceneUpdate.json"))
 }
 
 /// The official `foxglove.FrameTransforms` schema (an array of `foxglove.FrameTransform`:
 /// timestamp, parent and child frame ids, translation, rotation; translation applied before
 /// rotation), verbatim from `@foxglove/schemas` 2.1.0.
 pub fn frame_transforms_schema() -> Value {
-    serde_json::from_str(include_str!("../schemas/foxglove/FrameTransforms.json"))
-        .expect("the vendored FrameTransforms schema is JSON")
+    vendored(include_str!("../schemas/foxglove/FrameTransforms.json"))
 }
 
-/// Checks `value` against `schema` for the JSON Schema keywords that the Foxglove schemas and
-/// this project's use: `type`, `properties`, `required`, `items`, `minItems`, `maxItems`,
-/// `oneOf`, `const`, `minimum`, `maximum` (annotations and `contentEncoding` are not checked).
-/// Returns the path and reason of the first violation.
-pub fn validate(schema: &Value, value: &Value) -> Result<(), String> {
-    validate_at(schema, value, "$")
+/// The official `foxglove.RawImage` schema, verbatim from `@foxglove/schemas` 2.1.0.
+pub fn raw_image_schema() -> Value {
+    vendored(include_str!("../schemas/foxglove/RawImage.json"))
 }
 
-fn validate_at(schema: &Value, v: &Value, path: &str) -> Result<(), String> {
-    if let Some(t) = schema.get("type").and_then(Value::as_str) {
-        let ok = match t {
-            "object" => v.is_object(),
-            "array" => v.is_array(),
-            "string" => v.is_string(),
-            "number" => v.is_number(),
-            "integer" => v.is_i64() || v.is_u64(),
-            "boolean" => v.is_boolean(),
-            "null" => v.is_null(),
-            _ => return Err(format!("{path}: unknown schema type '{t}'")),
-        };
-        if !ok {
-            return Err(format!("{path}: expected {t}, found {v}"));
-        }
+/// The official `foxglove.CameraCalibration` schema, verbatim from `@foxglove/schemas` 2.1.0.
+pub fn camera_calibration_schema() -> Value {
+    vendored(include_str!("../schemas/foxglove/CameraCalibration.json"))
+}
+
+/// The official `foxglove.PointCloud` schema, verbatim from `@foxglove/schemas` 2.1.0.
+pub fn point_cloud_schema() -> Value {
+    vendored(include_str!("../schemas/foxglove/PointCloud.json"))
+}
+
+/// All the vendored official schemas.
+pub fn official_schemas() -> Vec<Value> {
+    vec![
+        scene_update_schema(),
+        frame_transforms_schema(),
+        raw_image_schema(),
+        camera_calibration_schema(),
+        point_cloud_schema(),
+    ]
+}
+
+fn vendored(text: &str) -> Value {
+    serde_json::from_str(text).expect("a vendored Foxglove schema is JSON")
+}
+
+/// Checks that `schema` stays inside what Foxglove's JSON-schema parser (`parseJsonSchema` in
+/// Foxglove Studio and its open-source fork Lichtblick) decodes: the root and every nested
+/// object has `"type": "object"` and lists its `properties`; every field has a `type` among
+/// boolean, string, number, integer, object and array, or is an enumeration (a `oneOf` of
+/// numeric `const`s); a string's `contentEncoding` is absent or base64; every array has
+/// `items` of a type among boolean, string (without encoding), number, integer and object, so
+/// no array holds arrays. Returns the path and reason of the first field that would not decode.
+pub fn viewer_decodable(schema: &Value) -> Result<(), String> {
+    object_decodable(schema, "$")
+}
+
+fn object_decodable(schema: &Value, path: &str) -> Result<(), String> {
+    if schema.get("type").and_then(Value::as_str) != Some("object") {
+        return Err(format!("{path}: expected \"type\": \"object\""));
     }
-    if let Some(c) = schema.get("const")
-        && c != v
-    {
-        return Err(format!("{path}: expected {c}, found {v}"));
-    }
-    if let Some(n) = v.as_f64() {
-        if let Some(lo) = schema.get("minimum").and_then(Value::as_f64)
-            && n < lo
-        {
-            return Err(format!("{path}: {n} is below the minimum {lo}"));
-        }
-        if let Some(hi) = schema.get("maximum").and_then(Value::as_f64)
-            && n > hi
-        {
-            return Err(format!("{path}: {n} is above the maximum {hi}"));
-        }
-    }
-    if let Some(options) = schema.get("oneOf").and_then(Value::as_array) {
-        let matching = options
-            .iter()
-            .filter(|o| validate_at(o, v, path).is_ok())
-            .count();
-        if matching != 1 {
-            return Err(format!(
-                "{path}: {v} matches {matching} of the oneOf options, expected exactly 1"
-            ));
-        }
-    }
-    if let Some(o) = v.as_object() {
-        for r in schema
-            .get("required")
-            .and_then(Value::as_array)
-            .into_iter()
-            .flatten()
-        {
-            let name = r.as_str().unwrap_or_default();
-            if !o.contains_key(name) {
-                return Err(format!("{path}: required field '{name}' missing"));
-            }
-        }
-        if let Some(props) = schema.get("properties").and_then(Value::as_object) {
-            for (k, sub) in props {
-                if let Some(x) = o.get(k) {
-                    validate_at(sub, x, &format!("{path}.{k}"))?;
-                }
-            }
-        }
-    }
-    if let Some(a) = v.as_array() {
-        let len = a.len() as u64;
-        if let Some(lo) = schema.get("minItems").and_then(Value::as_u64)
-            && len < lo
-        {
-            return Err(format!("{path}: {len} items, expected at least {lo}"));
-        }
-        if let Some(hi) = schema.get("maxItems").and_then(Value::as_u64)
-            && len > hi
-        {
-            return Err(format!("{path}: {len} items, expected at most {hi}"));
-        }
-        if let Some(items) = schema.get("items") {
-            for (i, x) in a.iter().enumerate() {
-                validate_at(items, x, &format!("{path}[{i}]"))?;
-            }
-        }
+    let Some(props) = schema.get("properties").and_then(Value::as_object) else {
+        return Err(format!("{path}: an object without properties"));
+    };
+    for (k, sub) in props {
+        field_decodable(sub, &format!("{path}.{k}"))?;
     }
     Ok(())
 }
 
-/// Checks that `schema` stays inside what Foxglove's JSON-schema parser (`parseJsonSchema` in
-/// Foxglove Studio and its open-source fork Lichtblick) decodes: every field has a `type` (or
-/// is an enumeration, a `oneOf` of `const`s), every object lists its `properties`, every array
-/// has `items`, and no array holds arrays. Returns the path and reason of the first field that
-/// would not decode.
-pub fn viewer_decodable(schema: &Value) -> Result<(), String> {
-    decodable_at(schema, "$")
-}
-
-fn decodable_at(schema: &Value, path: &str) -> Result<(), String> {
+fn field_decodable(schema: &Value, path: &str) -> Result<(), String> {
     if let Some(options) = schema.get("oneOf").and_then(Value::as_array) {
-        return if options.iter().all(|o| o.get("const").is_some()) {
+        return if options
+            .iter()
+            .all(|o| o.get("const").is_some_and(Value::is_number))
+        {
             Ok(())
         } else {
             Err(format!(
-                "{path}: a oneOf that is not an enumeration of consts"
+                "{path}: a oneOf that is not an enumeration of numeric consts"
             ))
         };
     }
     match schema.get("type").and_then(Value::as_str) {
         None => Err(format!("{path}: no type")),
-        Some("object") => {
-            let Some(props) = schema.get("properties").and_then(Value::as_object) else {
-                return Err(format!("{path}: an object without properties"));
-            };
-            for (k, sub) in props {
-                decodable_at(sub, &format!("{path}.{k}"))?;
-            }
-            Ok(())
-        }
+        Some("boolean" | "number" | "integer") => Ok(()),
+        Some("string") => match schema.get("contentEncoding").and_then(Value::as_str) {
+            None | Some("base64") => Ok(()),
+            Some(e) => Err(format!(
+                "{path}: contentEncoding '{e}' (only base64 decodes)"
+            )),
+        },
+        Some("object") => object_decodable(schema, path),
         Some("array") => {
             let Some(items) = schema.get("items") else {
                 return Err(format!("{path}: an array without items"));
             };
-            if items.get("type").and_then(Value::as_str) == Some("array") {
-                return Err(format!("{path}: an array of arrays"));
+            let at = format!("{path}[]");
+            match items.get("type").and_then(Value::as_str) {
+                Some("array") => Err(format!("{path}: an array of arrays")),
+                Some("boolean" | "number" | "integer") => Ok(()),
+                Some("string") if items.get("contentEncoding").is_none() => Ok(()),
+                Some("string") => Err(format!("{at}: an encoded string in an array")),
+                Some("object") => object_decodable(items, &at),
+                Some(t) => Err(format!("{at}: item type '{t}'")),
+                None => Err(format!("{at}: no type")),
             }
-            decodable_at(items, &format!("{path}[]"))
         }
-        Some(_) => Ok(()),
+        Some(t) => Err(format!("{path}: type '{t}'")),
     }
+}
+
+/// Standard base64 (RFC 4648, with padding), as the Foxglove schemas' `contentEncoding`.
+pub fn base64(bytes: &[u8]) -> String {
+    const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        for k in 0..4 {
+            if k <= chunk.len() {
+                out.push(ALPHABET[(n >> (18 - 6 * k) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+/// A `foxglove.RawImage` of a depth image as `16UC1` in millimetres (0 = no return), the
+/// encoding of ROS depth images, in the camera's optical frame `frame_id`.
+pub fn depth_image(t: f64, frame_id: &str, width: usize, height: usize, depth_m: &[f32]) -> Value {
+    let mut data = Vec::with_capacity(depth_m.len() * 2);
+    for &z in depth_m {
+        let mm = (f64::from(z) * 1000.0)
+            .round()
+            .clamp(0.0, f64::from(u16::MAX)) as u16;
+        data.extend(mm.to_le_bytes());
+    }
+    json!({"timestamp": stamp(t), "frame_id": frame_id, "width": width, "height": height,
+        "encoding": "16UC1", "step": 2 * width, "data": base64(&data)})
+}
+
+/// The `foxglove.CameraCalibration` of a pinhole camera without distortion. Foxglove and ROS
+/// put pixel centres at integer coordinates, [`Intrinsics`] at half-integers, so the
+/// principal point moves by half a pixel.
+pub fn camera_calibration(t: f64, frame_id: &str, k: &Intrinsics) -> Value {
+    let (cx, cy) = (k.cx - 0.5, k.cy - 0.5);
+    json!({"timestamp": stamp(t), "frame_id": frame_id, "width": k.width, "height": k.height,
+        "distortion_model": "plumb_bob", "D": [0.0, 0.0, 0.0, 0.0, 0.0],
+        "K": [k.fx, 0.0, cx, 0.0, k.fy, cy, 0.0, 0.0, 1.0],
+        "R": [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+        "P": [k.fx, 0.0, cx, 0.0, 0.0, k.fy, cy, 0.0, 0.0, 0.0, 1.0, 0.0]})
+}
+
+/// A `foxglove.PointCloud` in `frame_id`: fields `x`, `y`, `z` and `label` (float32 each;
+/// colour the cloud by `label` in the viewer), one point per `(point, label)`.
+pub fn point_cloud(t: f64, frame_id: &str, points: &[([f64; 3], f32)]) -> Value {
+    const FLOAT32: u32 = 7;
+    let mut data = Vec::with_capacity(points.len() * 16);
+    for (p, label) in points {
+        for c in p {
+            data.extend((*c as f32).to_le_bytes());
+        }
+        data.extend(label.to_le_bytes());
+    }
+    let fields: Vec<Value> = ["x", "y", "z", "label"]
+        .iter()
+        .enumerate()
+        .map(|(i, n)| json!({"name": n, "offset": 4 * i, "type": FLOAT32}))
+        .collect();
+    json!({"timestamp": stamp(t), "frame_id": frame_id, "pose": pose(&Isometry3::identity()),
+        "point_stride": 16, "fields": fields, "data": base64(&data)})
 }
 
 /// A Foxglove time `{sec, nsec}` from seconds.
@@ -414,70 +443,120 @@ mod tests {
         entity(1.25, "world", "thing", true, &prims)
     }
 
+    /// The first violation of `value` against `schema`, by the `jsonschema` crate.
+    fn check(schema: &Value, value: &Value) -> Result<(), String> {
+        let v = jsonschema::validator_for(schema).map_err(|e| e.to_string())?;
+        v.validate(value)
+            .map_err(|e| format!("{}: {e}", e.instance_path()))
+    }
+
     #[test]
     fn the_official_schemas_are_named_and_decodable() {
-        let s = scene_update_schema();
-        assert_eq!(s["title"], "foxglove.SceneUpdate");
-        viewer_decodable(&s).unwrap();
-        let f = frame_transforms_schema();
-        assert_eq!(f["title"], "foxglove.FrameTransforms");
-        viewer_decodable(&f).unwrap();
+        let titles: Vec<String> = official_schemas()
+            .iter()
+            .map(|s| {
+                viewer_decodable(s).unwrap();
+                s["title"].as_str().unwrap().to_string()
+            })
+            .collect();
+        assert_eq!(
+            titles,
+            [
+                "foxglove.SceneUpdate",
+                "foxglove.FrameTransforms",
+                "foxglove.RawImage",
+                "foxglove.CameraCalibration",
+                "foxglove.PointCloud"
+            ]
+        );
     }
 
     #[test]
     fn what_this_module_writes_validates_against_the_official_schemas() {
-        validate(&scene_update_schema(), &scene_update(vec![one_entity()])).unwrap();
+        check(&scene_update_schema(), &scene_update(vec![one_entity()])).unwrap();
         let t = transform(0.5, "world", "link", &Isometry3::translation(0.1, 0.2, 0.3));
-        validate(&frame_transforms_schema(), &json!({"transforms": [t]})).unwrap();
+        check(&frame_transforms_schema(), &json!({"transforms": [t]})).unwrap();
+        let k = Intrinsics::d435i_848x480().downsampled(4);
+        let depth = vec![0.5f32; k.width * k.height];
+        check(
+            &raw_image_schema(),
+            &depth_image(0.0, "camera", k.width, k.height, &depth),
+        )
+        .unwrap();
+        check(
+            &camera_calibration_schema(),
+            &camera_calibration(0.0, "camera", &k),
+        )
+        .unwrap();
+        check(
+            &point_cloud_schema(),
+            &point_cloud(0.0, "world", &[([0.1, 0.2, 0.3], 1.0)]),
+        )
+        .unwrap();
+        // The validator is not vacuous: a message missing a required field fails.
+        let mut e = one_entity();
+        e.as_object_mut().unwrap().remove("frame_locked");
+        let err = check(&scene_update_schema(), &scene_update(vec![e])).unwrap_err();
+        assert!(err.contains("/entities/0"), "{err}");
     }
 
     #[test]
-    fn validation_names_the_first_violation() {
-        let s = scene_update_schema();
-        let mut e = one_entity();
-        e.as_object_mut().unwrap().remove("frame_locked");
-        let err = validate(&s, &scene_update(vec![e])).unwrap_err();
-        assert!(
-            err.contains("$.entities[0]") && err.contains("'frame_locked'"),
-            "{err}"
-        );
-        let mut e = one_entity();
-        e["lines"][0]["type"] = json!(7);
-        let err = validate(&s, &scene_update(vec![e])).unwrap_err();
-        assert!(err.contains("$.entities[0].lines[0].type"), "{err}");
-        let mut e = one_entity();
-        e["timestamp"]["nsec"] = json!(1_500_000_000u64);
-        let err = validate(&s, &scene_update(vec![e])).unwrap_err();
-        assert!(err.contains("maximum"), "{err}");
-        let mut e = one_entity();
-        e["id"] = json!(3);
-        let err = validate(&s, &scene_update(vec![e])).unwrap_err();
-        assert!(err.contains("$.entities[0].id: expected string"), "{err}");
+    fn base64_matches_rfc_4648() {
+        // RFC 4648 §10 test vectors.
+        for (plain, coded) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(base64(plain.as_bytes()), coded);
+        }
+        assert_eq!(base64(&[0xff, 0xfe, 0x00]), "//4A");
+    }
+
+    #[test]
+    fn a_depth_image_is_millimetres_little_endian() {
+        let v = depth_image(0.0, "camera", 2, 1, &[1.234, 0.0]);
+        // 1234 = 0x04d2, little-endian d2 04, then 0.
+        assert_eq!(v["data"], base64(&[0xd2, 0x04, 0, 0]));
+        assert_eq!(v["step"], 4);
     }
 
     #[test]
     fn what_the_viewer_cannot_decode_is_refused() {
         let ok = json!({"type": "object", "properties": {
             "p": {"type": "array", "items": {"type": "object", "properties": {
-                "x": {"type": "number"}}}}}});
+                "x": {"type": "number"}}}},
+            "k": {"oneOf": [{"const": 0}, {"const": 1}]},
+            "b": {"type": "string", "contentEncoding": "base64"}}});
         viewer_decodable(&ok).unwrap();
+        let field = |f: Value| json!({"type": "object", "properties": {"f": f}});
         for (bad, why) in [
+            (field(json!({"type": "array"})), "without items"),
             (
-                json!({"type": "object", "properties": {"a": {"type": "array"}}}),
-                "without items",
-            ),
-            (
-                json!({"type": "object", "properties": {"a": {"type": "array",
-                    "items": {"type": "array", "items": {"type": "number"}}}}}),
+                field(
+                    json!({"type": "array", "items": {"type": "array", "items": {"type": "number"}}}),
+                ),
                 "array of arrays",
             ),
+            (field(json!({"type": "object"})), "without properties"),
+            (field(json!({})), "no type"),
+            (field(json!({"const": "m"})), "no type"),
+            (field(json!({"type": "null"})), "type 'null'"),
             (
-                json!({"type": "object", "properties": {"o": {"type": "object"}}}),
-                "without properties",
+                field(json!({"oneOf": [{"const": "a"}, {"const": "b"}]})),
+                "numeric consts",
             ),
             (
-                json!({"type": "object", "properties": {"n": {}}}),
-                "no type",
+                field(json!({"type": "string", "contentEncoding": "base16"})),
+                "contentEncoding",
+            ),
+            (
+                json!({"type": "array", "items": {"type": "number"}}),
+                "\"object\"",
             ),
         ] {
             let err = viewer_decodable(&bad).unwrap_err();

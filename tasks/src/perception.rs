@@ -30,7 +30,7 @@ use crate::task::{Task, TaskScene};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use scenes::camera::{Camera, DepthNoise, render_without_robot};
+use scenes::camera::{Camera, DepthImage, DepthNoise, render_without_robot};
 use scenes::description::Side;
 use scenes::human::{FINGERTIPS, HAND_KEYPOINTS};
 use scenes::objects::ObjectShape;
@@ -341,6 +341,7 @@ impl ObservedDemo {
 pub struct ObservedScene {
     task: String,
     objects: Vec<ObservedObject>,
+    image: DepthImage,
 }
 
 impl ObservedScene {
@@ -352,6 +353,11 @@ impl ObservedScene {
     }
     pub fn object(&self, name: &str) -> Option<&ObservedObject> {
         self.objects.iter().find(|o| o.name == name)
+    }
+    /// The head camera's depth image the clouds were segmented from (with its depth noise;
+    /// the robot out of view), with the camera's intrinsics and pose.
+    pub fn depth_image(&self) -> &DepthImage {
+        &self.image
     }
 }
 
@@ -719,6 +725,7 @@ pub fn observe_scene(
     ObservedScene {
         task: task.id().into(),
         objects: observed,
+        image,
     }
 }
 

@@ -38,18 +38,30 @@ fn a_written_demo_reads_back_identical() {
         assert_eq!(a, b, "frame at {}", b.t);
     }
     assert_eq!(back, demo);
-    // The viewer channel is there too, with Foxglove's official schema; every message of
-    // every channel matches its channel's schema.
+    // The viewer channel is there too, with Foxglove's official schema. Every message of
+    // every channel matches its channel's schema, and every schema is one the viewer's parser
+    // decodes.
     let bytes = std::fs::read(&path).unwrap();
     let mut scene = 0;
+    let mut checked = std::collections::BTreeMap::<String, usize>::new();
     for m in mcap::MessageStream::new(&bytes).unwrap() {
         let m = m.unwrap();
         let schema = m.channel.schema.as_ref().unwrap();
         let sv: Value = serde_json::from_slice(&schema.data).unwrap();
-        let v: Value = serde_json::from_slice(&m.data).unwrap();
-        if let Err(e) = tasks::foxglove::validate(&sv, &v) {
-            panic!("{} ({}): {e}", m.channel.topic, schema.name);
+        if let Err(e) = tasks::foxglove::viewer_decodable(&sv) {
+            panic!("{} ({}): not decodable: {e}", m.channel.topic, schema.name);
         }
+        let v: Value = serde_json::from_slice(&m.data).unwrap();
+        let validator = jsonschema::validator_for(&sv).unwrap();
+        if let Err(e) = validator.validate(&v) {
+            panic!(
+                "{} ({}): {} {e}",
+                m.channel.topic,
+                schema.name,
+                e.instance_path()
+            );
+        }
+        *checked.entry(schema.name.clone()).or_default() += 1;
         if m.channel.topic == demo_file::SCENE_TOPIC {
             assert_eq!(schema.name, "foxglove.SceneUpdate");
             assert_eq!(sv, tasks::foxglove::scene_update_schema());
@@ -58,8 +70,94 @@ fn a_written_demo_reads_back_identical() {
         }
     }
     assert_eq!(scene, demo.frames.len());
+    assert_eq!(checked["objr.DemoInfo"], 1);
+    assert_eq!(checked["objr.DemoFrame"], demo.frames.len());
     // Passed: remove the scratch output (a failing test leaves it to inspect).
     let _ = std::fs::remove_dir_all(path.parent().unwrap());
+}
+
+#[test]
+fn the_demo_schemas_are_closed_and_catch_a_malformed_message() {
+    let demo = demo();
+    let (info, frames) = json_messages(&demo);
+    let [info_schema, frame_schema] = demo_file::schemas();
+    let ok = |s: &Value, v: &Value| jsonschema::validator_for(s).unwrap().is_valid(v);
+    assert!(ok(&info_schema, &info) && ok(&frame_schema, &frames[0]));
+    let mut f = frames[0].clone();
+    f["hands"][0]["keypoints"][0] = json!([0.0, 0.0, 0.0]);
+    assert!(!ok(&frame_schema, &f), "a format-1 point");
+    let mut f = frames[0].clone();
+    f["extra"] = json!(1);
+    assert!(!ok(&frame_schema, &f), "an unknown field");
+    let mut i = info.clone();
+    i["demonstrator"]["profile"]["grasp"] = json!("hook");
+    assert!(!ok(&info_schema, &i), "an unknown grasp style");
+}
+
+/// The format-1 messages of what `json_messages` gives in format 2 (points as arrays, hands as
+/// arrays of points, name-keyed objects and parameters, contacts as boolean arrays, shapes and
+/// layout as the crate's own serde forms).
+fn format_1(demo: &HumanDemo, info: &Value, frames: &[Value]) -> (Value, Vec<Value>) {
+    let point = |p: &Value| json!([p["x"], p["y"], p["z"]]);
+    let points = |v: &Value| Value::Array(v.as_array().unwrap().iter().map(point).collect());
+    let mut i = info.clone();
+    i["format"] = json!("objretarget-demo/1");
+    i["layout"] = serde_json::to_value(&demo.layout).unwrap();
+    i["objects"] = Value::Array(
+        demo.objects
+            .iter()
+            .map(|o| {
+                json!({"name": o.name, "movable": o.movable,
+                    "shape": serde_json::to_value(&o.shape).unwrap(),
+                    "surface": o.surface.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>()})
+            })
+            .collect(),
+    );
+    let fs = frames
+        .iter()
+        .map(|f| {
+            let mut g = f.clone();
+            g["body"] = points(&f["body"]);
+            g["hands"] = Value::Array(
+                f["hands"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|h| points(&h["keypoints"]))
+                    .collect(),
+            );
+            g["objects"] = Value::Object(
+                f["objects"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|o| (o["name"].as_str().unwrap().to_string(), o["pose"].clone()))
+                    .collect(),
+            );
+            g["contacts"] = Value::Array(
+                f["contacts"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|c| json!([c["thumb"], c["index"], c["middle"], c["ring"], c["little"]]))
+                    .collect(),
+            );
+            g
+        })
+        .collect();
+    (i, fs)
+}
+
+#[test]
+fn a_format_1_file_still_reads() {
+    let demo = demo();
+    let (info, frames) = json_messages(&demo);
+    let (i1, f1) = format_1(&demo, &info, &frames);
+    let d = dir("format_1");
+    let path = d.join("format_1.mcap");
+    write_messages(&path, Some(&i1), Some(&f1), &[]).unwrap();
+    assert_eq!(demo_file::read(&path).unwrap(), demo);
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 /// A malformed variant of a good file: its name, how to doctor the messages, and the words
@@ -78,14 +176,15 @@ fn malformed_files_each_get_their_own_error() {
             "nan_keypoint",
             |_, f| {
                 // JSON has no NaN: encoders write null (serde_json does) or an invalid literal.
-                f.as_mut().unwrap()[5]["hands"][1][3] = json!([0.1, null, 0.2]);
+                f.as_mut().unwrap()[5]["hands"][1]["keypoints"][3] =
+                    json!({"x": 0.1, "y": null, "z": 0.2});
             },
             &["frame 5", "hands"],
         ),
         (
             "twenty_keypoints",
             |_, f| {
-                f.as_mut().unwrap()[2]["hands"][0]
+                f.as_mut().unwrap()[2]["hands"][0]["keypoints"]
                     .as_array_mut()
                     .unwrap()
                     .pop();
@@ -110,9 +209,10 @@ fn malformed_files_each_get_their_own_error() {
         (
             "unknown_object",
             |_, f| {
-                let o = f.as_mut().unwrap()[3]["objects"].as_object_mut().unwrap();
-                let p = o["apple"].clone();
-                o.insert("banana".into(), p);
+                let o = f.as_mut().unwrap()[3]["objects"].as_array_mut().unwrap();
+                let mut p = o[0].clone();
+                p["name"] = json!("banana");
+                o.push(p);
             },
             &["frame 3", "objects.banana", "unknown object id"],
         ),
@@ -120,9 +220,9 @@ fn malformed_files_each_get_their_own_error() {
             "missing_object",
             |_, f| {
                 f.as_mut().unwrap()[4]["objects"]
-                    .as_object_mut()
+                    .as_array_mut()
                     .unwrap()
-                    .remove("lemon");
+                    .retain(|o| o["name"] != "lemon");
             },
             &["frame 4", "objects.lemon", "missing"],
         ),
@@ -145,7 +245,33 @@ fn malformed_files_each_get_their_own_error() {
             |i, _| {
                 i.as_mut().unwrap()["format"] = json!("objretarget-demo/0");
             },
-            &["field format", "expected 'objretarget-demo/1'"],
+            &["field format", "expected 'objretarget-demo/2'"],
+        ),
+        (
+            "duplicate_object",
+            |_, f| {
+                let o = f.as_mut().unwrap()[6]["objects"].as_array_mut().unwrap();
+                let p = o[1].clone();
+                o.push(p);
+            },
+            &["frame 6", "objects[", "appears twice"],
+        ),
+        (
+            "two_parts_not_compound",
+            |i, _| {
+                let o = &mut i.as_mut().unwrap()["objects"][0];
+                let p = o["parts"][0].clone();
+                o["parts"].as_array_mut().unwrap().push(p);
+                o["compound"] = json!(false);
+            },
+            &["objects[0].parts", "2 parts, expected 1"],
+        ),
+        (
+            "unknown_primitive",
+            |i, _| {
+                i.as_mut().unwrap()["objects"][0]["parts"][0]["primitive"]["kind"] = json!("torus");
+            },
+            &["objects[0].parts[0].primitive", "torus"],
         ),
         (
             "missing_field",

@@ -409,6 +409,10 @@ struct RunArgs {
     /// Also write one Foxglove MCAP recording per trial into DIR/mcap/.
     #[arg(long)]
     record: bool,
+    /// Execution-layer switches to turn off for every method, comma-separated:
+    /// hand-controller (also ends the two others), wait-for-hand, grasp-closure.
+    #[arg(long)]
+    layer_off: Option<String>,
     /// Output directory.
     #[arg(long)]
     out: std::path::PathBuf,
@@ -438,6 +442,19 @@ fn run(a: RunArgs) -> ExitCode {
             },
         };
         harness::run::check_trial_range(a.seed, a.trials)?;
+        let mut layer_off: Vec<String> = a
+            .layer_off
+            .as_deref()
+            .unwrap_or("")
+            .split(',')
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .map(String::from)
+            .collect();
+        layer_off.sort();
+        layer_off.dedup();
+        scenes::layer::Layer::with_off(&layer_off)
+            .map_err(|e| RunError::BadInput(format!("--layer-off: {e}")))?;
         Ok(RunConfig {
             tasks,
             methods,
@@ -447,6 +464,7 @@ fn run(a: RunArgs) -> ExitCode {
             first_trial: a.seed,
             trials: a.trials,
             shard,
+            layer_off,
         })
     })();
     let config = match resolved {

@@ -129,7 +129,14 @@ pub fn run(config: &PaperConfig, opts: &RunOptions) -> Result<RunSummary, RunErr
         .map(|(_, k)| k)
         .collect();
     let text = toml::to_string(config).map_err(|e| RunError::Io(format!("config: {e}")))?;
-    let summary = execute(&keys, &demos, &config.perception, &text, opts)?;
+    let summary = execute(
+        &keys,
+        &demos,
+        &config.perception,
+        &scenes::layer::Layer::default(),
+        &text,
+        opts,
+    )?;
     if config.shard.1 > 1 {
         return Ok(summary);
     }

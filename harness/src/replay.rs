@@ -56,18 +56,28 @@ pub struct Replayed {
 /// Replays `key` and writes `mcap`.
 pub fn replay(key: &str, mcap: &Path, run_dir: Option<&Path>) -> Result<Replayed, RunError> {
     let key = parse_key(key)?;
-    let (perception, demo) = match run_dir.map(AnyConfig::read).transpose()? {
+    let (perception, demo, layer_off) = match run_dir.map(AnyConfig::read).transpose()? {
         Some(AnyConfig::Run(c)) => {
             let demo = match &c.demo {
                 DemoSource::File { path } => tasks::demo_file::read(Path::new(path))
                     .map_err(|e| RunError::BadInput(e.to_string()))?,
                 DemoSource::Synthetic { demonstrator } => synthesize(&key, demonstrator)?,
             };
-            (c.perception, demo)
+            (c.perception, demo, c.layer_off)
         }
-        Some(AnyConfig::Paper(c)) => (c.perception, synthesize(&key, &key.demonstrator)?),
-        None => (Default::default(), synthesize(&key, &key.demonstrator)?),
+        Some(AnyConfig::Paper(c)) => (c.perception, synthesize(&key, &key.demonstrator)?, vec![]),
+        None => (
+            Default::default(),
+            synthesize(&key, &key.demonstrator)?,
+            vec![],
+        ),
     };
+    let layer = scenes::layer::Layer::with_off(&layer_off).map_err(|e| {
+        RunError::BadInput(format!(
+            "{}: layer_off: {e}",
+            run_dir.map_or_else(String::new, |d| d.join("config.toml").display().to_string())
+        ))
+    })?;
     if demo.task != key.task || demo.demonstrator.id != key.demonstrator {
         return Err(RunError::BadInput(format!(
             "trial {key}: the run's demonstration is {} by demonstrator {}",
@@ -77,14 +87,19 @@ pub fn replay(key: &str, mcap: &Path, run_dir: Option<&Path>) -> Result<Replayed
     let task = tasks::registry::by_id(&key.task).expect("checked");
     let method = baselines::by_id(&key.method).expect("checked");
     let robot = Arc::new(scenes::robot::RobotModel::project_default());
+    let ablations = variant_switches(&key.variant);
+    let conditions = crate::trial::Conditions {
+        perception: &perception,
+        ablations: &ablations,
+        layer,
+    };
     let (result, episode) = run_trial_episode(
         &key,
         task.as_ref(),
         method.as_ref(),
         &demo,
-        &perception,
         &robot,
-        &variant_switches(&key.variant),
+        &conditions,
     )
     .map_err(|e| RunError::Io(e.to_string()))?;
     let row = Row::from_result(&result);

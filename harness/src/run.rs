@@ -19,7 +19,7 @@ pub use crate::provenance::{Provenance, provenance};
 pub use crate::trials_csv::{COLUMNS, COLUMNS_V1, Row, read_csv, read_csv_any, write_csv};
 
 use crate::atomic::io;
-use crate::trial::{TrialKey, run_trial_episode};
+use crate::trial::{Conditions, TrialKey, run_trial_episode};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -52,6 +52,10 @@ pub struct RunConfig {
     pub trials: u64,
     /// This process's shard `(i, n)`: keys whose plan index is `i` mod `n`.
     pub shard: (u64, u64),
+    /// Execution-layer switches turned off for every method ([`scenes::layer::SWITCHES`];
+    /// sorted, empty = the whole layer, and then not written).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub layer_off: Vec<String>,
 }
 
 /// Every ablation switch some method of the registry understands (each method declares its
@@ -288,7 +292,15 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
         .map(|(_, k)| k)
         .collect();
     let config_text = toml::to_string(config).map_err(|e| io(&opts.out, e))?;
-    execute(&keys, &demos, &config.perception, &config_text, opts)
+    let layer = scenes::layer::Layer::with_off(&config.layer_off).map_err(RunError::BadInput)?;
+    execute(
+        &keys,
+        &demos,
+        &config.perception,
+        &layer,
+        &config_text,
+        opts,
+    )
 }
 
 /// The first field in which two perception configurations differ, as
@@ -326,6 +338,7 @@ pub fn execute(
     keys: &[TrialKey],
     demos: &Demos,
     perception: &PerceptionConfig,
+    layer: &scenes::layer::Layer,
     config_text: &str,
     opts: &RunOptions,
 ) -> Result<RunSummary, RunError> {
@@ -448,14 +461,19 @@ pub fn execute(
                 let demo = demos
                     .get(&(key.task.clone(), key.demonstrator.clone()))
                     .expect("a demonstration for every key");
+                let ablations = variant_switches(&key.variant);
+                let conditions = Conditions {
+                    perception,
+                    ablations: &ablations,
+                    layer: *layer,
+                };
                 let (r, episode) = run_trial_episode(
                     key,
                     task.as_ref(),
                     method.as_ref(),
                     demo,
-                    perception,
                     &robot,
-                    &variant_switches(&key.variant),
+                    &conditions,
                 )
                 .map_err(Box::new)?;
                 let row = Row::from_result(&r);

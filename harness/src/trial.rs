@@ -87,17 +87,25 @@ pub struct Episode {
     pub observed_scene: tasks::perception::ObservedScene,
 }
 
+/// What a trial is run under, besides its key, task, method, demonstration and robot: the
+/// perception model, the method's ablations and the execution layer's switches.
+#[derive(Debug, Clone, Copy)]
+pub struct Conditions<'a> {
+    pub perception: &'a PerceptionConfig,
+    pub ablations: &'a [String],
+    pub layer: scenes::layer::Layer,
+}
+
 /// Runs one trial.
 pub fn run_trial(
     key: &TrialKey,
     task: &dyn Task,
     method: &dyn Retargeter,
     demo: &HumanDemo,
-    perception: &PerceptionConfig,
     robot: &Arc<scenes::robot::RobotModel>,
-    ablations: &[String],
+    conditions: &Conditions,
 ) -> Result<TrialResult, TrialError> {
-    run_trial_episode(key, task, method, demo, perception, robot, ablations).map(|r| r.0)
+    run_trial_episode(key, task, method, demo, robot, conditions).map(|r| r.0)
 }
 
 /// A trial's world and its method's plan, before anything is played.
@@ -171,10 +179,14 @@ pub fn run_trial_episode(
     task: &dyn Task,
     method: &dyn Retargeter,
     demo: &HumanDemo,
-    perception: &PerceptionConfig,
     robot: &Arc<scenes::robot::RobotModel>,
-    ablations: &[String],
+    conditions: &Conditions,
 ) -> Result<(TrialResult, Option<Episode>), TrialError> {
+    let Conditions {
+        perception,
+        ablations,
+        layer,
+    } = *conditions;
     let PlannedTrial {
         mut scene,
         seed,
@@ -204,11 +216,12 @@ pub fn run_trial_episode(
         }
     };
     let t1 = std::time::Instant::now();
-    let log =
-        tasks::task::play(task, &mut scene, &output.plan).map_err(|source| TrialError::Task {
+    let log = tasks::task::play_with(task, &mut scene, &output.plan, &layer).map_err(|source| {
+        TrialError::Task {
             key: key.to_string(),
             source: Box::new(source),
-        })?;
+        }
+    })?;
     let outcome = task.evaluate(&scene, &log);
     let success_once = outcome.success || tasks::task::success_once(task, &scene, &log);
     let metrics = crate::metrics::evaluate(&crate::metrics::MetricInput {

@@ -156,3 +156,77 @@ fn paper_with_an_unregistered_method_exits_2_and_names_the_registered_ones() {
     );
     assert!(!out.join("trials.csv").exists());
 }
+
+#[test]
+fn layer_switches_are_checked_recorded_and_replayed() {
+    let out = std::env::temp_dir().join(format!("objr-cli-layer-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let dir = out.to_str().unwrap();
+    // Noise-free fruit_place trial 0 of OKAMI plays differently with these two switches off
+    // (checked below), so a replay that ignored the run's switches would not reproduce the row.
+    let base = [
+        "run",
+        "--task",
+        "fruit_place",
+        "--method",
+        "okami",
+        "--perception",
+        "ideal",
+        "--trials",
+        "1",
+        "--threads",
+        "1",
+        "--out",
+        dir,
+    ];
+    let o = objr(&[&base[..], &["--layer-off", "squeeze"]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("'squeeze'") && err.contains("grasp-closure"),
+        "{err}"
+    );
+    assert!(!out.join("trials.csv").exists());
+    let o = objr(&[&base[..], &["--layer-off", "wait-for-hand,grasp-closure"]].concat());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let config = std::fs::read_to_string(out.join("config.toml")).unwrap();
+    assert!(
+        config.contains(r#"layer_off = ["grasp-closure", "wait-for-hand"]"#),
+        "{config}"
+    );
+    // A replay under the run's configuration plays through the same layer: the row matches.
+    let mcap = out.join("replayed.mcap");
+    let o = objr(&[
+        "replay",
+        "fruit_place/okami/full/1/0",
+        "--mcap",
+        mcap.to_str().unwrap(),
+        "--run",
+        dir,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let whole = out.join("whole");
+    let whole_dir = whole.to_str().unwrap();
+    let mut args = base.to_vec();
+    *args.last_mut().unwrap() = whole_dir;
+    assert!(objr(&args).status.success());
+    let rows = |d: &std::path::Path| std::fs::read_to_string(d.join("trials.csv")).unwrap();
+    let sim_s = |csv: &str| -> String {
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = header.iter().position(|c| *c == "sim_s").unwrap();
+        lines
+            .next()
+            .unwrap()
+            .split(',')
+            .nth(col)
+            .unwrap()
+            .to_string()
+    };
+    assert_ne!(
+        sim_s(&rows(&out)),
+        sim_s(&rows(&whole)),
+        "the switches changed nothing in this trial"
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}

@@ -23,6 +23,7 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
         first_trial: 3,
         trials: 1,
         shard: (0, 1),
+        layer_off: vec![],
     };
     let opts = RunOptions {
         out: out.clone(),

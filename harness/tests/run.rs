@@ -20,6 +20,7 @@ fn config(trials: u64) -> RunConfig {
         first_trial: 0,
         trials,
         shard: (0, 1),
+        layer_off: vec![],
     }
 }
 

@@ -13,6 +13,8 @@
 //!   hold), which the executor runs for a plan when `ExecOptions::hand` is set.
 //! - [`executor`]: plays a [`executor::RobotPlan`] with the health monitor, recording an
 //!   [`executor::EpisodeLog`].
+//! - [`layer`]: the execution layer's switches (hand controller, wait for the hand, grasp
+//!   closure), on by default for every method.
 //! - [`human`]: the human demonstrator's kinematic body and hands (21 MANO keypoints).
 //! - [`ik`]: per-frame box-constrained inverse kinematics.
 //! - [`script`]: plans from Cartesian waypoints (minimum-jerk palm moves, hand blends).
@@ -25,6 +27,7 @@ pub mod executor;
 pub mod human;
 pub mod ik;
 pub mod kinematics;
+pub mod layer;
 pub mod library;
 pub mod objects;
 pub mod plan;

@@ -309,6 +309,22 @@ fn preshape_grasp(
     closure: Option<GraspClosure>,
     hold: f64,
 ) -> (scenes::world::World, scenes::executor::EpisodeLog, usize) {
+    preshape_grasp_with(
+        ExecOptions {
+            record_every: 1,
+            hand: Some(Rh56Options::default()),
+            grasp_closure: closure,
+            ..ExecOptions::default()
+        },
+        hold,
+    )
+}
+
+/// [`preshape_grasp`] under any executor options.
+fn preshape_grasp_with(
+    opts: ExecOptions,
+    hold: f64,
+) -> (scenes::world::World, scenes::executor::EpisodeLog, usize) {
     let setup = setup_grasp(&heavy_block()).expect("setup");
     let close = close_tick(&setup.plan);
     let mut targets = setup.plan.targets[..close].to_vec();
@@ -328,18 +344,31 @@ fn preshape_grasp(
         phases: vec![],
     };
     let mut world = setup.world;
-    let log = execute(
-        &mut world,
-        &plan,
-        &ExecOptions {
-            record_every: 1,
-            hand: Some(Rh56Options::default()),
-            grasp_closure: closure,
-            ..ExecOptions::default()
-        },
-    )
-    .expect("plays");
+    let log = execute(&mut world, &plan, &opts).expect("plays");
     (world, log, close)
+}
+
+#[test]
+fn each_switch_of_the_execution_layer_changes_the_episode() {
+    use scenes::layer::{Layer, SWITCHES};
+    let opts = |layer: Layer| {
+        layer.apply(ExecOptions {
+            record_every: 1,
+            ..ExecOptions::default()
+        })
+    };
+    let measured = |l: &scenes::executor::EpisodeLog| -> Vec<Vec<f64>> {
+        l.frames.iter().map(|f| f.measured.clone()).collect()
+    };
+    let (_, all_on, _) = preshape_grasp_with(opts(Layer::default()), 1.5);
+    for name in SWITCHES {
+        let layer = Layer::with_off(&[name.to_string()]).unwrap();
+        let (_, off, _) = preshape_grasp_with(opts(layer), 1.5);
+        assert!(
+            measured(&off) != measured(&all_on),
+            "turning off '{name}' left the episode unchanged"
+        );
+    }
 }
 
 #[test]

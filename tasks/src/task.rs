@@ -9,6 +9,7 @@ use nalgebra::Isometry3;
 use scenes::camera::Camera;
 use scenes::config::PhysicsConfig;
 use scenes::executor::{EpisodeLog, ExecOptions, RobotPlan, execute};
+use scenes::layer::Layer;
 use scenes::robot::RobotModel;
 use scenes::world::{TableSpec, World, WorldError};
 use serde::{Deserialize, Serialize};
@@ -428,20 +429,31 @@ pub fn run_oracle_with(
     })
 }
 
-/// Plays a plan in a task scene with the settle time and the health monitor.
+/// Plays a plan in a task scene with the settle time and the health monitor, through the
+/// execution layer with every switch on.
 pub fn play(
     task: &dyn Task,
     scene: &mut TaskScene,
     plan: &RobotPlan,
 ) -> Result<EpisodeLog, TaskError> {
+    play_with(task, scene, plan, &Layer::default())
+}
+
+/// [`play`] through an execution layer with some of its switches off.
+pub fn play_with(
+    task: &dyn Task,
+    scene: &mut TaskScene,
+    plan: &RobotPlan,
+    layer: &Layer,
+) -> Result<EpisodeLog, TaskError> {
     execute(
         &mut scene.world,
         plan,
-        &ExecOptions {
+        &layer.apply(ExecOptions {
             record_every: RECORD_EVERY,
             settle_time: SETTLE_TIME,
             ..ExecOptions::default()
-        },
+        }),
     )
     .map_err(|source| TaskError::Plan {
         task: task.id().into(),

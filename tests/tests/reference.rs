@@ -25,6 +25,7 @@ fn suite() -> RunConfig {
         first_trial: 0,
         trials: 2,
         shard: (0, 1),
+        layer_off: vec![],
     }
 }
 

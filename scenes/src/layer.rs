@@ -1,0 +1,111 @@
+//! The execution layer's switches: which of the behaviours that every method's plan is played
+//! through are on. Each is on by default and can be turned off by name (`objr run
+//! --layer-off`), for every method alike; they are options of the layer, not ablations of a
+//! method. [`Layer::apply`] sets them in the executor's [`ExecOptions`].
+
+use crate::executor::{ExecOptions, GraspClosure};
+use serde::{Deserialize, Serialize};
+
+/// The switch names, in the order they are documented (README "Shared by every method").
+pub const SWITCHES: [&str; 3] = ["hand-controller", "wait-for-hand", "grasp-closure"];
+
+/// Which execution-layer behaviours are on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Layer {
+    /// The RH56 hand's own controller ([`crate::rh56`]; [`ExecOptions::hand`]). Off: the
+    /// finger motors alone follow the plan's angles, with no force stop; the two behaviours
+    /// below need it, so they are off with it.
+    pub hand_controller: bool,
+    /// The plan waits for the hand ([`ExecOptions::wait_for_hand`]).
+    pub wait_for_hand: bool,
+    /// The force-limited grasp closure in the plan's grasps ([`ExecOptions::grasp_closure`]).
+    pub grasp_closure: bool,
+}
+
+impl Default for Layer {
+    fn default() -> Self {
+        Self {
+            hand_controller: true,
+            wait_for_hand: true,
+            grasp_closure: true,
+        }
+    }
+}
+
+impl Layer {
+    /// The layer with the named switches off; an unknown name is an error naming the known
+    /// ones.
+    pub fn with_off(names: &[String]) -> Result<Self, String> {
+        let mut layer = Self::default();
+        for n in names {
+            match n.as_str() {
+                "hand-controller" => layer.hand_controller = false,
+                "wait-for-hand" => layer.wait_for_hand = false,
+                "grasp-closure" => layer.grasp_closure = false,
+                other => {
+                    return Err(format!(
+                        "unknown execution-layer switch '{other}' (expected one of {})",
+                        SWITCHES.join(", ")
+                    ));
+                }
+            }
+        }
+        Ok(layer)
+    }
+
+    /// The names of the switches that are off, in [`SWITCHES`] order.
+    pub fn off(&self) -> Vec<String> {
+        let on = [self.hand_controller, self.wait_for_hand, self.grasp_closure];
+        SWITCHES
+            .iter()
+            .zip(on)
+            .filter(|(_, on)| !on)
+            .map(|(n, _)| n.to_string())
+            .collect()
+    }
+
+    /// `opts` with this layer's behaviours: a switch that is off turns its behaviour off; one
+    /// that is on leaves `opts` as it is (its defaults, or the caller's settings).
+    pub fn apply(&self, mut opts: ExecOptions) -> ExecOptions {
+        if !self.hand_controller {
+            opts.hand = None;
+        }
+        if !self.wait_for_hand || opts.hand.is_none() {
+            opts.wait_for_hand = false;
+        }
+        if !self.grasp_closure || opts.hand.is_none() {
+            opts.grasp_closure = None::<GraspClosure>;
+        }
+        opts
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_switch_turns_its_behaviour_off_and_nothing_else() {
+        let on = Layer::default().apply(ExecOptions::default());
+        assert_eq!(on, ExecOptions::default());
+        let off = |n: &str| Layer::with_off(&[n.to_string()]).unwrap();
+        let o = off("grasp-closure").apply(ExecOptions::default());
+        assert!(o.grasp_closure.is_none() && o.hand.is_some() && o.wait_for_hand);
+        let o = off("wait-for-hand").apply(ExecOptions::default());
+        assert!(!o.wait_for_hand && o.hand.is_some() && o.grasp_closure.is_some());
+        let o = off("hand-controller").apply(ExecOptions::default());
+        assert!(o.hand.is_none() && !o.wait_for_hand && o.grasp_closure.is_none());
+        for n in SWITCHES {
+            assert_eq!(off(n).off(), vec![n.to_string()]);
+        }
+    }
+
+    #[test]
+    fn an_unknown_switch_names_the_known_ones() {
+        let e = Layer::with_off(&["squeeze".into()]).unwrap_err();
+        assert!(
+            e.contains("'squeeze'") && e.contains("grasp-closure"),
+            "{e}"
+        );
+    }
+}

@@ -872,53 +872,17 @@ impl<'a> Oracle<'a> {
     ) -> Result<(), ReachError> {
         let g = self.palm_goal(side, hand);
         let mut straight = self.plan.clone();
-        if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
-            let q: Vec<f64> = self
-                .robot
-                .side(side)
-                .arm_dofs
-                .iter()
-                .map(|&d| self.plan.configuration()[d])
-                .collect();
-            eprintln!(
-                "oracle: tick {} {side:?} straight '{segment}' {duration:.2} s from {q:.2?}",
-                self.plan.targets().len()
-            );
-        }
         let res = straight
             .move_palm(side, g, duration, segment)
             .map(|_| ())
             .map_err(|e| e.to_string());
         match res {
             Ok(()) => self.plan = straight,
-            Err(e) => {
+            Err(_) => {
                 // Near a limit the per-tick IK can lag the line; a joint-space move to the goal
                 // (nearly straight over these short segments) is the fallback.
-                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
-                    eprintln!("oracle: straight '{segment}' failed ({e}); joint space");
-                }
-                let q0: Vec<f64> = self
-                    .robot
-                    .side(side)
-                    .arm_dofs
-                    .iter()
-                    .map(|&d| self.plan.configuration()[d])
-                    .collect();
                 self.plan
                     .move_palm_joint_space(side, g, duration, segment)?;
-                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
-                    let q1: Vec<f64> = self
-                        .robot
-                        .side(side)
-                        .arm_dofs
-                        .iter()
-                        .map(|&d| self.plan.configuration()[d])
-                        .collect();
-                    eprintln!(
-                        "oracle:   joint space {q0:.2?} -> {q1:.2?}, ends at tick {}",
-                        self.plan.targets().len()
-                    );
-                }
             }
         }
         Ok(())
@@ -1001,19 +965,6 @@ impl<'a> Oracle<'a> {
         let g = self.palm_goal(side, hand);
         // A straight line if the arm can follow it, else a joint-space move.
         let mut straight = self.plan.clone();
-        if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
-            let q: Vec<f64> = self
-                .robot
-                .side(side)
-                .arm_dofs
-                .iter()
-                .map(|&d| self.plan.configuration()[d])
-                .collect();
-            eprintln!(
-                "oracle: tick {} {side:?} free '{segment}' {duration:.2} s from {q:.2?}",
-                self.plan.targets().len()
-            );
-        }
         let from = straight.targets().len();
         let res = straight
             .move_palm(side, g, duration, segment)
@@ -1023,32 +974,9 @@ impl<'a> Oracle<'a> {
             .and_then(|()| self.check_room(&straight, side, g, duration));
         match res {
             Ok(()) => self.plan = straight,
-            Err(e) => {
-                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
-                    eprintln!("oracle: straight '{segment}' failed ({e}); joint space");
-                }
-                let q0: Vec<f64> = self
-                    .robot
-                    .side(side)
-                    .arm_dofs
-                    .iter()
-                    .map(|&d| self.plan.configuration()[d])
-                    .collect();
+            Err(_) => {
                 self.plan
                     .move_palm_joint_space(side, g, duration, segment)?;
-                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
-                    let q1: Vec<f64> = self
-                        .robot
-                        .side(side)
-                        .arm_dofs
-                        .iter()
-                        .map(|&d| self.plan.configuration()[d])
-                        .collect();
-                    eprintln!(
-                        "oracle:   joint space {q0:.2?} -> {q1:.2?}, ends at tick {}",
-                        self.plan.targets().len()
-                    );
-                }
             }
         }
         Ok(())
@@ -1205,20 +1133,7 @@ impl<'a> Oracle<'a> {
             .map_err(|e| e.to_string());
         match res {
             Ok(()) => self.plan = straight,
-            Err(e) => {
-                if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
-                    let (lo, hi) = self.robot.kinematics.dof_limits();
-                    let q = straight.configuration();
-                    let near: Vec<String> = goals
-                        .iter()
-                        .flat_map(|(s, _)| self.robot.side(*s).arm_dofs.clone())
-                        .filter(|&d| q[d] - lo[d] < 0.05 || hi[d] - q[d] < 0.05)
-                        .map(|d| format!("dof {d} = {:.3} in [{:.3}, {:.3}]", q[d], lo[d], hi[d]))
-                        .collect();
-                    eprintln!(
-                        "oracle: straight '{segment}' failed ({e}); near limits: {near:?}; joint space"
-                    );
-                }
+            Err(_) => {
                 self.plan.move_palms_joint_space(goals, duration, segment)?;
             }
         }
@@ -1259,23 +1174,6 @@ impl<'a> Oracle<'a> {
         self.move_hand_base_free(side, &above, (1.875 * d / CARRY_SPEED).max(0.8), "carry")?;
         self.move_hand_base(side, &upright, 0.6, "carry")?;
         self.plan.phase(&format!("pour {name}"));
-        if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
-            let q = self.plan.configuration();
-            let arm: Vec<f64> = self
-                .robot
-                .side(side)
-                .arm_dofs
-                .iter()
-                .map(|&d| q[d])
-                .collect();
-            let fk = self.plan.link_pose(self.robot.side(side).hand_base);
-            eprintln!(
-                "oracle: pour from arm {arm:.2?}; hand at {:.3?} (planned {:.3?}); roll {:.2} rad",
-                fk.translation.vector,
-                upright.translation.vector,
-                upright.rotation.angle_to(&rolled.rotation)
-            );
-        }
         let segments = 4;
         for k in 1..=segments {
             let r = upright
@@ -1473,15 +1371,6 @@ pub fn run_script(
                             at: p.translation.vector.into(),
                             tilt: crate::success::tilt(&p),
                         })?;
-                    if std::env::var_os("OBJR_ORACLE_DEBUG").is_some() {
-                        eprintln!(
-                            "oracle: grasp '{object}' at {:.3?} yaw {:.2} with heading {:.2}, carry turn {:.2}",
-                            p.translation.vector,
-                            p.rotation.euler_angles().2,
-                            psi,
-                            turn
-                        );
-                    }
                     let mut h = o.grasp(*hand, object, &p, &g, psi)?;
                     h.turn = turn;
                     held.retain(|(n, _)| n != object);

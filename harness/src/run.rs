@@ -398,6 +398,27 @@ pub fn execute(
                     perception_difference(&before, perception)
                 )));
             }
+            // … and through the same execution layer (the keys do not name it either).
+            let table: toml::Table =
+                toml::from_str(&text).map_err(|e| RunError::BadInput(format!("{origin}: {e}")))?;
+            let before_off: Vec<String> = match table.get("layer_off") {
+                None => vec![],
+                Some(v) => v.clone().try_into().map_err(|_| {
+                    RunError::BadInput(format!(
+                        "{origin}: field layer_off: expected a list of switch names"
+                    ))
+                })?,
+            };
+            let before_layer = scenes::layer::Layer::with_off(&before_off)
+                .map_err(|e| RunError::BadInput(format!("{origin}: field layer_off: {e}")))?;
+            if before_layer != *layer {
+                return Err(RunError::BadInput(format!(
+                    "{origin}: field layer_off is {:?}, this run's is {:?}; resume with the same \
+                     --layer-off or run into a fresh directory",
+                    before_layer.off(),
+                    layer.off()
+                )));
+            }
         }
         if csv_path.exists() {
             for r in read_csv(&csv_path)? {

@@ -75,7 +75,10 @@ fn a_replayed_trial_reproduces_its_row_and_recording() {
             );
         }
         // The base64 payloads hold what their headers say.
-        let bytes = |v: &serde_json::Value| v["data"].as_str().unwrap().len() / 4 * 3;
+        let bytes = |v: &serde_json::Value| {
+            let b64 = v["data"].as_str().unwrap();
+            b64.len() / 4 * 3 - b64.chars().rev().take_while(|&c| c == '=').count()
+        };
         if m.channel.topic == "/camera/depth" {
             assert_eq!(v["encoding"], "16UC1");
             let (w, h) = (v["width"].as_u64().unwrap(), v["height"].as_u64().unwrap());

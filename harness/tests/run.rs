@@ -95,6 +95,16 @@ fn thread_count_resume_and_shards_do_not_change_results() {
         e.contains("config.toml") && e.contains("ideal: false there, true now"),
         "{e}"
     );
+    // … and so is resuming through another execution layer.
+    let mut no_closure = c.clone();
+    no_closure.layer_off = vec!["grasp-closure".into()];
+    let e = run(&no_closure, &opts(&resumed, 1, true))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("config.toml") && e.contains("layer_off") && e.contains("grasp-closure"),
+        "{e}"
+    );
     // Resuming trials another build ran is refused, naming the file and the field.
     let prov_path = resumed.join("provenance.json");
     let text = std::fs::read_to_string(&prov_path).unwrap();

@@ -65,7 +65,8 @@ impl Layer {
     }
 
     /// `opts` with this layer's behaviours: a switch that is off turns its behaviour off; one
-    /// that is on leaves `opts` as it is (its defaults, or the caller's settings).
+    /// that is on keeps the caller's setting, except that the wait and the closure go off
+    /// whenever `opts` ends up without the hand controller they act through.
     pub fn apply(&self, mut opts: ExecOptions) -> ExecOptions {
         if !self.hand_controller {
             opts.hand = None;

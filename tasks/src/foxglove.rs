@@ -526,6 +526,29 @@ mod tests {
     }
 
     #[test]
+    fn the_calibration_projects_each_pixel_ray_onto_its_pixel() {
+        // Foxglove puts pixel (u, v)'s centre at integer (u, v); `pixel_ray` is the ray
+        // through that centre, so K must project it there.
+        let k = Intrinsics::d435i_848x480().downsampled(4);
+        let c = camera_calibration(0.0, "camera", &k);
+        let m: Vec<f64> = c["K"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        for (u, v) in [(0, 0), (17, 93), (k.width - 1, k.height - 1)] {
+            let r = k.pixel_ray(u, v);
+            let pu = (m[0] * r.x + m[1] * r.y + m[2] * r.z) / r.z;
+            let pv = (m[3] * r.x + m[4] * r.y + m[5] * r.z) / r.z;
+            assert!(
+                (pu - u as f64).abs() < 1e-9 && (pv - v as f64).abs() < 1e-9,
+                "pixel ({u}, {v}) projects to ({pu}, {pv})"
+            );
+        }
+    }
+
+    #[test]
     fn what_the_viewer_cannot_decode_is_refused() {
         let ok = json!({"type": "object", "properties": {
             "p": {"type": "array", "items": {"type": "object", "properties": {

@@ -355,7 +355,8 @@ impl ObservedScene {
         self.objects.iter().find(|o| o.name == name)
     }
     /// The head camera's depth image the clouds were segmented from (with its depth noise;
-    /// the robot out of view), with the camera's intrinsics and pose.
+    /// the robot out of view), with the camera's intrinsics and pose. Its labels are all
+    /// `None`: what each pixel shows is the simulator's truth, not an observation.
     pub fn depth_image(&self) -> &DepthImage {
         &self.image
     }
@@ -722,6 +723,13 @@ pub fn observe_scene(
             cloud,
         });
     }
+    // The image a method may see holds depth only: its per-pixel labels are the simulator's
+    // truth of what each ray hit (the segmentation above used them, as a real pipeline's
+    // segmenter stands in for them).
+    let image = DepthImage {
+        labels: vec![None; image.labels.len()],
+        ..image
+    };
     ObservedScene {
         task: task.id().into(),
         objects: observed,

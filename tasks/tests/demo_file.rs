@@ -267,6 +267,21 @@ fn malformed_files_each_get_their_own_error() {
             &["objects[0].parts", "2 parts, expected 1"],
         ),
         (
+            "bad_placement",
+            |i, _| {
+                i.as_mut().unwrap()["layout"]["placements"][0]["pose"]["rotation_xyzw"] =
+                    json!([0.0, 0.0, 0.0, 0.0]);
+            },
+            &["layout.placements[0].pose", "unit quaternion"],
+        ),
+        (
+            "negative_radius",
+            |i, _| {
+                i.as_mut().unwrap()["layout"]["placements"][1]["radius"] = json!(-0.05);
+            },
+            &["layout.placements[1].radius", "> 0"],
+        ),
+        (
             "unknown_primitive",
             |i, _| {
                 i.as_mut().unwrap()["objects"][0]["parts"][0]["primitive"]["kind"] = json!("torus");

@@ -3,11 +3,10 @@
 //! reader checks (`into_v1`, the format-1 structs of the parent module).
 
 use super::{DemonstratorInfo, FORMAT, Frame, Info, ObjectInfo, PhaseInfo, Units};
-use crate::demo::{HumanDemo, PhaseKind};
+use crate::demo::HumanDemo;
 use crate::layout::Placement;
 use crate::task::Layout;
 use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion};
-use scenes::description::Side;
 use scenes::human::{BODY_KEYPOINTS, HandPose};
 use scenes::objects::{ObjectShape, PoseSpec};
 use serde::{Deserialize, Serialize};
@@ -104,17 +103,6 @@ pub(super) struct ObjectV2 {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(super) struct PhaseV2 {
-    hand: Side,
-    kind: PhaseKind,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    object: Option<String>,
-    start: f64,
-    end: f64,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub(super) struct InfoV2 {
     format: String,
     units: Units,
@@ -124,7 +112,7 @@ pub(super) struct InfoV2 {
     rate_hz: f64,
     layout: LayoutV2,
     objects: Vec<ObjectV2>,
-    phases: Vec<PhaseV2>,
+    phases: Vec<PhaseInfo>,
     body_keypoints: Vec<String>,
 }
 
@@ -357,17 +345,7 @@ impl InfoV2 {
                 params,
             },
             objects,
-            phases: self
-                .phases
-                .into_iter()
-                .map(|p| PhaseInfo {
-                    hand: p.hand,
-                    kind: p.kind,
-                    object: p.object,
-                    start: p.start,
-                    end: p.end,
-                })
-                .collect(),
+            phases: self.phases,
             body_keypoints: self.body_keypoints,
         })
     }
@@ -462,7 +440,7 @@ pub(super) fn messages(demo: &HumanDemo) -> (Value, Vec<Value>) {
         phases: demo
             .phases
             .iter()
-            .map(|p| PhaseV2 {
+            .map(|p| PhaseInfo {
                 hand: p.hand,
                 kind: p.kind,
                 object: p.object.clone(),

@@ -91,6 +91,8 @@ struct ObjectInfo {
 struct PhaseInfo {
     hand: Side,
     kind: PhaseKind,
+    /// Format 1 wrote `null` for no object; format 2 leaves the field out. Both read.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     object: Option<String>,
     start: f64,
     end: f64,

@@ -54,6 +54,7 @@ impl Retargeter for Direct {
         let mut solutions: Vec<Vec<f64>> = Vec::with_capacity(frames.len());
         let mut reference = Reference::default();
         let mut last_target: [Option<Isometry3<f64>>; 2] = [None, None];
+        let mut ik = crate::priority_ik::IkResidual::default();
         // The frames are played after the approach (see the module doc).
         let approach_s = (APPROACH_TIME / input.control_dt).round() * input.control_dt;
         let t_first = frames[0].t();
@@ -102,6 +103,7 @@ impl Retargeter for Direct {
                     },
                     &IkOptions::default(),
                 );
+                ik.add_errors(sol.position_error, sol.rotation_error, false);
                 q = sol.q;
                 // Fingers: direct joint-angle mapping.
                 if let Some(kp) = f.hand(side)
@@ -162,6 +164,7 @@ impl Retargeter for Direct {
             targets.push(a.iter().zip(b).map(|(x, y)| x + (y - x) * u).collect());
         }
         Ok(MethodOutput {
+            ik: Some(ik),
             plan: RobotPlan {
                 grasps: vec![],
                 control_dt: dt,

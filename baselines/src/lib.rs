@@ -3,7 +3,7 @@
 //! from keypoints, the human-to-robot arm mapping; [`solver`]: the bounded dense and banded
 //! trajectory Levenberg–Marquardt; [`chain`]: partial kinematics for solvers; [`vector_hand`]:
 //! vector-based hand retargeting; [`segment`], [`registration`], [`se3_fit`], [`diff_ik`],
-//! [`timeline`]: the OKAMI/ORION building blocks). Methods so far: [`direct`] (the paper's
+//! [`timeline`], [`priority_ik`]: the OKAMI/ORION building blocks). Methods so far: [`direct`] (the paper's
 //! Fig. 1(a)(b) conventional pipeline, the floor), [`okami`] (OKAMI-style) and [`orion`]
 //! (ORION-style), [`objretarget`] (the paper's method, with its ablation switches).
 pub mod chain;
@@ -13,6 +13,7 @@ pub mod human_map;
 pub mod objretarget;
 pub mod okami;
 pub mod orion;
+pub mod priority_ik;
 pub mod registration;
 pub mod registry;
 pub mod retargeter;

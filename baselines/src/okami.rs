@@ -24,6 +24,9 @@
 //! 5. **Arm IK** ([`crate::diff_ik`]): OKAMI's weighted differential IK per frame of the warped
 //!    path (palm position 1.0, palm orientation 0.08, upper-arm and forearm orientation 0.01
 //!    following the human's arm segments, posture 0.02), 20 interpolated sub-targets × 3 steps.
+//!    Position has priority: a frame whose palm the IK leaves more than 1 cm from its target
+//!    is solved again with the palm orientation cost relaxed within a bound
+//!    ([`crate::priority_ik`]; the plan reports its largest residuals).
 //! 6. **Fingers** ([`crate::vector_hand`]): dex-retargeting's vector optimiser over the six
 //!    Inspire actuators with OKAMI's seven vectors (hand base → the five distal finger joints,
 //!    thumb → index and thumb → middle; OKAMI's human "tips" are SMPL-H's distal joints, here
@@ -60,6 +63,7 @@
 
 use crate::diff_ik::{ArmTarget, DiffIk, DiffIkParams};
 use crate::human_map::{ArmMap, SIDES, hand_frame, side_index};
+use crate::priority_ik::{IkResidual, Relaxation, relax};
 use crate::retargeter::{MethodError, MethodInput, MethodOutput, Retargeter};
 use crate::segment::{Segmentation, Step, StepKind, palm_points, segment};
 use crate::timeline::{Timeline, above_floor};
@@ -484,6 +488,8 @@ impl Okami {
             arm_kp(0),
         );
         let mut closed = [false; 2];
+        let relaxation = Relaxation::default();
+        let mut residual = IkResidual::default();
         let nseg = seg.steps[0].len();
         let mut stopped: Option<(usize, Side, f64)> = None;
         'segments: for i in 0..nseg {
@@ -572,11 +578,28 @@ impl Okami {
                             upper_arm: u.zip(calib[h].0).map(|(u, c)| u * c),
                             forearm: f.zip(calib[h].1).map(|(f, c)| f * c),
                         };
-                        let (pe, _) = iks[h].track(&mut q, &target);
+                        // Position first: where the palm pose is out of reach, the palm
+                        // orientation cost is relaxed within a bound (crate::priority_ik).
+                        let sol = relax(iks[h].params.palm_orientation, &relaxation, |w| {
+                            let ik = DiffIk {
+                                params: DiffIkParams {
+                                    palm_orientation: w,
+                                    ..iks[h].params
+                                },
+                                posture: iks[h].posture.clone(),
+                                ..iks[h]
+                            };
+                            let mut qq = q.clone();
+                            let (pe, re) = ik.track(&mut qq, &target);
+                            (qq, pe, re)
+                        });
+                        let pe = sol.position_error;
                         if pe > IK_ABORT {
                             stopped = Some((k, side, pe));
                             break;
                         }
+                        residual.add(&sol);
+                        q = sol.value;
                         palms[h] = p[k - a];
                     }
                     if steps[h].kind == StepKind::Manipulation {
@@ -628,6 +651,10 @@ impl Okami {
                 method: "okami",
                 detail,
             })?;
-        Ok(MethodOutput { plan, reference })
+        Ok(MethodOutput {
+            plan,
+            reference,
+            ik: Some(residual),
+        })
     }
 }

@@ -34,8 +34,10 @@
 //!    (box-constrained LM, [`scenes::ik::solve`], warm-started), the hand closing to a fixed
 //!    grasp posture ([`grasp_posture`]) when the contact edge turns on and opening when it
 //!    turns off, a short withdrawal along the human's, and ORION's reset to the home
-//!    configuration before the next step. A pose the IK cannot reach within [`IK_POSITION`] /
-//!    [`IK_ROTATION`] is an IK failure (no plan).
+//!    configuration before the next step. Position has priority: where the hand pose is out
+//!    of the arm's reach, the orientation weight is relaxed within a bound
+//!    ([`crate::priority_ik`]). A pose the IK cannot reach within [`IK_POSITION`] /
+//!    [`IK_ROTATION`] is an IK failure (no plan); the plan reports its largest residuals.
 //!
 //! Adaptations: keypoint tracks are the first-frame demo cloud carried by the tracked pose;
 //! the SE(3) fit is closed-form (see [`crate::se3_fit`]), without ORION's rotation smoothness
@@ -46,6 +48,7 @@
 //! palm poses are kept above the workspace floor ([`crate::timeline::PALM_FLOOR`]).
 
 use crate::human_map::{ArmMap, SIDES, hand_frame, side_index};
+use crate::priority_ik::{IkResidual, Relaxation, relax};
 use crate::registration::{RegistrationParams, register};
 use crate::retargeter::{MethodError, MethodInput, MethodOutput, Retargeter};
 use crate::se3_fit::{VISIBLE_WEIGHT, fit_motion};
@@ -68,11 +71,12 @@ pub const ROTATION_WEIGHT: f64 = 0.2;
 /// A palm pose is unreachable (an IK failure, no plan) when the IK's nearest pose is farther
 /// than this [m] ...
 pub const IK_POSITION: f64 = 0.05;
-/// ... or turned more than this [rad] from it. Ours (ORION publishes none): a closer miss is
-/// executed as the IK's nearest pose, as an IK-driven controller does, and its consequence
-/// (a missed grasp, a wrong place) is judged physically; a farther one would not touch the
-/// object at all.
-pub const IK_ROTATION: f64 = 0.5;
+/// ... or turned more than this [rad] from it: the bound of the orientation relaxation
+/// ([`crate::priority_ik::Relaxation::max_rotation`], 45°). Ours (ORION publishes none): a
+/// closer miss is executed as the IK's nearest pose, as an IK-driven controller does, and its
+/// consequence (a missed grasp, a wrong place) is judged physically; a farther one would not
+/// approach the object from the human's side at all.
+pub const IK_ROTATION: f64 = std::f64::consts::FRAC_PI_4;
 /// Restarts of the pose IK where the warm-started solve does not reach (ours).
 pub const IK_RESTARTS: usize = 12;
 /// Time of a joint-space reach or reset at least [s] (ours; slowed further by the rated
@@ -357,6 +361,8 @@ impl Retargeter for Orion {
         let base_now = |q: &[f64], h: usize| robot.link_pose(q, robot.side(SIDES[h]).hand_base);
         tl.sample(0, [base_now(&home, 0), base_now(&home, 1)], arm_kp(0));
         let opts = IkOptions::default();
+        let relaxation = Relaxation::default();
+        let residual = std::cell::Cell::new(IkResidual::default());
         let ik = |q: &[f64],
                   h: usize,
                   target: &Isometry3<f64>,
@@ -364,31 +370,39 @@ impl Retargeter for Orion {
                   multistart: bool|
          -> Result<Vec<f64>, MethodError> {
             let c = robot.side(SIDES[h]);
-            let t = IkTarget {
-                link: c.hand_base,
-                link_t_frame: Isometry3::identity(),
-                world_t_frame: *target,
-                rotation_weight: ROTATION_WEIGHT,
+            let pose_ik = |rotation_weight: f64| {
+                let t = IkTarget {
+                    link: c.hand_base,
+                    link_t_frame: Isometry3::identity(),
+                    world_t_frame: *target,
+                    rotation_weight,
+                };
+                let local = solve(&robot.kinematics, &c.arm_dofs, q, q, &t, &opts);
+                let ok = |s: &scenes::ik::IkSolution| {
+                    s.position_error <= IK_POSITION && s.rotation_error <= IK_ROTATION
+                };
+                // The warm-started solve first; where it is stuck (or for a free-space
+                // reach), deterministic restarts, the solution nearest the current
+                // configuration.
+                let sol = if multistart || !ok(&local) {
+                    scenes::ik::solve_multistart(
+                        &robot.kinematics,
+                        &c.arm_dofs,
+                        q,
+                        &t,
+                        &opts,
+                        IK_RESTARTS,
+                    )
+                    .unwrap_or_else(|e| e)
+                } else {
+                    local
+                };
+                let (pe, re) = (sol.position_error, sol.rotation_error);
+                (sol.q, pe, re)
             };
-            let local = solve(&robot.kinematics, &c.arm_dofs, q, q, &t, &opts);
-            let ok = |s: &scenes::ik::IkSolution| {
-                s.position_error <= IK_POSITION && s.rotation_error <= IK_ROTATION
-            };
-            // The warm-started solve first; where it is stuck (or for a free-space reach),
-            // deterministic restarts, the solution nearest the current configuration.
-            let sol = if multistart || !ok(&local) {
-                scenes::ik::solve_multistart(
-                    &robot.kinematics,
-                    &c.arm_dofs,
-                    q,
-                    &t,
-                    &opts,
-                    IK_RESTARTS,
-                )
-                .unwrap_or_else(|e| e)
-            } else {
-                local
-            };
+            // Position first: the orientation weight is relaxed where the pose is out of
+            // reach (crate::priority_ik).
+            let sol = relax(ROTATION_WEIGHT, &relaxation, pose_ik);
             if sol.position_error > IK_POSITION || sol.rotation_error > IK_ROTATION {
                 return Err(MethodError::Ik {
                     method: "orion",
@@ -400,7 +414,10 @@ impl Retargeter for Orion {
                     ),
                 });
             }
-            Ok(sol.q)
+            let mut r = residual.get();
+            r.add(&sol);
+            residual.set(r);
+            Ok(sol.value)
         };
         let set_hand = |q: &mut Vec<f64>, h: usize, posture: &[f64]| {
             for (k, &d) in robot.side(SIDES[h]).hand_dofs.iter().enumerate() {
@@ -509,6 +526,10 @@ impl Retargeter for Orion {
                 method: "orion",
                 detail,
             })?;
-        Ok(MethodOutput { plan, reference })
+        Ok(MethodOutput {
+            plan,
+            reference,
+            ik: Some(residual.get()),
+        })
     }
 }

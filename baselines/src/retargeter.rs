@@ -69,6 +69,9 @@ impl Reference {
 pub struct MethodOutput {
     pub plan: scenes::executor::RobotPlan,
     pub reference: Reference,
+    /// The largest residuals of the method's arm IK over the plan's hand targets, for a
+    /// method that reports them (`trials.csv` `ik_position_m`, `ik_rotation_rad`).
+    pub ik: Option<crate::priority_ik::IkResidual>,
 }
 
 /// Why a method produced no plan (a labelled trial outcome, not a harness error).

@@ -148,6 +148,14 @@ fn orion_plans_are_deterministic_within_limits_and_rated_speeds() {
     let a = Orion::default().plan(&input).unwrap();
     assert_eq!(a, Orion::default().plan(&input).unwrap());
     a.reference.validate().unwrap();
+    // Every hand pose it planned is within its IK acceptance, and says so.
+    let ik = a.ik.expect("ORION reports its IK residual");
+    assert!(
+        ik.targets > 0
+            && ik.position_m <= baselines::orion::IK_POSITION
+            && ik.rotation_rad <= baselines::orion::IK_ROTATION,
+        "{ik:?}"
+    );
     let (lo, hi) = robot.kinematics.dof_limits();
     let mut prev = robot.home_configuration();
     for t in &a.plan.targets {

@@ -16,7 +16,9 @@
 pub use crate::atomic::write_atomic;
 pub use crate::error::RunError;
 pub use crate::provenance::{Provenance, provenance};
-pub use crate::trials_csv::{COLUMNS, COLUMNS_V1, Row, read_csv, read_csv_any, write_csv};
+pub use crate::trials_csv::{
+    COLUMNS, COLUMNS_V1, COLUMNS_V2, OldLayout, Row, read_csv, read_csv_any, write_csv,
+};
 
 use crate::atomic::io;
 use crate::trial::{Conditions, TrialKey, run_trial_episode};

@@ -49,6 +49,9 @@ pub struct TrialResult {
     pub health: Option<scenes::executor::HealthIssue>,
     /// Slip, geometric consistency and the arm metrics ([`crate::metrics`]).
     pub metrics: crate::metrics::Metrics,
+    /// The largest residuals of the method's arm IK over its plan, if the method reports them
+    /// ([`baselines::MethodOutput::ik`]).
+    pub ik: Option<baselines::priority_ik::IkResidual>,
     pub sim_s: f64,
     pub plan_wall_s: f64,
     pub sim_wall_s: f64,
@@ -207,6 +210,7 @@ pub fn run_trial_episode(
                     plan_error: Some(e.to_string()),
                     health: None,
                     metrics: Default::default(),
+                    ik: None,
                     sim_s: 0.0,
                     plan_wall_s,
                     sim_wall_s: 0.0,
@@ -239,6 +243,7 @@ pub fn run_trial_episode(
         plan_error: None,
         health: log.health.clone(),
         metrics,
+        ik: output.ik,
         sim_s: log.sim_time,
         plan_wall_s,
         sim_wall_s: t1.elapsed().as_secs_f64(),

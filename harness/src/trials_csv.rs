@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The column names of `trials.csv`.
-pub const COLUMNS: [&str; 29] = [
+pub const COLUMNS: [&str; 31] = [
     "task",
     "method",
     "variant",
@@ -32,6 +32,8 @@ pub const COLUMNS: [&str; 29] = [
     "track_mpjpe_m",
     "track_quat_rad",
     "track_frechet_m",
+    "ik_position_m",
+    "ik_rotation_rad",
     "sim_s",
     "stage_names",
     "plan_error",
@@ -72,6 +74,7 @@ impl Row {
                 .unwrap_or_default()
         };
         let names: Vec<&str> = r.outcome.stages.iter().map(|s| s.name.as_str()).collect();
+        let ik = r.ik.filter(|i| i.targets > 0);
         Row(vec![
             r.key.task.clone(),
             r.key.method.clone(),
@@ -95,6 +98,8 @@ impl Row {
             metric(r.metrics.track_mpjpe_m),
             metric(r.metrics.track_quat_rad),
             metric(r.metrics.track_frechet_m),
+            metric(ik.map(|i| i.position_m)),
+            metric(ik.map(|i| i.rotation_rad)),
             format!("{:.4}", r.sim_s),
             names.join(";"),
             r.plan_error.clone().unwrap_or_default(),
@@ -161,24 +166,78 @@ pub const COLUMNS_V1: [&str; 25] = [
     "total_wall_s",
 ];
 
-/// A [`COLUMNS_V1`] row in today's layout: its tracking errors under the `track_*` names,
-/// the human-yardstick columns empty.
-fn upgrade_v1(old: Vec<String>) -> Vec<String> {
-    COLUMNS
-        .iter()
-        .map(|c| {
-            let from = match *c {
-                "mpjpe_m" | "quat_rad" | "frechet_m" | "elbow_plane_rad" => None,
-                "track_mpjpe_m" => Some("mpjpe_m"),
-                "track_quat_rad" => Some("quat_rad"),
-                "track_frechet_m" => Some("frechet_m"),
-                other => Some(other),
-            };
-            from.and_then(|f| COLUMNS_V1.iter().position(|v| *v == f))
-                .map(|i| old[i].clone())
-                .unwrap_or_default()
-        })
-        .collect()
+/// The `trials.csv` columns written before the IK residuals (29 columns: today's without
+/// `ik_position_m` and `ik_rotation_rad`).
+pub const COLUMNS_V2: [&str; 29] = [
+    "task",
+    "method",
+    "variant",
+    "demonstrator",
+    "trial",
+    "seed",
+    "success",
+    "success_once",
+    "stage_1",
+    "stage_2",
+    "stage_3",
+    "stage_4",
+    "failure",
+    "slip_m",
+    "geom_consistency",
+    "mpjpe_m",
+    "quat_rad",
+    "frechet_m",
+    "elbow_plane_rad",
+    "track_mpjpe_m",
+    "track_quat_rad",
+    "track_frechet_m",
+    "sim_s",
+    "stage_names",
+    "plan_error",
+    "health",
+    "plan_wall_s",
+    "sim_wall_s",
+    "total_wall_s",
+];
+
+/// An older layout of `trials.csv` that reports still read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OldLayout {
+    /// [`COLUMNS_V1`]: tracking errors under the plain names, no human-yardstick columns.
+    V1,
+    /// [`COLUMNS_V2`]: no IK residual columns.
+    V2,
+}
+
+impl OldLayout {
+    fn columns(self) -> &'static [&'static str] {
+        match self {
+            Self::V1 => &COLUMNS_V1,
+            Self::V2 => &COLUMNS_V2,
+        }
+    }
+
+    /// A row of this layout in today's: each column taken from the old one of the same name
+    /// (for [`Self::V1`], its tracking errors moved to the `track_*` names and the
+    /// human-yardstick columns empty); columns the layout lacks are empty.
+    fn upgrade(self, old: Vec<String>) -> Vec<String> {
+        let cols = self.columns();
+        COLUMNS
+            .iter()
+            .map(|c| {
+                let from = match (self, *c) {
+                    (Self::V1, "mpjpe_m" | "quat_rad" | "frechet_m" | "elbow_plane_rad") => None,
+                    (Self::V1, "track_mpjpe_m") => Some("mpjpe_m"),
+                    (Self::V1, "track_quat_rad") => Some("quat_rad"),
+                    (Self::V1, "track_frechet_m") => Some("frechet_m"),
+                    (_, other) => Some(other),
+                };
+                from.and_then(|f| cols.iter().position(|v| *v == f))
+                    .map(|i| old[i].clone())
+                    .unwrap_or_default()
+            })
+            .collect()
+    }
 }
 
 /// Reads the rows of an existing `trials.csv` (for `--resume`, `merge` and `check`): only
@@ -187,14 +246,13 @@ pub fn read_csv(path: &Path) -> Result<Vec<Row>, RunError> {
     read_csv_with(path, false).map(|r| r.0)
 }
 
-/// Reads a `trials.csv` for a report: today's layout, or the older [`COLUMNS_V1`] one
-/// converted by moving its tracking errors to the `track_*` columns (the second value is
-/// `true` then, and the human-yardstick columns are empty).
-pub fn read_csv_any(path: &Path) -> Result<(Vec<Row>, bool), RunError> {
+/// Reads a `trials.csv` for a report: today's layout, or an older one ([`OldLayout`])
+/// converted to today's (the second value names it then).
+pub fn read_csv_any(path: &Path) -> Result<(Vec<Row>, Option<OldLayout>), RunError> {
     read_csv_with(path, true)
 }
 
-fn read_csv_with(path: &Path, allow_v1: bool) -> Result<(Vec<Row>, bool), RunError> {
+fn read_csv_with(path: &Path, allow_old: bool) -> Result<(Vec<Row>, Option<OldLayout>), RunError> {
     let mut r = csv::Reader::from_path(path).map_err(|e| io(path, e))?;
     let header: Vec<String> = r
         .headers()
@@ -202,16 +260,28 @@ fn read_csv_with(path: &Path, allow_v1: bool) -> Result<(Vec<Row>, bool), RunErr
         .iter()
         .map(String::from)
         .collect();
-    let v1 = header == COLUMNS_V1;
-    if v1 && !allow_v1 {
+    let old = [OldLayout::V1, OldLayout::V2]
+        .into_iter()
+        .find(|l| header == l.columns());
+    if let Some(l) = old
+        && !allow_old
+    {
+        let what = match l {
+            OldLayout::V1 => {
+                "before the human-yardstick arm metrics (25 columns, no elbow_plane_rad or \
+                 track_* columns)"
+            }
+            OldLayout::V2 => {
+                "before the IK residuals (29 columns, no ik_position_m or ik_rotation_rad)"
+            }
+        };
         return Err(RunError::BadInput(format!(
-            "{}: written by an objr before the human-yardstick arm metrics (25 columns, no \
-             elbow_plane_rad or track_* columns): run it again into a new directory (objr report \
+            "{}: written by an objr {what}: run it again into a new directory (objr report \
              still reads it)",
             path.display()
         )));
     }
-    if header != COLUMNS && !v1 {
+    if header != COLUMNS && old.is_none() {
         return Err(RunError::BadInput(format!(
             "{}: header {:?}, expected {:?}",
             path.display(),
@@ -219,16 +289,15 @@ fn read_csv_with(path: &Path, allow_v1: bool) -> Result<(Vec<Row>, bool), RunErr
             COLUMNS
         )));
     }
-    let width = if v1 { COLUMNS_V1.len() } else { COLUMNS.len() };
+    let width = old.map_or(COLUMNS.len(), |l| l.columns().len());
     let mut rows = vec![];
     for (i, rec) in r.records().enumerate() {
         let rec = rec.map_err(|e| io(path, e))?;
         let cells: Vec<String> = rec.iter().map(String::from).collect();
         let ok_width = cells.len() == width;
-        let row = Row(if v1 && ok_width {
-            upgrade_v1(cells)
-        } else {
-            cells
+        let row = Row(match old {
+            Some(l) if ok_width => l.upgrade(cells),
+            _ => cells,
         });
         if row.key().is_none() || !ok_width {
             return Err(RunError::BadInput(format!(
@@ -240,7 +309,7 @@ fn read_csv_with(path: &Path, allow_v1: bool) -> Result<(Vec<Row>, bool), RunErr
         }
         rows.push(row);
     }
-    Ok((rows, v1))
+    Ok((rows, old))
 }
 
 /// Writes rows as `trials.csv` (atomically).
@@ -252,4 +321,41 @@ pub fn write_csv(path: &Path, rows: &[Row]) -> Result<(), RunError> {
     }
     let bytes = w.into_inner().map_err(|e| io(path, e))?;
     write_atomic(path, &bytes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 29-column `trials.csv` (before the IK residuals): a report reads it with the IK cells
+    /// empty and every other cell where it was; a resume or merge refuses it, saying why.
+    #[test]
+    fn a_file_without_the_ik_residuals_is_read_for_reports_only() {
+        let dir = std::env::temp_dir().join(format!("objr-v2-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("trials.csv");
+        let cell = |c: &str| match c {
+            "trial" => "3".to_string(),
+            "ik_position_m" | "ik_rotation_rad" => unreachable!(),
+            other => format!("{other}-value"),
+        };
+        let row: Vec<String> = COLUMNS_V2.iter().map(|c| cell(c)).collect();
+        std::fs::write(
+            &path,
+            format!("{}\n{}\n", COLUMNS_V2.join(","), row.join(",")),
+        )
+        .unwrap();
+        let (rows, old) = read_csv_any(&path).unwrap();
+        assert_eq!(old, Some(OldLayout::V2));
+        for (c, v) in COLUMNS.iter().zip(&rows[0].0) {
+            if c.starts_with("ik_") {
+                assert_eq!(v, "", "{c}");
+            } else {
+                assert_eq!(*v, cell(c), "{c}");
+            }
+        }
+        let e = read_csv(&path).unwrap_err().to_string();
+        assert!(e.contains("before the IK residuals"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

@@ -278,13 +278,19 @@ pub struct ExecOptions {
     /// closing actuator of that hand (the thumb's bend and the four fingers; not the thumb's
     /// rotation, which places the thumb) is commanded towards its closed limit with the force
     /// limit [`GraspClosure::force_limit`]: along the plan's own target at the plan's pace
-    /// (within the rated speed) and, once there, on at [`GraspClosure::speed`]. The
-    /// controller's force stop then ends the closure where the finger holds the object,
-    /// whether the plan's angle fell short of it or inside it, as a robot program closes the
-    /// RH56 ("close until `FORCE_SET`"; Tan, Xie, Correll's hybrid closure: the known part
-    /// fast, the last part slow). At the end of the grasp the plan's targets (and the rated
-    /// limit) take over again. Needs [`Self::hand`]; a plan with no grasps plays its finger
-    /// angles as they are.
+    /// (within the rated speed); once there, on at [`GraspClosure::approach_speed`] until its
+    /// force reading shows the touch ([`GraspClosure::touch`]), and from the touch on at
+    /// [`GraspClosure::speed`]. The controller's force stop then ends the closure where the
+    /// finger holds the object, whether the plan's angle fell short of it or inside it, as a
+    /// robot program closes the RH56 ("close until `FORCE_SET`"; Tan, Xie, Correll's hybrid
+    /// closure: the known part fast, the last part slow; here the part a plan does not know
+    /// ends at the sensed touch). While a closer of a grasp has not touched, the plan may wait
+    /// for it ([`Self::wait_for_hand`]) as long as a whole stroke at the approach speed takes,
+    /// plus [`MAX_HAND_WAIT`]; once all have touched, the wait ends at [`MAX_HAND_WAIT`] from
+    /// its start (a finger that never reaches its limit, because the object gives way, does
+    /// not hold the arm: docs/hand_controller.md). At the end of the grasp the plan's targets (and the rated limit)
+    /// take over again. Needs [`Self::hand`]; a plan with no grasps plays its finger angles as
+    /// they are.
     pub grasp_closure: Option<GraspClosure>,
 }
 
@@ -296,12 +302,21 @@ pub struct GraspClosure {
     /// (`FORCE_SET` / 1000). 0.5: half the rating, a firm hold that leaves the drive headroom
     /// for the overshoot (a choice, not a published figure).
     pub force_limit: f64,
-    /// Closing speed beyond the plan's own target, as a fraction of the rated speed
-    /// (`SPEED_SET` / 1000). 0.025: the slow phase of Tan, Xie, Correll's hybrid closure on a
-    /// real RH56DFX (speed 25), at which they measured the force stop's overshoot at +4.8 % of
-    /// the limit (+115 % at 250, +211 % at full speed). About 0.05 rad/s for a finger: a
-    /// finger the plan left 0.1 rad short of the object gets there in 2 s.
+    /// Closing speed from the touch on, as a fraction of the rated speed (`SPEED_SET` / 1000).
+    /// 0.025: the slow phase of Tan, Xie, Correll's hybrid closure on a real RH56DFX (speed
+    /// 25), at which they measured the force stop's overshoot at +4.8 % of the limit (+115 %
+    /// at 250, +211 % at full speed). 0.05 rad/s for a finger (its URDF speed is 2 rad/s).
     pub speed: f64,
+    /// Closing speed beyond the plan's own target until the touch, as a fraction of the rated
+    /// speed. 0.1 (`SPEED_SET` 100), a choice between Tan, Xie, Correll's measured points (50:
+    /// +65 % overshoot at limit 500; 250: +115 %). 0.2 rad/s for a finger: the index's whole
+    /// stroke (1.47 rad) takes 7.4 s, and the touch is sensed one latency late, so the finger
+    /// presses k · v · 66 ms ≈ 0.07 N·m (7 % of the index's rating) before it slows.
+    pub approach_speed: f64,
+    /// The force reading that shows the finger has touched, as a fraction of the rated force:
+    /// 0.1 (`FORCE_ACT` 100), above what a finger closing freely at the approach speed reads
+    /// (0.01–0.02, docs/hand_controller.md) and below the force limit.
+    pub touch: f64,
 }
 
 impl Default for GraspClosure {
@@ -309,6 +324,8 @@ impl Default for GraspClosure {
         Self {
             force_limit: 0.5,
             speed: 0.025,
+            approach_speed: 0.1,
+            touch: 0.1,
         }
     }
 }
@@ -335,6 +352,23 @@ impl GraspClosure {
                 "grasp_closure.speed",
                 self.speed,
                 "a fraction of the rated speed in (0, 1]",
+            );
+        }
+        if !(self.approach_speed.is_finite()
+            && self.approach_speed > 0.0
+            && self.approach_speed <= 1.0)
+        {
+            return bad(
+                "grasp_closure.approach_speed",
+                self.approach_speed,
+                "a fraction of the rated speed in (0, 1]",
+            );
+        }
+        if !(self.touch.is_finite() && self.touch > 0.0 && self.touch < self.force_limit) {
+            return bad(
+                "grasp_closure.touch",
+                self.touch,
+                "a fraction of the rated force in (0, force_limit)",
             );
         }
         Ok(())
@@ -483,6 +517,27 @@ pub fn execute(
         g
     };
     let mut grasping = vec![false; closers.len()];
+    // Whether each closer has touched in its current grasp (its force reading reached the
+    // closure's `touch`).
+    let mut touched = vec![false; closers.len()];
+    // How much longer the plan may wait while a grasp's closer has not touched: a whole stroke
+    // at the approach speed.
+    let stroke_ticks = match &opts.grasp_closure {
+        Some(gc) => {
+            let (lo, hi) = world.robot().kinematics.dof_limits();
+            closers
+                .iter()
+                .map(|&(_, d)| {
+                    let v = world.robot().kinematics.dof_joint(d).velocity * gc.approach_speed;
+                    ((hi[d] - lo[d]) / v / dt).ceil() as usize
+                })
+                .max()
+                .unwrap_or(0)
+        }
+        None => 0,
+    };
+    // Whether the plan's cursor stood still the tick before (the plan waited for the hand).
+    let mut paused = false;
     'outer: while cursor < n + settle_ticks {
         let k = cursor.min(n - 1);
         let goal = goal_of(k);
@@ -492,24 +547,34 @@ pub fn execute(
         // once there, go on towards the closed limit at the guarded speed.
         let mut rate_goal = std::borrow::Cow::Borrowed(q);
         let mut speed_now = std::borrow::Cow::Borrowed(&speed);
+        // Whether a closer of a grasp has not touched yet.
+        let mut untouched = false;
         if let (Some(gc), Some(h)) = (&opts.grasp_closure, hand.as_mut()) {
             for (i, &(s, d)) in closers.iter().enumerate() {
                 let active = in_grasp(s, k);
                 if active != grasping[i] {
                     grasping[i] = active;
+                    touched[i] = false;
                     h.set_force_limit(d, active.then_some(gc.force_limit));
                 }
-                let own = plan.targets[k][d];
-                if active && command[d] < own - 1e-9 {
-                    rate_goal.to_mut()[d] = own;
-                } else if active {
-                    speed_now.to_mut()[d] = speed[d] * gc.speed;
+                if !active {
+                    continue;
                 }
+                touched[i] |= h.reading(d) >= gc.touch;
+                let own = plan.targets[k][d];
+                if command[d] < own - 1e-9 {
+                    rate_goal.to_mut()[d] = own;
+                } else if touched[i] {
+                    speed_now.to_mut()[d] = speed[d] * gc.speed;
+                } else {
+                    speed_now.to_mut()[d] = speed[d] * gc.approach_speed;
+                }
+                untouched |= !touched[i];
             }
         }
         // Velocity feed-forward: central difference of the targets (zero while settling or
         // while the plan waits).
-        let mut qd: Vec<f64> = if cursor >= n - 1 || n < 2 || waited > 0 {
+        let mut qd: Vec<f64> = if cursor >= n - 1 || n < 2 || paused {
             vec![0.0; q.len()]
         } else {
             let prev = &plan.targets[k.saturating_sub(1)];
@@ -537,8 +602,12 @@ pub fn execute(
                 && cursor < n
                 && h.behind(world, q, previous.as_deref(), &command);
         }
-        // A wait that ran out is not started again until the hand has caught up.
-        if behind && waited < max_wait {
+        // A wait that ran out is not started again until the hand has caught up. While a
+        // grasp's closer has not touched, the wait may also last a whole stroke at the
+        // approach speed.
+        let limit = max_wait + if untouched { stroke_ticks } else { 0 };
+        paused = behind && waited < limit;
+        if paused {
             waited += 1;
         } else {
             if !behind {

@@ -227,6 +227,16 @@ impl Rh56Controller {
         }
     }
 
+    /// The force reading of hand actuator `dof` that the firmware acts on now (fraction of its
+    /// rated force, [`Rh56Options::latency`] old; 0 before the first tick or for another dof).
+    pub fn reading(&self, dof: usize) -> f64 {
+        self.dofs
+            .iter()
+            .position(|&d| d == dof)
+            .and_then(|i| self.readings[i].front().copied())
+            .unwrap_or(0.0)
+    }
+
     /// Whether a drive is behind a settled command: the plan holds this actuator's `target`
     /// (unchanged from `previous`, the plan's target of the tick before), and the drive, still
     /// moving, is further from it than one tick of its travel after this tick's `command`. A

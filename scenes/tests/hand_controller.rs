@@ -418,6 +418,55 @@ fn the_grasp_closure_closes_a_finger_the_plan_left_open_to_its_force_limit() {
     }
 }
 
+/// The closure's two speeds: a finger the plan leaves open approaches at the approach speed
+/// until its force reading shows the touch, then goes on at the guarded speed to the limit.
+#[test]
+fn the_grasp_closure_slows_from_approach_to_guarded_speed_at_the_touch() {
+    let closure = GraspClosure::default();
+    let (world, log, close) = preshape_grasp(Some(closure), 6.0);
+    assert!(log.health.is_none(), "{:?}", log.health);
+    let d = hand_dofs(world.robot())[RIGHT_INDEX];
+    let rated = world.robot().kinematics.dof_joint(d).velocity;
+    let q = |i: usize| log.frames[i].measured[d];
+    let t = |i: usize| log.frames[i].time;
+    let touch = (close..log.frames.len())
+        .find(|&i| log.frames[i].hand_force[RIGHT_INDEX] >= closure.touch)
+        .expect("the index touches the block");
+    // Free approach: from the grasp's start to the touch, at the approach speed (the drive
+    // lags its command by a few ticks at the start).
+    let free = (q(touch) - q(close)) / (t(touch) - t(close));
+    let approach = rated * closure.approach_speed;
+    assert!(
+        free > 0.7 * approach && free < 1.05 * approach,
+        "approach at {free:.3} rad/s, expected about {approach:.3}"
+    );
+    // From a latency after the touch to the force stop, at most the guarded speed.
+    let lag = (Rh56Options::default().latency / world.config().control_dt()).ceil() as usize;
+    let from = touch + lag + 2;
+    let stop = (from..log.frames.len())
+        .find(|&i| log.frames[i].hand_force[RIGHT_INDEX] >= closure.force_limit)
+        .expect("the index reaches its force limit");
+    let guarded = rated * closure.speed;
+    if stop > from + 5 {
+        let v = (q(stop) - q(from)) / (t(stop) - t(from));
+        assert!(
+            v <= 1.1 * guarded,
+            "after the touch at {v:.3} rad/s, expected at most {guarded:.3}"
+        );
+    }
+    let bound = overshoot_bound(&world, approach, &Rh56Options::default());
+    let peak = log
+        .frames
+        .iter()
+        .map(|f| f.hand_force[RIGHT_INDEX])
+        .fold(f64::MIN, f64::max);
+    assert!(
+        peak >= closure.force_limit && peak <= closure.force_limit + bound,
+        "index peak {peak:.3}: expected the limit {} up to {bound:.3} above it",
+        closure.force_limit
+    );
+}
+
 #[test]
 fn a_grasp_outside_the_plan_is_refused() {
     let setup = setup_grasp(&heavy_block()).expect("setup");

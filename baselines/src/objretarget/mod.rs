@@ -1091,6 +1091,7 @@ pub fn schedule(input: &MethodInput, r: &Retargeted) -> MethodOutput {
         }
     }
     MethodOutput {
+        ik: None,
         plan: RobotPlan {
             grasps,
             control_dt: dt,

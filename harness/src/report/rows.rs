@@ -4,7 +4,7 @@
 
 use crate::error::RunError;
 use crate::trial::TrialKey;
-use crate::trials_csv::{COLUMNS, read_csv_any};
+use crate::trials_csv::{COLUMNS, OldLayout, read_csv_any};
 use std::collections::BTreeSet;
 use std::path::Path;
 
@@ -59,8 +59,9 @@ pub fn load(dir: &Path) -> Result<Vec<TrialRow>, RunError> {
     load_any(dir).map(|l| l.0)
 }
 
-/// [`load`], also accepting the older 25-column `trials.csv` ([`crate::run::COLUMNS_V1`]);
-/// the second value says the file had that layout (its human-yardstick cells are empty).
+/// [`load`], also accepting the older layouts of `trials.csv` ([`OldLayout`]); the second
+/// value says the file had the 25-column one ([`crate::run::COLUMNS_V1`]: its human-yardstick
+/// cells are empty).
 pub fn load_any(dir: &Path) -> Result<(Vec<TrialRow>, bool), RunError> {
     let path = dir.join("trials.csv");
     let (rows, older) = read_csv_any(&path)?;
@@ -100,7 +101,7 @@ pub fn load_any(dir: &Path) -> Result<(Vec<TrialRow>, bool), RunError> {
             })
         })
         .collect::<Result<Vec<_>, _>>()
-        .map(|rows| (rows, older))
+        .map(|rows| (rows, older == Some(OldLayout::V1)))
 }
 
 /// Success count of a set of rows.

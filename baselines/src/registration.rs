@@ -1,16 +1,23 @@
 //! Global point-cloud registration as ORION uses it to put a demonstration's object into the
-//! robot's scene (OKAMI's `o3d_utils.global_registration`, Open3D's pipeline): voxel
-//! down-sampling, PCA normals, FPFH features, RANSAC over feature correspondences with the
-//! edge-length and distance checkers, then point-to-point ICP.
+//! robot's scene (OKAMI's `okami/plan_generation/utils/o3d_utils.py` `global_registration`,
+//! the ORION-lineage code, at de4edba; Open3D's pipeline): voxel down-sampling, PCA normals,
+//! FPFH features, RANSAC over feature correspondences with the edge-length and distance
+//! checkers, then multiscale point-to-point ICP.
 //!
 //! Parameters and sources ([`RegistrationParams::default`]):
-//! - FPFH radius 0.25 m with at most 100 neighbours, RANSAC on 3 correspondences, 40 000
-//!   iterations with at most 500 validations, edge-length checker 0.9, ICP 50 iterations:
-//!   OKAMI's `global_registration` (the ORION lineage code), which are Open3D's tutorial values;
-//! - voxel 5 mm (ours: OKAMI's voxel is not recorded in the summary we hold; 5 mm keeps a
-//!   few hundred points on a 5–10 cm object), normals from at most 30 neighbours within two
-//!   voxels and the correspondence distance 1.5 voxels (Open3D's tutorial ratios); ICP's
-//!   distance 3 voxels (ours).
+//! - voxel 5 mm, FPFH radius 0.25 m with at most 100 neighbours, RANSAC on 3 correspondences,
+//!   40 000 iterations with at most 500 validations, edge-length checker 0.9, correspondence
+//!   distance 1.5 voxels: that code's defaults;
+//! - ICP at correspondence distances 5, 1, 0.5 and 0.1 cm in turn, 50 iterations each: that
+//!   code's `multiscale_icp` (on by default). It runs each scale after the first on the clouds
+//!   down-sampled at the scale before, which leaves a 5–10 cm object 2–4 points at the 5 cm
+//!   scale, and Kabsch on those turned a noise-free known transform 0.69 rad away; here every
+//!   scale runs on the 5 mm clouds;
+//! - where RANSAC accepts no candidate, the ICP starts from the identity: Open3D's RANSAC
+//!   then returns its default result (the identity transform, fitness 0), and that code
+//!   refines and returns it without a check ([`Registration::ransac`] says so);
+//! - normals from at most 30 neighbours within two voxels (Open3D's tutorial ratio; that code
+//!   uses a 0.1 m radius, which on a 5–10 cm object is the whole object).
 //!
 //! Adaptations: normals are oriented away from the cloud's centroid (Open3D leaves their sign
 //! to the eigen solver; a closed-object heuristic keeps the features deterministic); neighbour
@@ -43,9 +50,9 @@ pub struct RegistrationParams {
     pub edge_length_ratio: f64,
     pub ransac_iterations: usize,
     pub ransac_validations: usize,
-    /// ICP iterations and correspondence distance [m].
+    /// ICP iterations per scale and the correspondence distance of each scale [m].
     pub icp_iterations: usize,
-    pub icp_distance: f64,
+    pub icp_distances: [f64; 4],
 }
 
 impl Default for RegistrationParams {
@@ -62,7 +69,7 @@ impl Default for RegistrationParams {
             ransac_iterations: 40_000,
             ransac_validations: 500,
             icp_iterations: 50,
-            icp_distance: 3.0 * voxel,
+            icp_distances: [0.05, 0.01, 0.005, 0.001],
         }
     }
 }
@@ -76,6 +83,8 @@ pub struct Registration {
     pub fitness: f64,
     /// RMS distance of those inliers [m].
     pub rmse: f64,
+    /// Whether RANSAC accepted a candidate; `false`: the ICP started from the identity.
+    pub ransac: bool,
 }
 
 /// One point per occupied voxel (the mean of its points), in voxel-key order.
@@ -309,8 +318,9 @@ pub fn icp(
     t
 }
 
-/// Registers `source` onto `target`: `None` when either cloud has fewer than three points
-/// after down-sampling or RANSAC found no candidate passing its checkers.
+/// Registers `source` onto `target`: `None` only when either cloud has fewer than three points
+/// after down-sampling. Where RANSAC finds no candidate passing its checkers, the ICP starts
+/// from the identity, as ORION's code does (see the module doc).
 pub fn register(
     source: &[Point3<f64>],
     target: &[Point3<f64>],
@@ -386,13 +396,18 @@ pub fn register(
             best = Some((t, fit, rmse));
         }
     }
-    let (t, _, _) = best?;
-    let t = icp(&src, &dst, &t, params.icp_distance, params.icp_iterations);
+    let ransac = best.is_some();
+    let mut t = best.map_or(Isometry3::identity(), |b| b.0);
+    // Multiscale ICP, every scale on the down-sampled clouds (see the module doc).
+    for &dist in &params.icp_distances {
+        t = icp(&src, &dst, &t, dist, params.icp_iterations);
+    }
     let (fitness, rmse) = evaluate(&src, &dst, &t, params.max_correspondence);
     Some(Registration {
         transform: t,
         fitness,
         rmse,
+        ransac,
     })
 }
 
@@ -450,6 +465,33 @@ mod tests {
             r,
             register(&src, &dst, &RegistrationParams::default()).unwrap()
         );
+    }
+
+    /// Where RANSAC accepts nothing, the ICP starts from the identity, as ORION's code does:
+    /// an object 2 cm off is pulled towards its place by the 5 cm scale; one 30 cm off stays where the
+    /// identity leaves it, with no fitness.
+    #[test]
+    fn without_a_ransac_candidate_the_icp_starts_from_the_identity() {
+        let src = object();
+        let no_ransac = RegistrationParams {
+            ransac_iterations: 0,
+            ..RegistrationParams::default()
+        };
+        let near = Isometry3::new(Vector3::new(0.02, 0.0, 0.0), Vector3::zeros());
+        let dst: Vec<_> = src.iter().map(|p| near * p).collect();
+        let r = register(&src, &dst, &no_ransac).unwrap();
+        assert!(!r.ransac);
+        // ICP slides along the box's faces slowly, so "pulled in" is: at least half-way.
+        assert!(
+            (r.transform.translation.vector - near.translation.vector).norm() < 0.01,
+            "{:?}",
+            r.transform
+        );
+        let far = Isometry3::new(Vector3::new(0.3, 0.0, 0.0), Vector3::zeros());
+        let dst: Vec<_> = src.iter().map(|p| far * p).collect();
+        let r = register(&src, &dst, &no_ransac).unwrap();
+        assert!(!r.ransac && r.fitness == 0.0, "{r:?}");
+        assert_eq!(r.transform, Isometry3::identity());
     }
 
     #[test]

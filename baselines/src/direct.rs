@@ -103,7 +103,7 @@ impl Retargeter for Direct {
                     },
                     &IkOptions::default(),
                 );
-                ik.add_errors(sol.position_error, sol.rotation_error, false);
+                ik.add_errors(sol.position_error, sol.rotation_error);
                 q = sol.q;
                 // Fingers: direct joint-angle mapping.
                 if let Some(kp) = f.hand(side)

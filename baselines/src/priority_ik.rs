@@ -26,8 +26,8 @@ use serde::{Deserialize, Serialize};
 /// publishes one for an arm that cannot reach the human's pose).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Relaxation {
-    /// A palm within this of its target position is reached [m]: 1 cm, within what the
-    /// force-limited closure absorbs (docs/hand_controller.md).
+    /// A palm within this of its target position is reached [m]: 1 cm (ours; a palm that
+    /// close to where the plan needs it still brings the fingers onto the object it follows).
     pub position_tolerance: f64,
     /// The successive factors on the method's orientation weight, down to 1/16 of it.
     pub factors: [f64; 4],
@@ -55,13 +55,6 @@ pub struct Relaxed<T> {
     pub position_error: f64,
     pub rotation_error: f64,
     pub factor: f64,
-}
-
-impl<T> Relaxed<T> {
-    /// Whether the orientation weight was lowered.
-    pub fn relaxed(&self) -> bool {
-        self.factor < 1.0
-    }
 }
 
 /// Solves at the method's orientation weight `weight`, then, while the position is missed,
@@ -113,8 +106,6 @@ pub struct IkResidual {
     pub position_m: f64,
     /// Largest palm orientation error [rad].
     pub rotation_rad: f64,
-    /// Targets solved with a relaxed orientation weight.
-    pub relaxed: usize,
     /// Targets solved.
     pub targets: usize,
 }
@@ -122,14 +113,13 @@ pub struct IkResidual {
 impl IkResidual {
     /// Adds one solved target.
     pub fn add<T>(&mut self, s: &Relaxed<T>) {
-        self.add_errors(s.position_error, s.rotation_error, s.relaxed());
+        self.add_errors(s.position_error, s.rotation_error);
     }
 
     /// Adds one solved target by its errors.
-    pub fn add_errors(&mut self, position: f64, rotation: f64, relaxed: bool) {
+    pub fn add_errors(&mut self, position: f64, rotation: f64) {
         self.position_m = self.position_m.max(position);
         self.rotation_rad = self.rotation_rad.max(rotation);
-        self.relaxed += usize::from(relaxed);
         self.targets += 1;
     }
 }
@@ -147,7 +137,7 @@ mod tests {
     #[test]
     fn a_reached_pose_is_not_relaxed() {
         let s = relax(0.2, &Relaxation::default(), |_| ((), 0.001, 0.1));
-        assert!(!s.relaxed());
+        assert_eq!(s.factor, 1.0);
         assert_eq!(s.position_error, 0.001);
     }
 
@@ -180,14 +170,13 @@ mod tests {
     #[test]
     fn the_residual_keeps_the_largest_errors() {
         let mut r = IkResidual::default();
-        r.add_errors(0.01, 0.3, false);
-        r.add_errors(0.004, 0.6, true);
+        r.add_errors(0.01, 0.3);
+        r.add_errors(0.004, 0.6);
         assert_eq!(
             r,
             IkResidual {
                 position_m: 0.01,
                 rotation_rad: 0.6,
-                relaxed: 1,
                 targets: 2
             }
         );

@@ -447,13 +447,17 @@ fn the_grasp_closure_slows_from_approach_to_guarded_speed_at_the_touch() {
         .find(|&i| log.frames[i].hand_force[RIGHT_INDEX] >= closure.force_limit)
         .expect("the index reaches its force limit");
     let guarded = rated * closure.speed;
-    if stop > from + 5 {
-        let v = (q(stop) - q(from)) / (t(stop) - t(from));
-        assert!(
-            v <= 1.1 * guarded,
-            "after the touch at {v:.3} rad/s, expected at most {guarded:.3}"
-        );
-    }
+    // The slow phase lasts long enough to measure (3.8 s when this was written).
+    assert!(
+        stop > from + 50,
+        "the force stop came {} ticks after the touch",
+        stop - from
+    );
+    let v = (q(stop) - q(from)) / (t(stop) - t(from));
+    assert!(
+        v <= 1.1 * guarded,
+        "after the touch at {v:.3} rad/s, expected at most {guarded:.3}"
+    );
     let bound = overshoot_bound(&world, approach, &Rh56Options::default());
     let peak = log
         .frames

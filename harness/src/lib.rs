@@ -24,5 +24,6 @@ pub mod scene;
 pub mod selfcheck;
 pub mod source_hash;
 pub mod stats;
+pub mod sweep;
 pub mod trial;
 pub mod trials_csv;

@@ -87,6 +87,41 @@ enum Command {
         #[arg(long, default_value = "results/paper")]
         out: std::path::PathBuf,
     },
+    /// Success against perception-noise scale (Fig. 6): every noise source of the perception
+    /// scaled together, one run per scale into DIR/scale-<s>/, then DIR/fig6.{csv,svg,png} and
+    /// DIR/report.md.
+    Sweep {
+        /// Task ids, comma-separated, or `all`.
+        #[arg(long, default_value = "fruit_place,pour_water,drawer_close")]
+        task: String,
+        /// Method ids, comma-separated, or `all`.
+        #[arg(long, default_value = "okami,orion,objretarget,direct")]
+        method: String,
+        /// Noise scales, comma-separated (0 = noise-free, 1 = the perception given).
+        #[arg(long, default_value = "0,0.5,1,1.5,2")]
+        scales: String,
+        /// Trials per task, method and scale.
+        #[arg(long, default_value_t = 20)]
+        trials: u64,
+        /// First trial index.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Built-in demonstrator id (1, 2, 3) or the path of a TOML profile.
+        #[arg(long, default_value = "1")]
+        demonstrator: String,
+        /// The perception each scale multiplies: `default` or a perception TOML file.
+        #[arg(long, default_value = "default")]
+        perception: String,
+        /// Worker threads (results do not depend on it); default: all cores.
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Skip trials already in each scale's directory.
+        #[arg(long)]
+        resume: bool,
+        /// Output directory.
+        #[arg(long, default_value = "results/sweep")]
+        out: std::path::PathBuf,
+    },
     /// Combine shard directories into one (checks completeness and matching provenance).
     Merge {
         /// The shards' run directories.
@@ -254,6 +289,76 @@ fn split_list(s: &str) -> Vec<String> {
         .filter(|x| !x.is_empty())
         .map(String::from)
         .collect()
+}
+
+#[allow(clippy::too_many_arguments)]
+fn sweep(
+    task: &str,
+    method: &str,
+    scales: &str,
+    trials: u64,
+    seed: u64,
+    demonstrator: &str,
+    perception: &str,
+    threads: usize,
+    resume: bool,
+    out: &std::path::Path,
+) -> ExitCode {
+    use harness::run::{RunError, resolve_ids};
+    if trials == 0 {
+        return fail(RunError::BadInput("--trials 0: expected at least 1".into()));
+    }
+    if let Err(e) = harness::run::check_trial_range(seed, trials) {
+        return fail(e);
+    }
+    let config = (|| {
+        Ok::<_, RunError>(harness::sweep::SweepConfig {
+            tasks: resolve_ids(task, &tasks::registry::ids(), "task")?,
+            methods: resolve_ids(method, &baselines::ids(), "method")?,
+            scales: harness::sweep::parse_scales(scales)?,
+            first_trial: seed,
+            trials,
+            demonstrator: demonstrator.into(),
+            perception: tasks::perception::PerceptionConfig::load(perception)
+                .map_err(|e| RunError::BadInput(format!("--perception: {e}")))?,
+        })
+    })();
+    let config = match config {
+        Ok(c) => c,
+        Err(e) => return fail(e),
+    };
+    let opts = harness::run::RunOptions {
+        out: out.to_path_buf(),
+        threads,
+        resume,
+        progress: harness::progress::Progress::for_stderr(),
+        record: false,
+    };
+    let t0 = std::time::Instant::now();
+    match harness::sweep::run(&config, &opts) {
+        Ok(points) => {
+            for p in points.iter().filter(|p| p.task == "all") {
+                let (r, lo, hi) = p.rate();
+                println!(
+                    "{:<12} x{:<4} {:>3}/{:<3} {:>5.1} % [{:.1}, {:.1}]",
+                    p.method,
+                    p.scale,
+                    p.successes,
+                    p.trials,
+                    100.0 * r,
+                    100.0 * lo,
+                    100.0 * hi
+                );
+            }
+            println!(
+                "{}: fig6.csv, fig6.svg, fig6.png and report.md in {:.0} s",
+                out.display(),
+                t0.elapsed().as_secs_f64()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -595,6 +700,29 @@ fn main() -> ExitCode {
             threads,
             resume,
             shard.as_deref(),
+            &out,
+        ),
+        Command::Sweep {
+            task,
+            method,
+            scales,
+            trials,
+            seed,
+            demonstrator,
+            perception,
+            threads: t,
+            resume,
+            out,
+        } => sweep(
+            &task,
+            &method,
+            &scales,
+            trials,
+            seed,
+            &demonstrator,
+            &perception,
+            threads(t),
+            resume,
             &out,
         ),
         Command::Merge { dirs, out } => merge(&dirs, &out),

@@ -230,3 +230,98 @@ fn layer_switches_are_checked_recorded_and_replayed() {
     );
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// `objr sweep`: one run directory per scale, each with the scaled perception, and the
+/// figure's files, whose points count the trials each scale ran.
+#[test]
+fn sweep_runs_every_scale_and_writes_fig6() {
+    let out = std::env::temp_dir().join(format!("objr-sweep-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let o = objr(&[
+        "sweep",
+        "--task",
+        "fruit_place",
+        "--method",
+        "direct",
+        "--scales",
+        "0,1",
+        "--trials",
+        "1",
+        "--threads",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["fig6.csv", "fig6.svg", "fig6.png", "report.md"] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let config = |s: &str| {
+        let text = std::fs::read_to_string(out.join(s).join("config.toml")).unwrap();
+        text.parse::<toml::Table>().unwrap()["perception"].clone()
+    };
+    let ideal = tasks::perception::PerceptionConfig::ideal();
+    let default = tasks::perception::PerceptionConfig::default();
+    assert_eq!(config("scale-0"), toml::Value::try_from(&ideal).unwrap());
+    assert_eq!(config("scale-1"), toml::Value::try_from(&default).unwrap());
+    let csv = std::fs::read_to_string(out.join("fig6.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "method,task,scale,successes,trials,rate,wilson_lo,wilson_hi"
+    );
+    // Per scale: fruit_place's point and the pooled one, each over the one trial.
+    assert_eq!(lines.len(), 1 + 2 * 2, "{csv}");
+    for (line, (task, scale)) in lines[1..].iter().zip([
+        ("fruit_place", "0"),
+        ("all", "0"),
+        ("fruit_place", "1"),
+        ("all", "1"),
+    ]) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(
+            (cells[0], cells[1], cells[2]),
+            ("direct", task, scale),
+            "{line}"
+        );
+        assert_eq!(cells[4], "1", "{line}");
+    }
+    // Rerunning with --resume runs nothing new and gives the same points.
+    let o = objr(&[
+        "sweep",
+        "--task",
+        "fruit_place",
+        "--method",
+        "direct",
+        "--scales",
+        "0,1",
+        "--trials",
+        "1",
+        "--resume",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read_to_string(out.join("fig6.csv")).unwrap(), csv);
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn sweep_with_bad_scales_or_an_ideal_perception_exits_2() {
+    for (args, says) in [
+        (vec!["--scales", "0,x"], "--scales"),
+        (vec!["--scales", "1,1"], "twice"),
+        (vec!["--perception", "ideal"], "ideal"),
+        (vec!["--task", "juggling"], "juggling"),
+    ] {
+        let mut a = vec!["sweep", "--out", "/nonexistent/never-written"];
+        a.extend(args);
+        let o = objr(&a);
+        assert_eq!(o.status.code(), Some(2), "{a:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.lines().count() == 1 && err.contains(says),
+            "{a:?}: {err}"
+        );
+    }
+}

@@ -169,6 +169,36 @@ impl PerceptionConfig {
         Ok(config)
     }
 
+    /// This configuration with every noise source multiplied by `scale`, for the robustness
+    /// curve (`objr sweep`, issue 28): the hand keypoint error, the hand and body offsets, the
+    /// body keypoint error, the hand-drop rate, the object tracking errors and the depth
+    /// camera's subpixel disparity error. The correlation times, the contact threshold and the
+    /// camera's geometry are not noise and stay. Scale 0 is [`PerceptionConfig::ideal`]; an
+    /// ideal configuration stays ideal. The result may need [`PerceptionConfig::validate`]
+    /// (a drop rate scaled to 1 or more is not a probability).
+    pub fn scaled(&self, scale: f64) -> Self {
+        if self.ideal || scale == 0.0 {
+            return Self {
+                ideal: true,
+                ..self.clone()
+            };
+        }
+        let mut c = self.clone();
+        for v in [
+            &mut c.hand_keypoint_error,
+            &mut c.hand_offset_sigma,
+            &mut c.body_keypoint_sigma,
+            &mut c.body_offset_sigma,
+            &mut c.hand_drop_rate,
+            &mut c.object_translation_sigma,
+            &mut c.object_rotation_sigma,
+            &mut c.depth_noise.subpixel,
+        ] {
+            *v *= scale;
+        }
+        c
+    }
+
     /// Checks every field's range; `origin` names the configuration in errors.
     pub fn validate(&self, origin: &str) -> Result<(), PerceptionError> {
         let fail = |field: &'static str, value: f64, expected: &'static str| {
@@ -739,6 +769,58 @@ pub fn observe_scene(
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn scaling_multiplies_every_noise_source_and_keeps_the_rest() {
+        let d = PerceptionConfig::default();
+        assert_eq!(d.scaled(1.0), d);
+        assert_eq!(d.scaled(0.0), PerceptionConfig::ideal());
+        assert!(PerceptionConfig::ideal().scaled(2.0).ideal);
+        let h = d.scaled(0.5);
+        assert!(!h.ideal);
+        let noise = |c: &PerceptionConfig| {
+            [
+                c.hand_keypoint_error,
+                c.hand_offset_sigma,
+                c.body_keypoint_sigma,
+                c.body_offset_sigma,
+                c.hand_drop_rate,
+                c.object_translation_sigma,
+                c.object_rotation_sigma,
+                c.depth_noise.subpixel,
+            ]
+        };
+        for (a, b) in noise(&h).iter().zip(noise(&d)) {
+            assert_eq!(*a, 0.5 * b);
+        }
+        // What is not noise stays.
+        assert_eq!(
+            (h.hand_offset_tau, h.body_offset_tau, h.object_tau),
+            (d.hand_offset_tau, d.body_offset_tau, d.object_tau)
+        );
+        assert_eq!(h.contact_threshold, d.contact_threshold);
+        assert_eq!(h.depth_noise.baseline, d.depth_noise.baseline);
+        assert_eq!(h.depth_noise.focal_native, d.depth_noise.focal_native);
+        // Every serialized field is either scaled or kept: a new noise field must be added to
+        // `scaled` (this count fails when the struct grows).
+        let fields = toml::Table::try_from(&d).unwrap();
+        let flat: usize = fields
+            .values()
+            .map(|v| v.as_table().map_or(1, |t| t.len()))
+            .sum();
+        assert_eq!(
+            flat,
+            1 + 8 + 3 + 1 + 2,
+            "ideal, 8 scaled, 3 taus, threshold, camera"
+        );
+        // A drop rate scaled past 1 is refused by validation.
+        let bad = PerceptionConfig {
+            hand_drop_rate: 0.6,
+            ..d
+        }
+        .scaled(2.0);
+        assert!(bad.validate("test").is_err());
+    }
     use super::*;
 
     #[test]

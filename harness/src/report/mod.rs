@@ -25,6 +25,7 @@
 //! trials it averages. Every artifact is written atomically.
 
 mod fig5;
+pub(crate) mod fig6;
 mod format;
 mod paired;
 mod paper_values;

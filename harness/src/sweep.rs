@@ -143,11 +143,20 @@ pub fn run(config: &SweepConfig, opts: &RunOptions) -> Result<Vec<SweepPoint>, R
         .iter()
         .map(|&s| config.run_config(s))
         .collect::<Result<_, _>>()?;
-    for (&scale, rc) in config.scales.iter().zip(&runs) {
+    for (i, (&scale, rc)) in config.scales.iter().zip(&runs).enumerate() {
         let o = RunOptions {
             out: scale_dir(&opts.out, scale),
             ..opts.clone()
         };
+        if opts.progress != crate::progress::Progress::Off {
+            // Each scale's own progress follows this line.
+            eprintln!(
+                "objr sweep: scale {scale} ({} of {}) into {}",
+                i + 1,
+                config.scales.len(),
+                o.out.display()
+            );
+        }
         crate::run::run(rc, &o)?;
     }
     let points = points(config, &opts.out)?;

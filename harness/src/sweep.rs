@@ -15,9 +15,9 @@
 
 use crate::atomic::write_atomic;
 use crate::error::RunError;
+pub use crate::report::fig6::SweepPoint;
 use crate::report::rows::{TrialRow, load};
 use crate::run::{DemoSource, RunConfig, RunOptions};
-use crate::stats::wilson;
 use std::path::{Path, PathBuf};
 use tasks::perception::PerceptionConfig;
 
@@ -37,24 +37,6 @@ pub struct SweepConfig {
     pub demonstrator: String,
     /// The perception every scale multiplies (not ideal).
     pub perception: PerceptionConfig,
-}
-
-/// One point of the curve: a method at a scale, over one task or (`task` = `all`) every task.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SweepPoint {
-    pub method: String,
-    pub task: String,
-    pub scale: f64,
-    pub successes: u64,
-    pub trials: u64,
-}
-
-impl SweepPoint {
-    /// The success rate and its Wilson 95 % interval.
-    pub fn rate(&self) -> (f64, f64, f64) {
-        let (lo, hi) = wilson(self.successes, self.trials);
-        (self.successes as f64 / self.trials as f64, lo, hi)
-    }
 }
 
 /// The directory of scale `s`: `DIR/scale-<s>`, with `s` written as Rust prints it

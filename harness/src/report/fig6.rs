@@ -1,10 +1,28 @@
 //! Fig. 6: success against perception-noise scale, one line per method with Wilson whiskers,
-//! drawn as SVG and PNG (plotters, with the font the repository ships). The data come from
-//! [`crate::sweep`].
+//! drawn as SVG and PNG (plotters, with the font the repository ships), and the point type it
+//! draws (`objr sweep` computes the points).
 
 use super::fig5::register_font;
-use crate::sweep::SweepPoint;
+use crate::stats::wilson;
 use std::path::Path;
+
+/// One point of the curve: a method at a scale, over one task or (`task` = `all`) every task.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepPoint {
+    pub method: String,
+    pub task: String,
+    pub scale: f64,
+    pub successes: u64,
+    pub trials: u64,
+}
+
+impl SweepPoint {
+    /// The success rate and its Wilson 95 % interval.
+    pub fn rate(&self) -> (f64, f64, f64) {
+        let (lo, hi) = wilson(self.successes, self.trials);
+        (self.successes as f64 / self.trials as f64, lo, hi)
+    }
+}
 
 /// Fig. 6's size [px].
 const SIZE: (u32, u32) = (720, 420);

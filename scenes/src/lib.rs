@@ -35,4 +35,5 @@ pub mod rh56;
 pub mod robot;
 pub mod scenario;
 pub mod script;
+pub mod shape_query;
 pub mod world;

@@ -1,0 +1,217 @@
+//! The script interpreter ([`run_script`]): plays a task's steps closed-loop, planning each
+//! from the robot's commanded configuration and the objects' true poses at that moment.
+
+use super::*;
+
+/// What the oracle did: the plan it played (all segments) and the recorded episode.
+pub struct ScriptRun {
+    pub plan: scenes::executor::RobotPlan,
+    pub log: scenes::executor::EpisodeLog,
+}
+
+/// Plays a task script closed-loop with the privileged true object poses: each step (or group
+/// of simultaneous steps) is planned from the robot's commanded configuration and the objects'
+/// true poses at that moment, then played with real contacts; a grasped object's offset in the
+/// hand is read back after the grasp, so carries put it where it should go. `pose(world,
+/// object)` gives an object's true pose and `grip(object)` how to hold it. Grasps take the
+/// first heading from which the grasp and the object's later carry targets are reachable.
+/// Stops at the first health issue; ends with `settle_time` of holding still.
+pub fn run_script(
+    robot: &RobotModel,
+    world: &mut scenes::world::World,
+    steps: &[crate::step::Step],
+    pose: &dyn Fn(&scenes::world::World, &str) -> Isometry3<f64>,
+    grip: &dyn Fn(&str) -> Grip,
+    opts: &scenes::executor::ExecOptions,
+) -> Result<ScriptRun, OracleError> {
+    use crate::step::Step;
+    use scenes::executor::{EpisodeLog, ExecOptions, RobotPlan, execute};
+    let dt = world.config().control_dt();
+    let mut q = robot.home_configuration();
+    let mut held: Vec<(String, Held)> = vec![];
+    let mut all = RobotPlan {
+        grasps: vec![],
+        control_dt: dt,
+        targets: vec![],
+        phases: vec![],
+    };
+    let mut log = EpisodeLog {
+        frames: vec![],
+        health: None,
+        sim_time: world.time(),
+    };
+    let flat: Vec<&Step> = steps
+        .iter()
+        .flat_map(|s| match s {
+            Step::Together(v) => v.iter().collect::<Vec<_>>(),
+            s => vec![s],
+        })
+        .collect();
+    let held_by = |held: &[(String, Held)], name: &str| -> Option<Held> {
+        held.iter().find(|(n, _)| n == name).map(|(_, h)| *h)
+    };
+    let segment_opts = ExecOptions {
+        settle_time: 0.0,
+        ..*opts
+    };
+    let play = |plan: RobotPlan,
+                world: &mut scenes::world::World,
+                all: &mut RobotPlan,
+                log: &mut EpisodeLog|
+     -> Result<bool, OracleError> {
+        if plan.targets.is_empty() {
+            return Ok(true);
+        }
+        let offset = all.targets.len();
+        all.phases
+            .extend(plan.phases.iter().map(|p| scenes::executor::Phase {
+                name: p.name.clone(),
+                start_tick: p.start_tick + offset,
+            }));
+        all.targets.extend(plan.targets.iter().cloned());
+        let seg = execute(world, &plan, &segment_opts)?;
+        let skip = usize::from(!log.frames.is_empty());
+        log.frames.extend(seg.frames.into_iter().skip(skip));
+        log.sim_time = seg.sim_time;
+        log.health = seg.health;
+        Ok(log.health.is_none())
+    };
+    for step in steps {
+        let group: Vec<&Step> = match step {
+            Step::Together(v) => v.iter().collect(),
+            s => vec![s],
+        };
+        let mut o = Oracle::new(robot, dt, &q);
+        // Carries in one group move together; everything else runs in order.
+        let carries: Vec<(Held, Isometry3<f64>, f64, f64)> = group
+            .iter()
+            .filter_map(|s| match s {
+                Step::Carry {
+                    object,
+                    to,
+                    lift,
+                    slack,
+                    ..
+                } => held_by(&held, object).map(|h| (h, *to, *lift, *slack)),
+                _ => None,
+            })
+            .collect();
+        if !carries.is_empty() {
+            o.carry(&carries, "objects", CARRY_SPEED)?;
+        }
+        for s in &group {
+            match s {
+                Step::Grasp { hand, object } => {
+                    let p = pose(world, object);
+                    let g = grip(object);
+                    let targets = later_steps(&flat, object);
+                    // The true pose can differ a little from the layout's (the object settled,
+                    // or was nudged); if the full chain no longer passes, the grasp alone will do
+                    // and the carry finds its own way (straight or joint space).
+                    let (psi, turn) = feasible_grasp(robot, *hand, &p, &g, &targets)
+                        .or_else(|| feasible_heading(robot, *hand, &p, &g, &[]).map(|h| (h, 0.0)))
+                        .ok_or_else(|| OracleError::NoHeading {
+                            object: object.clone(),
+                            side: *hand,
+                            at: p.translation.vector.into(),
+                            tilt: crate::success::tilt(&p),
+                        })?;
+                    let mut h = o.grasp(*hand, object, &p, &g, psi)?;
+                    h.turn = turn;
+                    held.retain(|(n, _)| n != object);
+                    held.push((object.clone(), h));
+                }
+                Step::Carry { .. } | Step::Together(_) => {}
+                Step::Pour {
+                    object,
+                    mouth,
+                    over,
+                    angle,
+                    hold,
+                    ..
+                } => {
+                    if let Some(h) = held_by(&held, object) {
+                        o.pour(&h, object, mouth, over, *angle, *hold)?;
+                    }
+                }
+                Step::Release { object, hand } => {
+                    if let Some(h) = held_by(&held, object) {
+                        o.release(&h, object)?;
+                        held.retain(|(n, _)| n != object);
+                    } else {
+                        o.move_hand(*hand, &OPEN, 0.5);
+                    }
+                }
+                Step::Push {
+                    hand,
+                    object,
+                    contact,
+                    direction,
+                    distance,
+                } => {
+                    o.push(*hand, object, &contact.coords, direction, *distance)?;
+                }
+            }
+        }
+        let plan = o.plan.build();
+        if let Some(last) = plan.targets.last() {
+            q = last.clone();
+        }
+        if !play(plan, world, &mut all, &mut log)? {
+            return Ok(ScriptRun { plan: all, log });
+        }
+        // Read back where each held object really is relative to its commanded hand.
+        let fk = robot.kinematics.fk(&q);
+        for (name, h) in held.iter_mut() {
+            h.object = pose(world, name);
+            h.hand = fk[robot.side(h.side).hand_base];
+        }
+    }
+    let mut hold = PlanBuilder::new(robot, dt, &q);
+    hold.phase("settle").hold(opts.settle_time.max(dt));
+    play(hold.build(), world, &mut all, &mut log)?;
+    Ok(ScriptRun { plan: all, log })
+}
+
+/// Place shifts tried within `slack` [m]: none first, then 1 cm steps towards the shoulder
+/// (first component) and across (second).
+pub(super) fn shifts(slack: f64) -> Vec<[f64; 2]> {
+    let mut v = vec![[0.0, 0.0]];
+    let mut r = 0.01;
+    while r <= slack + 1e-9 {
+        v.extend([[r, 0.0], [0.0, r], [0.0, -r], [r, r], [r, -r]]);
+        r += 0.01;
+    }
+    v
+}
+
+/// Where a script takes an object after grasping it, in order.
+pub fn later_steps(steps: &[&crate::step::Step], object: &str) -> Vec<Later> {
+    use crate::step::Step;
+    steps
+        .iter()
+        .filter_map(|s| match s {
+            Step::Carry { object: o, to, .. } if o == object => Some(Later::At(*to)),
+            Step::Pour {
+                object: o,
+                mouth,
+                over,
+                angle,
+                ..
+            } if o == object => Some(Later::Pour {
+                mouth: *mouth,
+                over: *over,
+                angle: *angle,
+            }),
+            _ => None,
+        })
+        .collect()
+}
+
+/// A pour lifts the object this much before carrying it over [m] and rolls over this long [s]
+/// (a calm pour).
+pub(super) const POUR_LIFT: f64 = 0.06;
+pub(super) const POUR_TIME: f64 = 2.0;
+
+/// Peak carrying speed of the oracle [m/s] (a calm human pace; the grasp tests carry at 0.31).
+pub const CARRY_SPEED: f64 = 0.25;

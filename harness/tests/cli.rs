@@ -237,7 +237,7 @@ fn layer_switches_are_checked_recorded_and_replayed() {
 fn sweep_runs_every_scale_and_writes_fig6() {
     let out = std::env::temp_dir().join(format!("objr-sweep-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
-    let o = objr(&[
+    let args = [
         "sweep",
         "--task",
         "fruit_place",
@@ -247,11 +247,10 @@ fn sweep_runs_every_scale_and_writes_fig6() {
         "0,1",
         "--trials",
         "1",
-        "--threads",
-        "2",
         "--out",
         out.to_str().unwrap(),
-    ]);
+    ];
+    let o = objr(&args);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for f in ["fig6.csv", "fig6.svg", "fig6.png", "report.md"] {
         assert!(out.join(f).is_file(), "{f} missing");
@@ -286,22 +285,13 @@ fn sweep_runs_every_scale_and_writes_fig6() {
         );
         assert_eq!(cells[4], "1", "{line}");
     }
-    // Rerunning with --resume runs nothing new and gives the same points.
-    let o = objr(&[
-        "sweep",
-        "--task",
-        "fruit_place",
-        "--method",
-        "direct",
-        "--scales",
-        "0,1",
-        "--trials",
-        "1",
-        "--resume",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    // Rerunning with --resume runs nothing new (the rows keep their timing columns) and gives
+    // the same points.
+    let rows = |s: &str| std::fs::read_to_string(out.join(s).join("trials.csv")).unwrap();
+    let before = [rows("scale-0"), rows("scale-1")];
+    let o = objr(&[&args[..], &["--resume"]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!([rows("scale-0"), rows("scale-1")], before);
     assert_eq!(std::fs::read_to_string(out.join("fig6.csv")).unwrap(), csv);
     let _ = std::fs::remove_dir_all(&out);
 }

@@ -130,17 +130,6 @@ pub(super) fn draw_fig5<DB: plotters::prelude::DrawingBackend>(
     Ok(())
 }
 
-pub(super) static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
-
-pub(super) fn register_font() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        // The font is compiled in; a failure here is a build defect.
-        let _ =
-            plotters::style::register_font("sans-serif", plotters::style::FontStyle::Normal, FONT);
-    });
-}
-
 /// Fig. 5's size [px].
 pub(super) const FIG5_SIZE: (u32, u32) = (720, 420);
 
@@ -149,30 +138,14 @@ pub(super) fn fig5_svg(
     data: &[(String, String, u64, u64)],
     tasks: &[String],
 ) -> Result<String, String> {
-    use plotters::prelude::*;
-    register_font();
-    let mut svg = String::new();
-    draw_fig5(
-        SVGBackend::with_string(&mut svg, FIG5_SIZE).into_drawing_area(),
-        data,
-        tasks,
-    )?;
-    Ok(svg)
+    super::figure::svg(FIG5_SIZE, |area| draw_fig5(area, data, tasks))
 }
 
-/// Fig. 5 as a PNG file, drawn to `path.partial` and renamed into place.
+/// Fig. 5 as a PNG file, written atomically.
 pub(super) fn fig5_png(
     data: &[(String, String, u64, u64)],
     tasks: &[String],
     path: &Path,
 ) -> Result<(), String> {
-    use plotters::prelude::*;
-    register_font();
-    let tmp = path.with_extension("partial.png");
-    draw_fig5(
-        BitMapBackend::new(&tmp, FIG5_SIZE).into_drawing_area(),
-        data,
-        tasks,
-    )?;
-    std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()))
+    super::figure::png(FIG5_SIZE, path, |area| draw_fig5(area, data, tasks))
 }

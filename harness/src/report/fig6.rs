@@ -2,7 +2,6 @@
 //! drawn as SVG and PNG (plotters, with the font the repository ships), and the point type it
 //! draws (`objr sweep` computes the points).
 
-use super::fig5::register_font;
 use crate::stats::wilson;
 use std::path::Path;
 
@@ -113,28 +112,12 @@ fn draw<DB: plotters::prelude::DrawingBackend>(
 
 /// Fig. 6 as SVG text.
 pub(crate) fn svg(points: &[&SweepPoint], methods: &[String]) -> Result<String, String> {
-    use plotters::prelude::*;
-    register_font();
-    let mut svg = String::new();
-    draw(
-        SVGBackend::with_string(&mut svg, SIZE).into_drawing_area(),
-        points,
-        methods,
-    )?;
-    Ok(svg)
+    super::figure::svg(SIZE, |area| draw(area, points, methods))
 }
 
-/// Fig. 6 as a PNG file, drawn to `path.partial.png` and renamed into place.
+/// Fig. 6 as a PNG file, written atomically.
 pub(crate) fn png(points: &[&SweepPoint], methods: &[String], path: &Path) -> Result<(), String> {
-    use plotters::prelude::*;
-    register_font();
-    let tmp = path.with_extension("partial.png");
-    draw(
-        BitMapBackend::new(&tmp, SIZE).into_drawing_area(),
-        points,
-        methods,
-    )?;
-    std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()))
+    super::figure::png(SIZE, path, |area| draw(area, points, methods))
 }
 
 #[cfg(test)]

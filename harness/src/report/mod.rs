@@ -26,6 +26,7 @@
 
 mod fig5;
 pub(crate) mod fig6;
+mod figure;
 mod format;
 mod paired;
 mod paper_values;

@@ -1,5 +1,6 @@
 //! Traces one trial's grasps: the plan's grasp windows and, every EVERY seconds, the grasping
-//! side's hand actuators (plan target, command, measured, force reading) and the objects.
+//! side's palm centre and hand actuators (plan target, command, measured, force reading) and the
+//! objects.
 //!
 //! `IDEAL=1 EVERY=0.25 cargo run --release -p harness --example grasp_trace -- METHOD TASK TRIAL`
 //! (IDEAL=1: noise-free perception). Runs with the RH56 controller and the grasp closure on;
@@ -89,6 +90,8 @@ fn main() {
                 6
             };
             let dofs = &robot.side(s).hand_dofs;
+            let palm = f.links[robot.side(s).palm_center].translation.vector;
+            line += &format!(" | palm {:.3},{:.3},{:.3}", palm.x, palm.y, palm.z);
             line += &format!(" | {:?} cmd/meas/F:", s);
             for (i, &dd) in dofs.iter().enumerate() {
                 line += &format!(

@@ -10,6 +10,7 @@
 
 use crate::atomic::{io, write_atomic};
 use crate::error::RunError;
+use crate::progress::{Progress, Reporter};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -106,12 +107,14 @@ pub fn load(dir: &Path) -> Result<Vec<CeilingRow>, RunError> {
 
 /// Runs the ceiling's trials of one scale into `dir/oracle.csv` on `threads` threads (the
 /// rows do not depend on it), keeping the rows already there when `resume` (matched on task,
-/// demonstrator and trial). Returns the rows of `run`'s trials.
+/// demonstrator and trial), and shows the trials to run as `progress` says. Returns the rows
+/// of `run`'s trials.
 pub fn run_scale(
     run: &CeilingRun,
     dir: &Path,
     threads: usize,
     resume: bool,
+    progress: Progress,
 ) -> Result<Vec<CeilingRow>, RunError> {
     std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
     let mut done: BTreeMap<(String, String, u64), CeilingRow> = BTreeMap::new();
@@ -135,10 +138,18 @@ pub fn run_scale(
         .num_threads(threads.max(1))
         .build()
         .map_err(|e| RunError::Io(format!("thread pool: {e}")))?;
+    let reporter = Reporter::new(progress, todo.len());
     let fresh: Vec<Result<CeilingRow, RunError>> = pool.install(|| {
         use rayon::prelude::*;
-        todo.par_iter().map(|(t, _, i)| trial(run, t, *i)).collect()
+        todo.par_iter()
+            .map(|(t, _, i)| {
+                let r = trial(run, t, *i);
+                reporter.trial_done(r.as_ref().is_ok_and(|r| r.success));
+                r
+            })
+            .collect()
     });
+    reporter.finish();
     for r in fresh {
         let r = r?;
         done.insert((r.task.clone(), r.demonstrator.clone(), r.trial), r);
@@ -174,7 +185,7 @@ mod tests {
             demonstrator: "1",
             perception: &ideal,
         };
-        let rows = run_scale(&run, &dir, 1, false).unwrap();
+        let rows = run_scale(&run, &dir, 1, false, Progress::Off).unwrap();
         assert_eq!(rows.len(), 1);
         assert_eq!(
             (
@@ -201,13 +212,16 @@ mod tests {
         w.serialize(&edited[0]).unwrap();
         w.flush().unwrap();
         drop(w);
-        assert_eq!(run_scale(&run, &dir, 1, true).unwrap(), edited);
+        assert_eq!(
+            run_scale(&run, &dir, 1, true, Progress::Off).unwrap(),
+            edited
+        );
         // Another demonstrator's trial is not the kept row: it runs, and both rows stay.
         let other = CeilingRun {
             demonstrator: "2",
             ..run
         };
-        let rows2 = run_scale(&other, &dir, 1, true).unwrap();
+        let rows2 = run_scale(&other, &dir, 1, true, Progress::Off).unwrap();
         assert_eq!(rows2.len(), 1);
         assert_eq!(rows2[0].demonstrator, "2");
         assert_ne!(rows2[0].sim_s, -1.0);

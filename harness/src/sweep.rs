@@ -161,7 +161,7 @@ pub fn run(config: &SweepConfig, opts: &RunOptions) -> Result<Vec<SweepPoint>, R
                 demonstrator: &id,
                 perception: &rc.perception,
             };
-            crate::ceiling::run_scale(&run, &o.out, opts.threads, opts.resume)?;
+            crate::ceiling::run_scale(&run, &o.out, opts.threads, opts.resume, opts.progress)?;
         }
     }
     let points = points(config, &opts.out)?;

@@ -64,6 +64,8 @@ fn main() {
         palm_axis: axis,
         preshape,
         closed,
+        // The probe plays the preshape it is given.
+        approach_clearance: None,
     };
     let robot = Arc::new(RobotModel::project_default());
     let q0 = robot.home_configuration();
@@ -103,7 +105,7 @@ fn main() {
     };
     let mut o = Oracle::new(&robot, world.config().control_dt(), &q0);
     let res = (|| -> Result<(), tasks::oracle::OracleError> {
-        let h = o.grasp(side, name, &obj, &grip, psi)?;
+        let h = o.grasp(side, name, &obj, &grip, psi, None)?;
         o.carry(&[(h, to, 0.15, 0.0)], name, 0.25)?;
         o.release(&h, name)?;
         Ok(())

@@ -55,7 +55,22 @@ pub struct Grip {
     pub close_time: f64,
     /// Posture the hand opens to on release.
     pub release: [f64; 6],
+    /// With a distance [m]: at the grasp pose, each digit of the preshape opens (in steps of
+    /// [`CLEARANCE_STEP`]) until it is at least this far from the object's shape, so that
+    /// only the palm meets the object on the approach ([`Oracle::clear_preshape`]). `None`:
+    /// the preshape as given (the opposed grasp's thumb meets the object by design).
+    pub approach_clearance: Option<f64>,
 }
+
+/// The side wrap's approach clearance [m]: about the default object-tracking error (7 mm per
+/// axis, 11 mm in 3-D on average; `PerceptionConfig::default`), so that a digit preshaped
+/// from an observed pose that far off still passes clear of the box. From the truth, on
+/// sequential_place trial 3, the thumb of [`PRESHAPE`] (pitch 0.3 rad) already touched the
+/// 105 mm carton's face at the grasp pose, and with a 2–3 mm error it tipped the carton before
+/// the fingers closed (docs/findings.md).
+pub const SIDE_APPROACH_CLEARANCE: f64 = 0.01;
+/// How far a digit opens per step while it is cleared [rad].
+pub const CLEARANCE_STEP: f64 = 0.05;
 
 impl Grip {
     /// The side wrap of an object `across` thick (palm to finger pads) at `height`.
@@ -79,6 +94,7 @@ impl Grip {
             upright: false,
             close_time: 0.8,
             release: OPEN,
+            approach_clearance: Some(SIDE_APPROACH_CLEARANCE),
         }
     }
 
@@ -119,6 +135,7 @@ impl Grip {
             upright: false,
             close_time: 0.8,
             release: [1.308, 0.05, 0.0, 0.0, 0.0, 0.0],
+            approach_clearance: None,
         }
     }
 }

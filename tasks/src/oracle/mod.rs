@@ -30,7 +30,8 @@ pub const PALM_SURFACE: f64 = 0.0205;
 pub const GRIP_ALONG_FINGERS: f64 = 0.135;
 pub const GRIP_ACROSS_FINGERS: f64 = -0.005;
 /// Hand postures (thumb yaw, thumb pitch, index, middle, ring, pinky) [rad]: open with the
-/// thumb a little bent (so it passes under the object), and the power wrap's target (fingers
+/// thumb a little bent (so it passes under the object; the side wrap opens it further where it
+/// would come nearer the box than [`Grip::approach_clearance`]), and the power wrap's target (fingers
 /// at their limit: each stops on the object and squeezes with its motor's stiffness).
 pub const PRESHAPE: [f64; 6] = [0.0, 0.3, 0.0, 0.0, 0.0, 0.0];
 /// How far a side grip's hand rises straight up after letting go [m] (clears the 10 cm drawer
@@ -151,6 +152,67 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_side_wraps_preshape_keeps_its_digits_clear_of_the_box() {
+        use scenes::shape_query::ShapeQuery;
+        let robot = RobotModel::project_default();
+        let o = Oracle::new(&robot, 0.01, &robot.home_configuration());
+        let at = Isometry3::new(Vector3::new(0.4, -0.3, 0.0), Vector3::z() * 0.3);
+        for side in Side::BOTH {
+            for (spec, grip) in [
+                (
+                    scenes::library::carton("carton", at),
+                    crate::sequential_place::carton_grip(),
+                ),
+                (
+                    scenes::library::medicine_box(at),
+                    crate::drawer_close::box_grip(),
+                ),
+            ] {
+                let shape = ShapeQuery::new(&spec.shape).unwrap();
+                let c = grip
+                    .approach_clearance
+                    .expect("a side wrap clears its digits");
+                let psi = headings(side, &at, &grip)[0];
+                let g = grasp_pose(side, &at, &grip, psi);
+                let cleared = o.clear_preshape(side, &g, &grip.preshape, &shape, &at, c);
+                let dist = |p: &[f64; 6], d| o.digit_distance(side, &g, p, d, &shape, &at);
+                for digit in 0..5 {
+                    assert!(
+                        dist(&cleared, digit) >= c,
+                        "{} {side:?}: digit {digit} {:.4} m from the box",
+                        spec.name,
+                        dist(&cleared, digit)
+                    );
+                }
+                // Only opened, and no more than needed: a step back towards the preshape
+                // brings the thumb nearer than the clearance.
+                assert!(cleared.iter().zip(&grip.preshape).all(|(a, b)| a <= b));
+                if cleared[1] < grip.preshape[1] {
+                    let mut back = cleared;
+                    back[1] += CLEARANCE_STEP;
+                    assert!(
+                        dist(&back, 0) < c,
+                        "{}: opened further than needed",
+                        spec.name
+                    );
+                }
+            }
+        }
+        // The carton (105 mm tall) is the case the clearance is for: the 0.3 rad thumb of the
+        // plain preshape touches its face at the grasp pose.
+        let grip = crate::sequential_place::carton_grip();
+        let spec = scenes::library::carton("carton", at);
+        let shape = ShapeQuery::new(&spec.shape).unwrap();
+        let g = grasp_pose(
+            Side::Right,
+            &at,
+            &grip,
+            headings(Side::Right, &at, &grip)[0],
+        );
+        assert!(o.digit_distance(Side::Right, &g, &grip.preshape, 0, &shape, &at) < 1e-3);
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! releases as joint targets, from the true poses it is given.
 
 use super::*;
+use scenes::shape_query::ShapeQuery;
 
 /// An object held by a hand: where the hand base is relative to the object's frame at grasp.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -282,7 +283,10 @@ impl<'a> Oracle<'a> {
         )
     }
 
-    /// Preshape, approach from the palm side, close: a side wrap of the object at `object`.
+    /// Preshape, approach from the palm side, close: a grasp of the object at `object` with
+    /// `grip`. With the object's `shape` and a grip's [`Grip::approach_clearance`], the
+    /// preshape's digits first open until they clear the object at the grasp pose
+    /// ([`Oracle::clear_preshape`]).
     pub fn grasp(
         &mut self,
         side: Side,
@@ -290,8 +294,15 @@ impl<'a> Oracle<'a> {
         object: &Isometry3<f64>,
         grip: &Grip,
         psi: f64,
+        shape: Option<&ShapeQuery>,
     ) -> Result<Held, OracleError> {
         let g = grasp_pose(side, object, grip, psi);
+        let preshape = match (grip.approach_clearance, shape) {
+            (Some(c), Some(shape)) => {
+                self.clear_preshape(side, &g, &grip.preshape, shape, object, c)
+            }
+            _ => grip.preshape,
+        };
         self.plan.phase(&format!("reach {name}"));
         // Travel with the fingers curled (a 21 cm open hand turning near the table knocked
         // tall objects over), open to the preshape above the pre-grasp, then go straight
@@ -300,7 +311,7 @@ impl<'a> Oracle<'a> {
         let pre = pregrasp_for(side, grip, &g);
         let above = above_pregrasp(grip, &pre);
         self.transfer(side, &above)?;
-        self.move_hand(side, &grip.preshape, 0.5);
+        self.move_hand(side, &preshape, 0.5);
         self.move_hand_base(side, &pre, 0.8, "pre-grasp")?;
         if grip.approach_from.is_none() {
             self.move_hand_base(
@@ -323,6 +334,72 @@ impl<'a> Oracle<'a> {
             back_out: grip.approach_from.map(|a| mirror(side, a)),
             upright: grip.upright,
         })
+    }
+
+    /// `preshape` with each digit opened, [`CLEARANCE_STEP`] at a time down to its lower
+    /// limit, until the digit is at least `clearance` from the object (`shape` at `object`)
+    /// with the hand base of `side` at the grasp pose `g` ([`Oracle::digit_distance`]). The
+    /// thumb opens its pitch, then its yaw; a finger its one actuator.
+    pub fn clear_preshape(
+        &self,
+        side: Side,
+        g: &Isometry3<f64>,
+        preshape: &[f64; 6],
+        shape: &ShapeQuery,
+        object: &Isometry3<f64>,
+        clearance: f64,
+    ) -> [f64; 6] {
+        let (lo, _) = self.robot.kinematics.dof_limits();
+        let dofs = &self.robot.side(side).hand_dofs;
+        let mut posture = *preshape;
+        for digit in 0..5 {
+            let actuators: &[usize] = if digit == 0 { &[1, 0] } else { &[digit + 1] };
+            for &a in actuators {
+                while posture[a] > lo[dofs[a]]
+                    && self.digit_distance(side, g, &posture, digit, shape, object) < clearance
+                {
+                    posture[a] = (posture[a] - CLEARANCE_STEP).max(lo[dofs[a]]);
+                }
+            }
+        }
+        posture
+    }
+
+    /// Distance [m] from the links of `digit` (0 thumb, 1 index … 4 pinky: the links from
+    /// its tip up to the hand base) to the object (`shape` at `object`) with the hand of
+    /// `side` in `posture` and its base at `g`; 0 where they overlap.
+    pub fn digit_distance(
+        &self,
+        side: Side,
+        g: &Isometry3<f64>,
+        posture: &[f64; 6],
+        digit: usize,
+        shape: &ShapeQuery,
+        object: &Isometry3<f64>,
+    ) -> f64 {
+        let robot = self.robot;
+        let chain = robot.side(side);
+        let kin = &robot.kinematics;
+        let mut q = self.plan.configuration().to_vec();
+        for (&d, &p) in chain.hand_dofs.iter().zip(posture) {
+            q[d] = p;
+        }
+        let base = robot.link_pose(&q, chain.hand_base);
+        let mut nearest = f64::INFINITY;
+        let mut link = chain.fingertips[digit];
+        while link != chain.hand_base {
+            let at = g * base.inverse() * robot.link_pose(&q, link);
+            for (off, prim) in &kin.links()[link].collisions {
+                if let Some(d) = shape.primitive_distance(object, &(at * off), prim) {
+                    nearest = nearest.min(d);
+                }
+            }
+            match kin.links()[link].parent_joint {
+                Some(j) => link = kin.joints()[j].parent,
+                None => break,
+            }
+        }
+        nearest
     }
 
     /// Lifts each held object by its `lift`, carries it above its `to` and lowers it there

@@ -2,6 +2,7 @@
 //! from the robot's commanded configuration and the objects' true poses at that moment.
 
 use super::*;
+use scenes::shape_query::ShapeQuery;
 
 /// What the oracle did: the plan it played (all segments) and the recorded episode.
 pub struct ScriptRun {
@@ -116,7 +117,12 @@ pub fn run_script(
                             at: p.translation.vector.into(),
                             tilt: crate::success::tilt(&p),
                         })?;
-                    let mut h = o.grasp(*hand, object, &p, &g, psi)?;
+                    // The object's shape, for the approach clearance (the model a pose tracker
+                    // such as FoundationPose is given; not its pose).
+                    let shape = world
+                        .object_id(object)
+                        .and_then(|i| ShapeQuery::new(&world.object_spec(i).shape));
+                    let mut h = o.grasp(*hand, object, &p, &g, psi, shape.as_ref())?;
                     h.turn = turn;
                     held.retain(|(n, _)| n != object);
                     held.push((object.clone(), h));

@@ -21,7 +21,7 @@ pub struct SceneReport {
     pub wall_s: f64,
     /// Whether the oracle planned from observations (`--observed`) rather than the truth.
     pub observed: bool,
-    /// With `--observed`: why the oracle could not plan a step from what it observed (the
+    /// Why the oracle could not plan a step, from the truth or from what it observed (the
     /// trial is then `plan_failed`).
     pub plan_error: Option<String>,
 }
@@ -52,8 +52,9 @@ pub fn run(task: &str, seed: u64, sees: OracleSees) -> Result<SceneReport, Scene
     let t = tasks::registry::by_id(task)
         .ok_or_else(|| SceneError::UnknownTask(task.into(), tasks::registry::ids().join(", ")))?;
     let physics = scenes::config::PhysicsConfig::default();
-    let run = match sees {
-        OracleSees::Truth => tasks::task::run_oracle(t.as_ref(), seed, &physics)?,
+    let t0 = std::time::Instant::now();
+    let played = match sees {
+        OracleSees::Truth => tasks::task::run_oracle(t.as_ref(), seed, &physics),
         OracleSees::Observed {
             demonstrator,
             perception,
@@ -62,40 +63,36 @@ pub fn run(task: &str, seed: u64, sees: OracleSees) -> Result<SceneReport, Scene
             let id = tasks::demonstrator::Demonstrator::load(demonstrator)
                 .map_err(|e| SceneError::Demonstrator(e.to_string()))?
                 .id;
-            let t0 = std::time::Instant::now();
-            match tasks::perception::run_observed_oracle(
-                t.as_ref(),
-                seed,
-                &physics,
-                &id,
-                perception,
-            ) {
-                Ok(run) => run,
-                // From observations, a step the oracle cannot plan is the trial's outcome.
-                Err(e @ tasks::task::TaskError::Oracle { .. }) => {
-                    return Ok(SceneReport {
-                        task: t.id().into(),
-                        seed,
-                        layout_seed: format!("{:#018x}", tasks::layout::trial_seed(t.id(), seed)),
-                        success: false,
-                        stages: t
-                            .stage_names()
-                            .iter()
-                            .map(|n| tasks::success::Stage {
-                                name: (*n).into(),
-                                success: false,
-                            })
-                            .collect(),
-                        failure: Some(tasks::success::FailureLabel::PlanFailed.as_str()),
-                        sim_s: 0.0,
-                        wall_s: t0.elapsed().as_secs_f64(),
-                        observed: true,
-                        plan_error: Some(e.to_string()),
-                    });
-                }
-                Err(e) => return Err(e.into()),
-            }
+            tasks::perception::run_observed_oracle(t.as_ref(), seed, &physics, &id, perception)
         }
+    };
+    let observed = matches!(sees, OracleSees::Observed { .. });
+    let run = match played {
+        Ok(run) => run,
+        // A step the oracle cannot plan (from the truth or from what it observed) is the
+        // trial's outcome, as a method's plan failure is.
+        Err(e @ tasks::task::TaskError::Oracle { .. }) => {
+            return Ok(SceneReport {
+                task: t.id().into(),
+                seed,
+                layout_seed: format!("{:#018x}", tasks::layout::trial_seed(t.id(), seed)),
+                success: false,
+                stages: t
+                    .stage_names()
+                    .iter()
+                    .map(|n| tasks::success::Stage {
+                        name: (*n).into(),
+                        success: false,
+                    })
+                    .collect(),
+                failure: Some(tasks::success::FailureLabel::PlanFailed.as_str()),
+                sim_s: 0.0,
+                wall_s: t0.elapsed().as_secs_f64(),
+                observed,
+                plan_error: Some(e.to_string()),
+            });
+        }
+        Err(e) => return Err(e.into()),
     };
     let Outcome {
         stages,
@@ -111,7 +108,7 @@ pub fn run(task: &str, seed: u64, sees: OracleSees) -> Result<SceneReport, Scene
         failure: failure.map(|f| f.as_str()),
         sim_s: run.sim_s,
         wall_s: run.wall_s,
-        observed: matches!(sees, OracleSees::Observed { .. }),
+        observed,
         plan_error: None,
     })
 }

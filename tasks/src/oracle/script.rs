@@ -109,7 +109,24 @@ pub fn run_script(
                     // The true pose can differ a little from the layout's (the object settled,
                     // or was nudged); if the full chain no longer passes, the grasp alone will do
                     // and the carry finds its own way (straight or joint space).
+                    // No grasp reaches the later targets where the script puts them: try
+                    // them shifted within their steps' slack, as the carries will
+                    // (`Oracle::carry`), before planning the grasp alone.
+                    let shoulder = o
+                        .plan
+                        .link_pose(robot.side(*hand).shoulder)
+                        .translation
+                        .vector;
                     let (psi, turn) = feasible_grasp(robot, *hand, &p, &g, &targets)
+                        .or_else(|| {
+                            shifts(later_slack(&flat, object))
+                                .iter()
+                                .skip(1)
+                                .find_map(|sh| {
+                                    let moved = shift_targets(&targets, &shoulder, *sh);
+                                    feasible_grasp(robot, *hand, &p, &g, &moved)
+                                })
+                        })
                         .or_else(|| feasible_heading(robot, *hand, &p, &g, &[]).map(|h| (h, 0.0)))
                         .ok_or_else(|| OracleError::NoHeading {
                             object: object.clone(),
@@ -191,6 +208,44 @@ pub(super) fn shifts(slack: f64) -> Vec<[f64; 2]> {
     v
 }
 
+/// The least slack of the carries of `object` in `steps` (0 without carries).
+fn later_slack(steps: &[&crate::step::Step], object: &str) -> f64 {
+    steps
+        .iter()
+        .filter_map(|s| match s {
+            crate::step::Step::Carry {
+                object: o, slack, ..
+            } if o == object => Some(*slack),
+            _ => None,
+        })
+        .fold(None, |m: Option<f64>, s| Some(m.map_or(s, |m| m.min(s))))
+        .unwrap_or(0.0)
+}
+
+/// `targets` with each carry target moved by `shift` (towards the arm's `shoulder`, then
+/// across), the way [`Oracle::carry`] shifts a place.
+fn shift_targets(targets: &[Later], shoulder: &Vector3<f64>, shift: [f64; 2]) -> Vec<Later> {
+    targets
+        .iter()
+        .map(|l| match l {
+            Later::At(to) => {
+                let back = (shoulder - to.translation.vector).xy();
+                let back = if back.norm() > 1e-9 {
+                    back.normalize()
+                } else {
+                    nalgebra::Vector2::new(-1.0, 0.0)
+                };
+                let across = nalgebra::Vector2::new(-back.y, back.x);
+                let d = back * shift[0] + across * shift[1];
+                let mut to = *to;
+                to.translation.vector += Vector3::new(d.x, d.y, 0.0);
+                Later::At(to)
+            }
+            other => *other,
+        })
+        .collect()
+}
+
 /// Where a script takes an object after grasping it, in order.
 pub fn later_steps(steps: &[&crate::step::Step], object: &str) -> Vec<Later> {
     use crate::step::Step;
@@ -221,3 +276,47 @@ pub(super) const POUR_TIME: f64 = 2.0;
 
 /// Peak carrying speed of the oracle [m/s] (a calm human pace; the grasp tests carry at 0.31).
 pub const CARRY_SPEED: f64 = 0.25;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::step::Step;
+
+    #[test]
+    fn shifted_targets_move_carries_towards_the_shoulder_and_across_and_keep_pours() {
+        let to = Isometry3::new(Vector3::new(0.5, -0.2, 0.0), Vector3::z() * 0.4);
+        let pour = Later::Pour {
+            mouth: Vector3::new(0.0, 0.0, 0.2),
+            over: nalgebra::Point3::new(0.4, 0.0, 0.1),
+            angle: 1.5,
+        };
+        let shoulder = Vector3::new(0.0, -0.2, 0.4);
+        let moved = shift_targets(&[Later::At(to), pour], &shoulder, [0.02, 0.01]);
+        let Later::At(m) = moved[0] else {
+            panic!("a carry stays a carry")
+        };
+        // Back towards the shoulder is −x here, across (back turned +90°) is −y.
+        let d = m.translation.vector - to.translation.vector;
+        assert!(
+            (d - Vector3::new(-0.02, -0.01, 0.0)).norm() < 1e-12,
+            "{d:?}"
+        );
+        assert_eq!(m.rotation, to.rotation);
+        assert_eq!(moved[1], pour);
+    }
+
+    #[test]
+    fn the_slack_is_the_least_of_the_objects_carries() {
+        let carry = |object: &str, slack| Step::Carry {
+            hand: Side::Right,
+            object: object.into(),
+            to: Isometry3::identity(),
+            lift: 0.1,
+            slack,
+        };
+        let steps = [carry("a", 0.04), carry("b", 0.01), carry("a", 0.03)];
+        let flat: Vec<&Step> = steps.iter().collect();
+        assert_eq!(later_slack(&flat, "a"), 0.03);
+        assert_eq!(later_slack(&flat, "c"), 0.0);
+    }
+}

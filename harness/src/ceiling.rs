@@ -6,7 +6,8 @@
 //! Each scale's directory holds `oracle.csv` (one row per task and trial, in the sweep's
 //! task order, written atomically). With `--resume` its rows are kept and only missing ones
 //! run. An oracle that cannot plan a step from what it observed (a place target out of reach
-//! of the observed grasp, say) is a `plan_failed` trial, as a method's plan failure is.
+//! of the observed grasp, or no reachable grasp heading) is a `plan_failed` trial, as a
+//! method's plan failure is; any other oracle error (an invalid plan: a bug) stops the run.
 
 use crate::atomic::{io, write_atomic};
 use crate::error::RunError;
@@ -14,6 +15,7 @@ use crate::progress::{Progress, Reporter};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
+use tasks::oracle::OracleError;
 use tasks::perception::PerceptionConfig;
 use tasks::success::FailureLabel;
 use tasks::task::TaskError;
@@ -69,7 +71,12 @@ fn trial(run: &CeilingRun, task: &str, trial: u64) -> Result<CeilingRow, RunErro
             plan_error: String::new(),
             sim_s: r.sim_s,
         }),
-        Err(e @ TaskError::Oracle { .. }) => Ok(CeilingRow {
+        Err(
+            e @ TaskError::Oracle {
+                source: OracleError::NoHeading { .. } | OracleError::Reach(_),
+                ..
+            },
+        ) => Ok(CeilingRow {
             task: task.into(),
             demonstrator: run.demonstrator.into(),
             trial,

@@ -69,9 +69,16 @@ pub fn run(task: &str, seed: u64, sees: OracleSees) -> Result<SceneReport, Scene
     let observed = matches!(sees, OracleSees::Observed { .. });
     let run = match played {
         Ok(run) => run,
-        // A step the oracle cannot plan (from the truth or from what it observed) is the
-        // trial's outcome, as a method's plan failure is.
-        Err(e @ tasks::task::TaskError::Oracle { .. }) => {
+        // A step the oracle cannot plan (out of reach, or no reachable grasp heading; from the
+        // truth or from what it observed) is the trial's outcome, as a method's plan failure
+        // is. An invalid plan (a bug) is still an error.
+        Err(
+            e @ tasks::task::TaskError::Oracle {
+                source:
+                    tasks::oracle::OracleError::NoHeading { .. } | tasks::oracle::OracleError::Reach(_),
+                ..
+            },
+        ) => {
             return Ok(SceneReport {
                 task: t.id().into(),
                 seed,

@@ -55,10 +55,11 @@ pub struct Grip {
     pub close_time: f64,
     /// Posture the hand opens to on release.
     pub release: [f64; 6],
-    /// With a distance [m]: at the grasp pose, each digit of the preshape opens (in steps of
-    /// [`CLEARANCE_STEP`]) until it is at least this far from the object's shape, so that
-    /// only the palm meets the object on the approach ([`Oracle::clear_preshape`]). `None`:
-    /// the preshape as given (the opposed grasp's thumb meets the object by design).
+    /// With a distance [m]: at the grasp pose (where the approach ends), each digit of the
+    /// preshape opens (in steps of [`CLEARANCE_STEP`]) until it is at least this far from the
+    /// object's shape ([`Oracle::clear_preshape`]), so that the palm, not a digit, meets the
+    /// object first. The path from the pre-grasp is not checked. `None`: the preshape as given
+    /// (the opposed grasp's thumb meets the object by design).
     pub approach_clearance: Option<f64>,
 }
 
@@ -69,7 +70,9 @@ pub struct Grip {
 /// 105 mm carton's face at the grasp pose, and with a 2–3 mm error it tipped the carton before
 /// the fingers closed (docs/findings.md).
 pub const SIDE_APPROACH_CLEARANCE: f64 = 0.01;
-/// How far a digit opens per step while it is cleared [rad].
+/// How far a digit opens per step while it is cleared [rad]: fine enough that the digit ends
+/// within one step (about 3 mm at the thumb's tip, 6 cm from its pitch axis) of the least
+/// opening that clears, coarse enough to take a few distance queries per grasp.
 pub const CLEARANCE_STEP: f64 = 0.05;
 
 impl Grip {

@@ -384,20 +384,24 @@ impl<'a> Oracle<'a> {
         for (&d, &p) in chain.hand_dofs.iter().zip(posture) {
             q[d] = p;
         }
-        let base = robot.link_pose(&q, chain.hand_base);
+        let poses = kin.fk(&q);
+        let base = poses[chain.hand_base];
         let mut nearest = f64::INFINITY;
         let mut link = chain.fingertips[digit];
         while link != chain.hand_base {
-            let at = g * base.inverse() * robot.link_pose(&q, link);
+            let at = g * base.inverse() * poses[link];
             for (off, prim) in &kin.links()[link].collisions {
                 if let Some(d) = shape.primitive_distance(object, &(at * off), prim) {
                     nearest = nearest.min(d);
                 }
             }
-            match kin.links()[link].parent_joint {
-                Some(j) => link = kin.joints()[j].parent,
-                None => break,
-            }
+            let Some(j) = kin.links()[link].parent_joint else {
+                panic!(
+                    "the {side:?} fingertip link {} does not descend from the hand base",
+                    kin.links()[chain.fingertips[digit]].name
+                );
+            };
+            link = kin.joints()[j].parent;
         }
         nearest
     }

@@ -106,12 +106,13 @@ pub fn run_script(
                     let p = pose(world, object);
                     let g = grip(object);
                     let targets = later_steps(&flat, object);
-                    // The true pose can differ a little from the layout's (the object settled,
-                    // or was nudged); if the full chain no longer passes, the grasp alone will do
-                    // and the carry finds its own way (straight or joint space).
-                    // No grasp reaches the later targets where the script puts them: try
-                    // them shifted within their steps' slack, as the carries will
-                    // (`Oracle::carry`), before planning the grasp alone.
+                    // The true (or observed) pose can differ a little from the layout's (the
+                    // object settled, was nudged, or is seen off). If the full chain no longer
+                    // passes with the later targets where the script puts them, try them
+                    // shifted within their steps' slack, as the carries will (`Oracle::carry`;
+                    // each hand's shift is chosen alone here, while a `Together` carry shares
+                    // one); failing that, the grasp alone will do and the carry finds its own
+                    // way (straight or joint space).
                     let shoulder = o
                         .plan
                         .link_pose(robot.side(*hand).shoulder)

@@ -457,19 +457,10 @@ impl<'a> Oracle<'a> {
                 .link_pose(self.robot.side(side).shoulder)
                 .translation
                 .vector;
-            let back = (shoulder - to.translation.vector).xy();
-            let back = if back.norm() > 1e-9 {
-                back.normalize()
-            } else {
-                nalgebra::Vector2::new(-1.0, 0.0)
-            };
-            let across = nalgebra::Vector2::new(-back.y, back.x);
-            let d = back * shift[0] + across * shift[1];
+            let d = super::script::place_shift(&shoulder, to, shift);
             let carried = carried_hand(&held.hand, &held.object, to, held.turn, held.upright);
             let target = Isometry3::from_parts(
-                Translation3::from(
-                    carried.translation.vector + Vector3::new(d.x, d.y, -PLACE_PRESS),
-                ),
+                Translation3::from(carried.translation.vector + d - Vector3::z() * PLACE_PRESS),
                 carried.rotation,
             );
             let up = Vector3::z() * *lift;

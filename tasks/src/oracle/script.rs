@@ -211,7 +211,7 @@ pub(super) fn shifts(slack: f64) -> Vec<[f64; 2]> {
 
 /// The least slack of the carries of `object` in `steps` (0 without carries).
 fn later_slack(steps: &[&crate::step::Step], object: &str) -> f64 {
-    steps
+    let least = steps
         .iter()
         .filter_map(|s| match s {
             crate::step::Step::Carry {
@@ -219,27 +219,37 @@ fn later_slack(steps: &[&crate::step::Step], object: &str) -> f64 {
             } if o == object => Some(*slack),
             _ => None,
         })
-        .fold(None, |m: Option<f64>, s| Some(m.map_or(s, |m| m.min(s))))
-        .unwrap_or(0.0)
+        .fold(f64::INFINITY, f64::min);
+    if least.is_finite() { least } else { 0.0 }
 }
 
-/// `targets` with each carry target moved by `shift` (towards the arm's `shoulder`, then
-/// across), the way [`Oracle::carry`] shifts a place.
+/// The horizontal move [m] of a place at `to` by `shift` (one of [`shifts`]): `shift[0]`
+/// towards the arm's `shoulder`, `shift[1]` across (that direction turned +90°).
+pub(super) fn place_shift(
+    shoulder: &Vector3<f64>,
+    to: &Isometry3<f64>,
+    shift: [f64; 2],
+) -> Vector3<f64> {
+    let back = (shoulder - to.translation.vector).xy();
+    let back = if back.norm() > 1e-9 {
+        back.normalize()
+    } else {
+        nalgebra::Vector2::new(-1.0, 0.0)
+    };
+    let across = nalgebra::Vector2::new(-back.y, back.x);
+    let d = back * shift[0] + across * shift[1];
+    Vector3::new(d.x, d.y, 0.0)
+}
+
+/// `targets` with each carry target moved by `shift` ([`place_shift`]), as
+/// [`Oracle::carry`] shifts a place.
 fn shift_targets(targets: &[Later], shoulder: &Vector3<f64>, shift: [f64; 2]) -> Vec<Later> {
     targets
         .iter()
         .map(|l| match l {
             Later::At(to) => {
-                let back = (shoulder - to.translation.vector).xy();
-                let back = if back.norm() > 1e-9 {
-                    back.normalize()
-                } else {
-                    nalgebra::Vector2::new(-1.0, 0.0)
-                };
-                let across = nalgebra::Vector2::new(-back.y, back.x);
-                let d = back * shift[0] + across * shift[1];
                 let mut to = *to;
-                to.translation.vector += Vector3::new(d.x, d.y, 0.0);
+                to.translation.vector += place_shift(shoulder, &to, shift);
                 Later::At(to)
             }
             other => *other,

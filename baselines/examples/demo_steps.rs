@@ -3,19 +3,18 @@
 //! objects. `cargo run --release -p baselines --example demo_steps [TASK] [TRIAL]`.
 
 use baselines::segment::segment;
-use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+use tasks::fixture::TrialSetup;
+use tasks::perception::PerceptionConfig;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let trial: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(0);
-    let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
-    let d = tasks::demonstrator::Demonstrator::load("1").expect("built-in demonstrator");
-    for task in tasks::registry::all() {
-        if args.get(1).is_some_and(|t| t != task.id()) {
+    for id in tasks::registry::ids() {
+        if args.get(1).is_some_and(|t| t != id) {
             continue;
         }
-        let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
-        let obs = observe_demo(&demo, trial, &PerceptionConfig::default());
+        let setup = TrialSetup::new(id, trial, &PerceptionConfig::default()).expect("trial");
+        let (task, obs) = (&setup.task, &setup.demo);
         println!(
             "== {} ({} frames at {} Hz)",
             task.id(),
@@ -32,7 +31,7 @@ fn main() {
         for c in obs.contacts() {
             println!("  contact {:?} {} {}..{}", c.hand, c.object, c.start, c.end);
         }
-        let seg = segment(&obs);
+        let seg = segment(obs);
         // The human palm point and grasp point relative to the grasped object's cloud centroid
         // at each reach's end.
         for (h, st) in seg.steps.iter().enumerate() {
@@ -40,7 +39,7 @@ fn main() {
                 scenes::description::Side::Left,
                 scenes::description::Side::Right,
             ][h];
-            let palms = baselines::segment::palm_points(&obs, side);
+            let palms = baselines::segment::palm_points(obs, side);
             for s in st
                 .iter()
                 .filter(|s| s.kind == baselines::segment::StepKind::Reach)
@@ -82,7 +81,7 @@ fn main() {
         }
         for o in 0..obs.objects().len() {
             let sp = baselines::segment::smoothed_speed(
-                &baselines::segment::object_tracks(&obs, o),
+                &baselines::segment::object_tracks(obs, o),
                 obs.rate(),
             );
             let v: Vec<String> = sp
@@ -104,15 +103,7 @@ fn main() {
                 }
             }
         }
-        let layout = task.sample_layout(&robot, trial).expect("layout");
-        let scene = task
-            .build(
-                robot.clone(),
-                scenes::config::PhysicsConfig::default(),
-                &layout,
-            )
-            .expect("scene");
-        let sc = observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::default());
+        let sc = &setup.observed;
         for o in sc.objects() {
             println!(
                 "  scene object {}: {} cloud points, centroid {:?}",

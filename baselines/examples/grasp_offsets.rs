@@ -8,34 +8,19 @@ use baselines::MethodInput;
 use baselines::human_map::hand_frame;
 use baselines::objretarget::{adapt::palm_centre, config::ObjRetargetConfig, retarget};
 use scenes::description::Side;
-use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+use tasks::fixture::TrialSetup;
+use tasks::perception::PerceptionConfig;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let task = tasks::registry::by_id(&args[1]).expect("task");
-    let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
-    let d = tasks::demonstrator::Demonstrator::load("1").expect("demonstrator");
-    let human = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
-    let physics = scenes::config::PhysicsConfig::default();
     // Optional second argument: the trial layout (default: the demo's own layout).
     let trial: u64 = args
         .get(2)
         .map(|t| t.parse().expect("trial"))
         .unwrap_or(tasks::demo::DEMO_TRIAL);
-    let layout = task.sample_layout(&robot, trial).expect("layout");
-    let scene = task
-        .build(robot.clone(), physics.clone(), &layout)
-        .expect("scene");
-    let pc = PerceptionConfig::ideal();
-    let od = observe_demo(&human, 0, &pc);
-    let os = observe_scene(task.as_ref(), &scene, "1", &pc);
-    let input = MethodInput {
-        demo: &od,
-        scene: &os,
-        robot: &robot,
-        control_dt: physics.control_dt(),
-        ablations: &[],
-    };
+    let setup = TrialSetup::new(&args[1], trial, &PerceptionConfig::ideal()).expect("trial");
+    let (robot, od, os) = (&setup.robot, &setup.demo, &setup.observed);
+    let input = MethodInput::of(&setup);
     let r = retarget(&input, &ObjRetargetConfig::default()).expect("retarget");
     let frames = od.frames();
     for &k in &r.holds {

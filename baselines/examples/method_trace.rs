@@ -6,21 +6,12 @@
 //! method_trace METHOD TASK TRIAL`.
 
 use baselines::MethodInput;
-use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+use tasks::fixture::TrialSetup;
+use tasks::perception::{PerceptionConfig, observe_scene};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let method = baselines::by_id(&args[1]).expect("method");
-    let task = tasks::registry::by_id(&args[2]).expect("task");
     let trial: u64 = args[3].parse().expect("trial");
-    let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
-    let d = tasks::demonstrator::Demonstrator::load("1").expect("demonstrator");
-    let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
-    let physics = scenes::config::PhysicsConfig::default();
-    let layout = task.sample_layout(&robot, trial).expect("layout");
-    let mut scene = task
-        .build(robot.clone(), physics.clone(), &layout)
-        .expect("scene");
     let base = || match std::env::var("PERCEPTION") {
         Ok(spec) => PerceptionConfig::load(&spec).unwrap_or_else(|e| panic!("PERCEPTION: {e}")),
         Err(_) if std::env::var("IDEAL").is_ok() => PerceptionConfig::ideal(),
@@ -62,8 +53,14 @@ fn main() {
         Ok(other) => panic!("ZERO_IN: demo or scene, not {other}"),
         Err(_) => (pc.clone(), pc.clone()),
     };
-    let od = observe_demo(&demo, trial, &pd);
+    let setup = TrialSetup::new(&args[2], trial, &pd).expect("trial");
+    let (task, robot, od, demo) = (&setup.task, &setup.robot, &setup.demo, &setup.human);
+    let mut scene = setup.rebuild().expect("scene");
     let os = observe_scene(task.as_ref(), &scene, "1", &ps);
+    let input = MethodInput {
+        scene: &os,
+        ..MethodInput::of(&setup)
+    };
     for e in od.contacts() {
         println!(
             "contact event {:?} {} frames {}..={} (t {:.2}..{:.2})",
@@ -88,15 +85,13 @@ fn main() {
     let ablations: Vec<String> = std::env::var("ABLATE")
         .map(|v| v.split(',').map(str::to_string).collect())
         .unwrap_or_default();
+    let switches: Vec<&str> = ablations.iter().map(String::as_str).collect();
+    let method = baselines::configured(&args[1], &switches)
+        .expect("the method's switches")
+        .expect("method");
     if args[1] == "objretarget" {
         let r = baselines::objretarget::retarget(
-            &MethodInput {
-                demo: &od,
-                scene: &os,
-                robot: &robot,
-                control_dt: physics.control_dt(),
-                ablations: &ablations,
-            },
+            &input,
             &baselines::objretarget::config::ObjRetargetConfig::with_ablations(&ablations)
                 .expect("ablations"),
         )
@@ -108,15 +103,7 @@ fn main() {
             r.approach_route.len()
         );
     }
-    let out = method
-        .plan(&MethodInput {
-            demo: &od,
-            scene: &os,
-            robot: &robot,
-            control_dt: physics.control_dt(),
-            ablations: &ablations,
-        })
-        .expect("plan");
+    let out = method.plan(&input).expect("plan");
     let palm =
         |q: &[f64], s: scenes::description::Side| robot.link_position(q, robot.side(s).palm_center);
     for p in &out.plan.phases {

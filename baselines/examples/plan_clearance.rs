@@ -9,37 +9,21 @@
 use baselines::MethodInput;
 use scenes::description::Side;
 use scenes::world::ShapeQuery;
-use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+use tasks::fixture::TrialSetup;
+use tasks::perception::PerceptionConfig;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let method = baselines::by_id(&args[1]).expect("method");
-    let task = tasks::registry::by_id(&args[2]).expect("task");
     let trial: u64 = args[3].parse().expect("trial");
-    let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
-    let d = tasks::demonstrator::Demonstrator::load("1").expect("demonstrator");
-    let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
-    let physics = scenes::config::PhysicsConfig::default();
-    let layout = task.sample_layout(&robot, trial).expect("layout");
-    let scene = task
-        .build(robot.clone(), physics.clone(), &layout)
-        .expect("scene");
     let pc = if std::env::var("IDEAL").is_ok() {
         PerceptionConfig::ideal()
     } else {
         PerceptionConfig::default()
     };
-    let od = observe_demo(&demo, trial, &pc);
-    let os = observe_scene(task.as_ref(), &scene, "1", &pc);
-    let out = method
-        .plan(&MethodInput {
-            demo: &od,
-            scene: &os,
-            robot: &robot,
-            control_dt: physics.control_dt(),
-            ablations: &[],
-        })
-        .expect("plan");
+    let setup = TrialSetup::new(&args[2], trial, &pc).expect("trial");
+    let (robot, os) = (&setup.robot, &setup.observed);
+    let out = method.plan(&MethodInput::of(&setup)).expect("plan");
     let objects: Vec<(String, nalgebra::Isometry3<f64>, ShapeQuery)> = os
         .objects()
         .iter()

@@ -4,27 +4,17 @@
 //! `cargo run --release -p baselines --example registration_check [TRIAL]`.
 
 use baselines::registration::{RegistrationParams, register};
-use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+use tasks::fixture::TrialSetup;
+use tasks::perception::PerceptionConfig;
 
 fn main() {
     let trial: u64 = std::env::args()
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(0);
-    let robot = std::sync::Arc::new(scenes::robot::RobotModel::project_default());
-    let d = tasks::demonstrator::Demonstrator::load("1").expect("demonstrator");
-    for task in tasks::registry::all() {
-        let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).expect("demo");
-        let od = observe_demo(&demo, trial, &PerceptionConfig::default());
-        let layout = task.sample_layout(&robot, trial).expect("layout");
-        let scene = task
-            .build(
-                robot.clone(),
-                scenes::config::PhysicsConfig::default(),
-                &layout,
-            )
-            .expect("scene");
-        let os = observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::default());
+    for id in tasks::registry::ids() {
+        let setup = TrialSetup::new(id, trial, &PerceptionConfig::default()).expect("trial");
+        let (task, od, os) = (&setup.task, &setup.demo, &setup.observed);
         for o in od.objects() {
             let Some(s) = os.object(o.name()) else {
                 continue;

@@ -41,12 +41,10 @@ impl Retargeter for Direct {
         let frames = demo.frames();
         if frames.is_empty() {
             return Err(MethodError::Missing {
-                method: "direct",
                 what: "frames".into(),
             });
         }
         let map = ArmMap::new(demo, robot).ok_or_else(|| MethodError::Missing {
-            method: "direct",
             what: "arm keypoints".into(),
         })?;
         let (lo, hi) = robot.kinematics.dof_limits();

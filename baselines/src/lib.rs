@@ -23,6 +23,6 @@ pub mod solver;
 pub mod timeline;
 pub mod vector_hand;
 
-pub use registry::{all, by_id, ids};
-pub use retargeter::{MethodError, MethodInput, MethodOutput, Reference, Retargeter};
+pub use registry::{all, by_id, configured, ids};
+pub use retargeter::{MethodError, MethodInput, MethodOutput, Reference, Retargeter, Switch};
 pub use tasks;

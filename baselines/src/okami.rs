@@ -64,7 +64,7 @@
 use crate::diff_ik::{ArmTarget, DiffIk, DiffIkParams};
 use crate::human_map::{ArmMap, hand_frame};
 use crate::priority_ik::{IkResidual, Relaxation, relax};
-use crate::retargeter::{MethodError, MethodInput, MethodOutput, Retargeter};
+use crate::retargeter::{MethodError, MethodInput, MethodOutput, Retargeter, Switch};
 use crate::segment::{Segmentation, Step, StepKind, palm_points, segment};
 use crate::timeline::{Timeline, above_floor};
 use crate::vector_hand::{
@@ -342,10 +342,7 @@ pub(crate) fn demo_centroids(demo: &ObservedDemo) -> Vec<Vec<Option<Point3<f64>>
 }
 
 fn missing(what: String) -> MethodError {
-    MethodError::Missing {
-        method: "okami",
-        what,
-    }
+    MethodError::Missing { what }
 }
 
 impl Okami {
@@ -399,19 +396,36 @@ impl Retargeter for Okami {
         "okami"
     }
 
-    fn ablations(&self) -> &'static [&'static str] {
-        &["no-remap", "dex-scale"]
+    fn label(&self) -> &'static str {
+        "OKAMI"
+    }
+
+    fn switches(&self) -> &'static [Switch] {
+        &[
+            Switch {
+                id: "no-remap",
+                what: "its finger band re-mapping",
+            },
+            Switch {
+                id: "dex-scale",
+                what: "its Inspire finger scale: dex-retargeting's 1.15 instead",
+            },
+        ]
+    }
+
+    fn set_switches(&mut self, switches: &[&str]) -> Result<(), String> {
+        for s in switches {
+            match *s {
+                "no-remap" => self.params.remap = false,
+                "dex-scale" => self.params.finger_scale = [DEX_RETARGETING_INSPIRE_SCALE; 2],
+                other => return Err(format!("okami declares no switch '{other}'")),
+            }
+        }
+        Ok(())
     }
 
     fn plan(&self, input: &MethodInput) -> Result<MethodOutput, MethodError> {
-        let mut me = self.clone();
-        if input.ablations.iter().any(|a| a == "no-remap") {
-            me.params.remap = false;
-        }
-        if input.ablations.iter().any(|a| a == "dex-scale") {
-            me.params.finger_scale = [DEX_RETARGETING_INSPIRE_SCALE; 2];
-        }
-        me.plan_with(input)
+        self.plan_with(input)
     }
 }
 
@@ -648,10 +662,7 @@ impl Okami {
         let (plan, reference) = tl.finish();
         reference
             .validate()
-            .map_err(|detail| MethodError::Reference {
-                method: "okami",
-                detail,
-            })?;
+            .map_err(|detail| MethodError::Reference { detail })?;
         Ok(MethodOutput {
             plan,
             reference,

@@ -139,10 +139,7 @@ struct Grasp {
 }
 
 fn fail(what: String) -> MethodError {
-    MethodError::Missing {
-        method: "orion",
-        what,
-    }
+    MethodError::Missing { what }
 }
 
 impl Orion {
@@ -166,7 +163,6 @@ impl Orion {
         register(&src, &dst, &self.registration)
             .map(|r| r.transform)
             .ok_or_else(|| MethodError::Registration {
-                method: "orion",
                 object: name.into(),
                 detail: format!(
                     "{} demo and {} scene points gave no registration",
@@ -335,6 +331,10 @@ impl Retargeter for Orion {
         "orion"
     }
 
+    fn label(&self) -> &'static str {
+        "ORION"
+    }
+
     fn plan(&self, input: &MethodInput) -> Result<MethodOutput, MethodError> {
         let demo = input.demo;
         let robot = input.robot;
@@ -406,7 +406,6 @@ impl Retargeter for Orion {
             let sol = relax(ROTATION_WEIGHT, &relaxation, pose_ik);
             if sol.position_error > IK_POSITION || sol.rotation_error > IK_ROTATION {
                 return Err(MethodError::Ik {
-                    method: "orion",
                     frame,
                     side: Side::BOTH[h],
                     detail: format!(
@@ -523,10 +522,7 @@ impl Retargeter for Orion {
         let (plan, reference) = tl.finish();
         reference
             .validate()
-            .map_err(|detail| MethodError::Reference {
-                method: "orion",
-                detail,
-            })?;
+            .map_err(|detail| MethodError::Reference { detail })?;
         Ok(MethodOutput {
             plan,
             reference,

@@ -1,16 +1,54 @@
 //! The method registry: every retargeting method the CLI, `objr paper` and the reports know.
-//! Adding a method is its file, its `pub mod` line in `lib.rs` and one line in [`all`].
+//!
+//! The built-in methods are [`BUILTIN`]. A method of your own is registered in one of two
+//! ways:
+//! - in your own binary, without touching this crate: [`install`] it before the CLI runs
+//!   (`harness::cli::main_with`, shown by `harness/examples/own_method.rs`);
+//! - in this crate: its file under `src/` and one line in [`BUILTIN`] (plus its `pub mod`).
+//!
+//! Each lookup makes a fresh value, so the switches a run sets on one
+//! ([`Retargeter::set_switches`]) never reach another.
 
 use crate::retargeter::Retargeter;
+use std::sync::OnceLock;
 
-/// Every registered method (add yours here).
+/// Makes a fresh method value.
+pub type Factory = fn() -> Box<dyn Retargeter>;
+
+/// The built-in methods, in the registry's order.
+pub const BUILTIN: [Factory; 4] = [
+    || Box::new(crate::direct::Direct),
+    || Box::new(crate::objretarget::ObjRetarget::default()),
+    || Box::new(crate::okami::Okami::default()),
+    || Box::new(crate::orion::Orion::default()),
+];
+
+static REGISTRY: OnceLock<Vec<Factory>> = OnceLock::new();
+
+fn factories() -> &'static [Factory] {
+    REGISTRY.get_or_init(|| BUILTIN.to_vec())
+}
+
+/// Adds `extra` after the built-in methods, for the rest of the process. Call it once, before
+/// anything looks a method up; an id that is already registered, or a second call, is an
+/// error that says which.
+pub fn install(extra: &[Factory]) -> Result<(), String> {
+    let mut all = BUILTIN.to_vec();
+    for f in extra {
+        let id = f().id();
+        if all.iter().any(|g| g().id() == id) {
+            return Err(format!("method '{id}' is registered twice"));
+        }
+        all.push(*f);
+    }
+    REGISTRY
+        .set(all)
+        .map_err(|_| "the method registry was already in use; install methods first".into())
+}
+
+/// Every registered method, fresh.
 pub fn all() -> Vec<Box<dyn Retargeter>> {
-    vec![
-        Box::new(crate::direct::Direct),
-        Box::new(crate::objretarget::ObjRetarget::default()),
-        Box::new(crate::okami::Okami::default()),
-        Box::new(crate::orion::Orion::default()),
-    ]
+    factories().iter().map(|f| f()).collect()
 }
 
 /// The ids of every registered method.
@@ -18,7 +56,43 @@ pub fn ids() -> Vec<&'static str> {
     all().iter().map(|m| m.id()).collect()
 }
 
-/// The registered method with this id.
+/// A fresh value of the registered method with this id.
 pub fn by_id(id: &str) -> Option<Box<dyn Retargeter>> {
     all().into_iter().find(|m| m.id() == id)
+}
+
+/// The registered method with this id and these switches set (`Ok(None)`: no such method; an
+/// error: a switch it does not take).
+pub fn configured(id: &str, switches: &[&str]) -> Result<Option<Box<dyn Retargeter>>, String> {
+    match by_id(id) {
+        None => Ok(None),
+        Some(mut m) => {
+            m.set_switches(switches)?;
+            Ok(Some(m))
+        }
+    }
+}
+
+/// A method's label in the tables: its own, or the id itself if no such method is registered.
+pub fn label(id: &str) -> String {
+    by_id(id).map_or_else(|| id.to_string(), |m| m.label().to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ids_are_unique_and_switches_are_checked() {
+        let ids = ids();
+        let mut sorted = ids.clone();
+        sorted.sort();
+        sorted.dedup();
+        assert_eq!(sorted.len(), ids.len(), "{ids:?}");
+        assert!(configured("okami", &["no-remap"]).unwrap().is_some());
+        assert!(configured("direct", &["no-remap"]).is_err());
+        assert!(configured("nope", &[]).unwrap().is_none());
+        assert_eq!(label("okami"), "OKAMI");
+        assert_eq!(label("mine"), "mine");
+    }
 }

@@ -1,6 +1,8 @@
-//! The [`Retargeter`] trait every method implements, what it is given ([`MethodInput`]: only
-//! observations, never the trial's world) and what it returns ([`MethodOutput`]: a robot plan
-//! and the reference it was asked to follow, for the metrics), and the method registry.
+//! The [`Retargeter`] trait every method implements: what it says of itself (its id, its
+//! label in the tables and the [`Switch`]es it declares), what it is given ([`MethodInput`]:
+//! only observations, never the trial's world) and what it returns ([`MethodOutput`]: a robot
+//! plan and the reference it was asked to follow, for the metrics). The registry is
+//! [`crate::registry`].
 
 use nalgebra::{Isometry3, Point3};
 use scenes::robot::RobotModel;
@@ -8,14 +10,24 @@ use tasks::perception::{ObservedDemo, ObservedScene};
 
 /// What a method sees: the observed demonstration, the observed trial scene, the robot model
 /// and the control period its plan must use. Nothing here can reach the trial's true state.
+/// (The run's switches are set on the method itself, [`Retargeter::set_switches`].)
 pub struct MethodInput<'a> {
     pub demo: &'a ObservedDemo,
     pub scene: &'a ObservedScene,
     pub robot: &'a RobotModel,
     pub control_dt: f64,
-    /// Ablation switches the run asked for (ids as in the CLI); methods ignore unknown ones
-    /// only if they document it.
-    pub ablations: &'a [String],
+}
+
+impl<'a> MethodInput<'a> {
+    /// What a method is given in a trial set up by [`tasks::fixture::TrialSetup`].
+    pub fn of(setup: &'a tasks::fixture::TrialSetup) -> Self {
+        Self {
+            demo: &setup.demo,
+            scene: &setup.observed,
+            robot: &setup.robot,
+            control_dt: setup.control_dt(),
+        }
+    }
 }
 
 /// The reference a method was asked to follow, one sample per demonstration frame it used:
@@ -100,40 +112,62 @@ pub fn approach_and_follow(
     }
 }
 
-/// Why a method produced no plan (a labelled trial outcome, not a harness error).
+/// Why a method produced no plan (a labelled trial outcome, not a harness error). The
+/// harness writes it to `trials.csv` `plan_error` after the method's id ("okami: …"), so a
+/// method's errors do not name it themselves.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum MethodError {
-    #[error("{method}: inverse kinematics failed at demo frame {frame} ({side:?} arm): {detail}")]
+    #[error("inverse kinematics failed at demo frame {frame} ({side:?} arm): {detail}")]
     Ik {
-        method: &'static str,
         frame: usize,
         side: scenes::description::Side,
         detail: String,
     },
-    #[error("{method}: the observation has no {what}")]
-    Missing { method: &'static str, what: String },
+    #[error("the observation has no {what}")]
+    Missing { what: String },
     /// The demo and scene clouds of an object could not be registered (ORION's "missed
     /// tracking").
-    #[error("{method}: registration of '{object}' failed: {detail}")]
-    Registration {
-        method: &'static str,
-        object: String,
-        detail: String,
-    },
-    #[error("{method}: invalid reference: {detail}")]
-    Reference {
-        method: &'static str,
-        detail: String,
-    },
+    #[error("registration of '{object}' failed: {detail}")]
+    Registration { object: String, detail: String },
+    #[error("invalid reference: {detail}")]
+    Reference { detail: String },
 }
 
-/// A retargeting method.
+/// A switch a method declares for `objr run --ablate`: its id and what turning it on takes
+/// out of the method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Switch {
+    pub id: &'static str,
+    pub what: &'static str,
+}
+
+/// The ids of these switches, in order.
+pub fn switch_ids(switches: &[Switch]) -> Vec<&'static str> {
+    switches.iter().map(|s| s.id).collect()
+}
+
+/// A retargeting method. Its configuration lives on the value: the registry makes a fresh
+/// one, the harness sets the run's switches on it once ([`set_switches`](Self::set_switches)),
+/// then asks it for plans.
 pub trait Retargeter: Send + Sync {
     /// Its id in the CLI and `trials.csv`.
     fn id(&self) -> &'static str;
-    /// The ablation switches it understands.
-    fn ablations(&self) -> &'static [&'static str] {
+    /// Its name in the tables and reports (default: its id).
+    fn label(&self) -> &'static str {
+        self.id()
+    }
+    /// The switches it declares for `--ablate` (default: none).
+    fn switches(&self) -> &'static [Switch] {
         &[]
+    }
+    /// Sets the switches of the run's variant: each is one of [`switches`](Self::switches)
+    /// (the harness checks that before), sorted; none is the full method. Called once, before
+    /// any plan. The default accepts no switch.
+    fn set_switches(&mut self, switches: &[&str]) -> Result<(), String> {
+        match switches.first() {
+            None => Ok(()),
+            Some(s) => Err(format!("{} declares no switch '{s}'", self.id())),
+        }
     }
     /// Turns the observations into a robot plan.
     fn plan(&self, input: &MethodInput) -> Result<MethodOutput, MethodError>;

@@ -9,46 +9,25 @@ use baselines::objretarget::{ObjRetarget, config::ObjRetargetConfig, retarget};
 use baselines::{MethodInput, Retargeter};
 use scenes::description::Side;
 use scenes::robot::RobotModel;
-use std::sync::Arc;
-use tasks::perception::{
-    ObservedDemo, ObservedScene, PerceptionConfig, observe_demo, observe_scene,
-};
+use tasks::fixture::TrialSetup;
+use tasks::perception::PerceptionConfig;
 
-struct Setup {
-    robot: Arc<RobotModel>,
-    demo: ObservedDemo,
-    scene: ObservedScene,
-    dt: f64,
-}
+type Setup = TrialSetup;
 
+/// The task's trial at the demonstration's own layout, seen without noise.
 fn setup(task_id: &str) -> Setup {
-    let task = tasks::registry::by_id(task_id).unwrap();
-    let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
-    let robot = Arc::new(RobotModel::project_default());
-    let physics = scenes::config::PhysicsConfig::default();
-    let human = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
-    let pc = PerceptionConfig::ideal();
-    let demo = observe_demo(&human, 0, &pc);
-    // The demonstration's own layout (demo seed 0).
-    let layout = task.sample_layout(&robot, tasks::demo::DEMO_TRIAL).unwrap();
-    let built = task.build(robot.clone(), physics.clone(), &layout).unwrap();
-    let scene = observe_scene(task.as_ref(), &built, "1", &pc);
-    Setup {
-        robot,
-        demo,
-        scene,
-        dt: physics.control_dt(),
-    }
+    TrialSetup::new(task_id, tasks::demo::DEMO_TRIAL, &PerceptionConfig::ideal()).unwrap()
 }
 
-fn input<'a>(s: &'a Setup, ablations: &'a [String]) -> MethodInput<'a> {
-    MethodInput {
-        demo: &s.demo,
-        scene: &s.scene,
-        robot: &s.robot,
-        control_dt: s.dt,
-        ablations,
-    }
+fn input(s: &Setup) -> MethodInput<'_> {
+    MethodInput::of(s)
+}
+
+/// ObjRetarget's plan of the setup with these switches set.
+fn plan_with(s: &Setup, switches: &[&str]) -> scenes::executor::RobotPlan {
+    let mut m = ObjRetarget::default();
+    m.set_switches(switches).unwrap();
+    m.plan(&input(s)).unwrap().plan
 }
 
 /// Tolerance of the wrist tracking on the demo layout: mean hand-base position error below
@@ -58,8 +37,7 @@ fn input<'a>(s: &'a Setup, ablations: &'a [String]) -> MethodInput<'a> {
 #[test]
 fn wrist_tracks_the_adapted_reference_on_the_demo_layout() {
     let s = setup("pour_water");
-    let none: Vec<String> = vec![];
-    let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+    let r = retarget(&input(&s), &ObjRetargetConfig::default()).unwrap();
     let c = s.robot.side(Side::Right);
     let mut errs: Vec<f64> = r
         .frames
@@ -91,8 +69,7 @@ fn wrist_tracks_the_adapted_reference_on_the_demo_layout() {
 fn wrist_reaches_the_reference_at_the_grasp_and_release() {
     for task in ["soft_place", "fruit_place"] {
         let s = setup(task);
-        let none: Vec<String> = vec![];
-        let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+        let r = retarget(&input(&s), &ObjRetargetConfig::default()).unwrap();
         let c = s.robot.side(Side::Right);
         assert!(!r.holds.is_empty(), "the demonstration carries an object");
         for &k in &r.holds {
@@ -112,13 +89,12 @@ fn wrist_reaches_the_reference_at_the_grasp_and_release() {
 #[test]
 fn grip_closure_only_closes_held_fingers() {
     let s = setup("fruit_place");
-    let none: Vec<String> = vec![];
-    let with = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+    let with = retarget(&input(&s), &ObjRetargetConfig::default()).unwrap();
     let off = ObjRetargetConfig {
         grip_closure: false,
         ..ObjRetargetConfig::default()
     };
-    let without = retarget(&input(&s, &none), &off).unwrap();
+    let without = retarget(&input(&s), &off).unwrap();
     let c = s.robot.side(Side::Right);
     let mut closed_more = 0;
     for (a, b) in with.frames.iter().zip(&without.frames) {
@@ -144,18 +120,12 @@ fn completes_on_the_demo_layout(task_id: &str) {
 
 /// ObjRetarget's plan for the noise-free demonstration, played on the demo's own layout.
 fn play_on_the_demo_layout(task_id: &str) -> tasks::success::Outcome {
-    let task = tasks::registry::by_id(task_id).unwrap();
     let s = setup(task_id);
-    let none: Vec<String> = vec![];
-    let out = ObjRetarget::default().plan(&input(&s, &none)).unwrap();
-    let physics = scenes::config::PhysicsConfig::default();
-    let layout = task
-        .sample_layout(&s.robot, tasks::demo::DEMO_TRIAL)
-        .unwrap();
-    let mut scene = task.build(s.robot.clone(), physics, &layout).unwrap();
-    let log = tasks::task::play(task.as_ref(), &mut scene, &out.plan).unwrap();
+    let out = ObjRetarget::default().plan(&input(&s)).unwrap();
+    let mut scene = s.rebuild().unwrap();
+    let log = tasks::task::play(s.task.as_ref(), &mut scene, &out.plan).unwrap();
     assert_eq!(log.health, None);
-    task.evaluate(&scene, &log)
+    s.task.evaluate(&scene, &log)
 }
 
 /// sequential_place's hand base once landed on the tray's near rim and the first carton,
@@ -218,8 +188,7 @@ fn completes_bimanual_place_on_the_demo_layout() {
 fn the_grasp_hold_is_where_the_lift_begins() {
     use baselines::objretarget::config::LIFT_MOTION;
     let s = setup("fruit_place");
-    let none: Vec<String> = vec![];
-    let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+    let r = retarget(&input(&s), &ObjRetargetConfig::default()).unwrap();
     let mango = s
         .demo
         .objects()
@@ -257,9 +226,8 @@ fn the_grasp_hold_is_where_the_lift_begins() {
 /// lifted.
 #[test]
 fn the_table_clearance_counts_only_the_palm_inside_a_contact_event() {
-    let none: Vec<String> = vec![];
     let s = setup("bimanual_place");
-    let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+    let r = retarget(&input(&s), &ObjRetargetConfig::default()).unwrap();
     let right = s
         .demo
         .contacts()
@@ -296,7 +264,7 @@ fn the_table_clearance_counts_only_the_palm_inside_a_contact_event() {
     );
     // Outside contact the fingertips still count: drawer_close's resting hand is lifted.
     let s = setup("drawer_close");
-    let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+    let r = retarget(&input(&s), &ObjRetargetConfig::default()).unwrap();
     let first = s.demo.contacts().iter().map(|e| e.start).min().unwrap();
     let rest = (0..first).map(|k| r.lift[1][k]).fold(0.0, f64::max);
     assert!(
@@ -326,8 +294,7 @@ fn arm_low(robot: &RobotModel, side: Side, q: &[f64]) -> f64 {
 #[test]
 fn approach_keeps_the_arms_up_and_joins_where_the_arm_tracks() {
     let s = setup("soft_place");
-    let none: Vec<String> = vec![];
-    let inp = input(&s, &none);
+    let inp = input(&s);
     let r = retarget(&inp, &ObjRetargetConfig::default()).unwrap();
     assert!(
         !r.approach_route.is_empty(),
@@ -376,8 +343,7 @@ fn approach_descends_onto_the_join_frame() {
         ("bimanual_place", &[Side::Right][..]),
     ] {
         let s = setup(task);
-        let none: Vec<String> = vec![];
-        let r = retarget(&input(&s, &none), &ObjRetargetConfig::default()).unwrap();
+        let r = retarget(&input(&s), &ObjRetargetConfig::default()).unwrap();
         for &side in sides {
             let c = s.robot.side(side);
             let first = s.robot.link_position(&r.frames[r.start], c.hand_base);
@@ -390,7 +356,7 @@ fn approach_descends_onto_the_join_frame() {
             );
         }
         // The plan passes through the waypoint.
-        let out = ObjRetarget::default().plan(&input(&s, &none)).unwrap();
+        let out = ObjRetarget::default().plan(&input(&s)).unwrap();
         assert!(out.plan.targets.iter().any(|q| q == &r.approach_via));
     }
 }
@@ -398,10 +364,9 @@ fn approach_descends_onto_the_join_frame() {
 #[test]
 fn plan_respects_limits_and_rated_speeds_and_is_deterministic() {
     let s = setup("fruit_place");
-    let none: Vec<String> = vec![];
     let m = ObjRetarget::default();
-    let a = m.plan(&input(&s, &none)).unwrap();
-    let b = m.plan(&input(&s, &none)).unwrap();
+    let a = m.plan(&input(&s)).unwrap();
+    let b = m.plan(&input(&s)).unwrap();
     assert_eq!(a, b, "same input, same plan");
     a.reference.validate().unwrap();
     let kin = &s.robot.kinematics;
@@ -413,7 +378,7 @@ fn plan_respects_limits_and_rated_speeds_and_is_deterministic() {
     }
     for w in a.plan.targets.windows(2) {
         for (d, (a, b)) in w[0].iter().zip(&w[1]).enumerate() {
-            let v = (b - a).abs() / s.dt;
+            let v = (b - a).abs() / s.control_dt();
             assert!(
                 v <= kin.dof_joint(d).velocity * 1.0001,
                 "dof {d}: {v} rad/s"
@@ -430,8 +395,7 @@ fn plan_respects_limits_and_rated_speeds_and_is_deterministic() {
 #[test]
 fn hold_hand_speed_scales_the_holds() {
     let s = setup("fruit_place");
-    let none: Vec<String> = vec![];
-    let inp = input(&s, &none);
+    let inp = input(&s);
     let mut r = retarget(&inp, &ObjRetargetConfig::default()).unwrap();
     assert!(!r.holds.is_empty());
     let mut ticks = |speed: f64| {
@@ -456,8 +420,7 @@ fn hold_hand_speed_scales_the_holds() {
 #[test]
 fn reference_times_are_when_the_plan_is_at_the_frame() {
     let s = setup("fruit_place");
-    let none: Vec<String> = vec![];
-    let inp = input(&s, &none);
+    let inp = input(&s);
     let r = retarget(&inp, &ObjRetargetConfig::default()).unwrap();
     assert!(!r.holds.is_empty(), "fruit_place's carry has holds");
     // On its demo layout the right arm's branch cannot take the resting pose: the plan joins
@@ -478,7 +441,7 @@ fn reference_times_are_when_the_plan_is_at_the_frame() {
         .fold(0.0, f64::max);
     let joined = out.reference.times[r.start];
     assert!(
-        (joined - follow as f64 * s.dt).abs() < 1e-9,
+        (joined - follow as f64 * s.control_dt()).abs() < 1e-9,
         "sampled when the follow begins"
     );
     for (k, &tau) in out.reference.times.iter().enumerate() {
@@ -487,7 +450,7 @@ fn reference_times_are_when_the_plan_is_at_the_frame() {
             assert_eq!(tau, joined, "frame {k} before the join frame {}", r.start);
             continue;
         }
-        let tick = ((tau / s.dt).round() as usize).min(t.len() - 1);
+        let tick = ((tau / s.control_dt()).round() as usize).min(t.len() - 1);
         for &d in &arms {
             let e = (t[tick][d] - r.frames[k][d]).abs();
             assert!(
@@ -503,13 +466,10 @@ fn reference_times_are_when_the_plan_is_at_the_frame() {
 #[test]
 fn every_ablation_switch_changes_the_plan() {
     let s = setup("fruit_place");
-    let m = ObjRetarget::default();
-    let plan = |abl: &[&str]| {
-        let v: Vec<String> = abl.iter().map(|x| x.to_string()).collect();
-        m.plan(&input(&s, &v)).unwrap().plan
-    };
+    let plan = |abl: &[&str]| plan_with(&s, abl);
     let full = plan(&[]);
     let mut seen = vec![full.clone()];
+    let mut tested = vec![];
     for sw in [
         &["arm-init"][..],
         &["hand-init"],
@@ -526,45 +486,43 @@ fn every_ablation_switch_changes_the_plan() {
             assert_ne!(&p, other, "{sw:?} gives a plan another variant gave");
         }
         seen.push(p);
+        tested.extend_from_slice(sw);
     }
-    // Switches of other methods are ignored.
-    assert_eq!(plan(&["some-other-switch"]), full);
+    // A switch ObjRetarget does not declare is refused.
+    let e = ObjRetarget::default()
+        .set_switches(&["some-other-switch"])
+        .unwrap_err();
+    assert!(e.contains("'some-other-switch'"), "{e}");
     // The palm clearance has nothing to clear on fruit_place's demo layout (the mango is
     // grasped from above, the palm clear of it): on sequential_place it changes the plan.
+    // The place clearance: sequential_place's carrying hand meets the tray's rim. The release
+    // opening: pour_water's retargeted hand is more closed than its preshape after the release
+    // (see `release_opening_keeps_the_hand_as_open_as_the_preshape_after_the_release`). The
+    // table clearance: fruit_place's plan keeps its arm above the table without it (the same
+    // plan either way); drawer_close's push does not (see
+    // `table_clearance_keeps_the_planned_arm_above_the_table`).
     let seq = setup("sequential_place");
-    let v = vec!["palm-clearance".to_string()];
-    let none: Vec<String> = vec![];
-    assert_ne!(
-        m.plan(&input(&seq, &v)).unwrap().plan,
-        m.plan(&input(&seq, &none)).unwrap().plan,
-        "palm-clearance changes sequential_place's plan"
-    );
-    // The place clearance: sequential_place's carrying hand meets the tray's rim.
-    let v = vec!["place-clearance".to_string()];
-    assert_ne!(
-        m.plan(&input(&seq, &v)).unwrap().plan,
-        m.plan(&input(&seq, &none)).unwrap().plan,
-        "place-clearance changes sequential_place's plan"
-    );
-    // The release opening: pour_water's retargeted hand is more closed than its preshape
-    // after the release (see `release_opening_keeps_the_hand_as_open_as_the_preshape_after_the_release`).
     let pour = setup("pour_water");
-    let v = vec!["release-opening".to_string()];
-    assert_ne!(
-        m.plan(&input(&pour, &v)).unwrap().plan,
-        m.plan(&input(&pour, &none)).unwrap().plan,
-        "release-opening changes pour_water's plan"
-    );
-    // The table clearance: fruit_place's plan keeps its arm above the table without it (the
-    // same plan either way); drawer_close's push does not (see `table_clearance_keeps_the_planned_arm_above_the_table`).
     let drawer = setup("drawer_close");
-    let v = vec!["table-clearance".to_string()];
-    assert_ne!(
-        m.plan(&input(&drawer, &v)).unwrap().plan,
-        m.plan(&input(&drawer, &none)).unwrap().plan,
-        "table-clearance changes drawer_close's plan"
-    );
-    assert_eq!(m.ablations(), baselines::objretarget::config::ABLATIONS);
+    for (setup, sw) in [
+        (&seq, "palm-clearance"),
+        (&seq, "place-clearance"),
+        (&pour, "release-opening"),
+        (&drawer, "table-clearance"),
+    ] {
+        assert_ne!(
+            plan_with(setup, &[sw]),
+            plan_with(setup, &[]),
+            "{sw} changes the plan"
+        );
+        tested.push(sw);
+    }
+    // Every switch ObjRetarget declares is tested above.
+    tested.sort();
+    tested.dedup();
+    let mut declared = baselines::retargeter::switch_ids(ObjRetarget::default().switches());
+    declared.sort();
+    assert_eq!(tested, declared);
 }
 
 /// The hand base's collision shapes (palm box, wrist) placed for a palm-centre pose.
@@ -620,8 +578,8 @@ fn palm_clearance_keeps_the_robot_palm_off_the_objects() {
     let s = setup("sequential_place");
     let map = baselines::human_map::ArmMap::new(&s.demo, &s.robot).unwrap();
     // The place clearance (tested below) off: it moves the carrying hand near the tray.
-    let on = adapt(&s.demo, &s.scene, &s.robot, &map, true, false).unwrap();
-    let off = adapt(&s.demo, &s.scene, &s.robot, &map, false, false).unwrap();
+    let on = adapt(&s.demo, &s.observed, &s.robot, &map, true, false).unwrap();
+    let off = adapt(&s.demo, &s.observed, &s.robot, &map, false, false).unwrap();
     let events: Vec<_> = s
         .demo
         .contacts()
@@ -686,8 +644,8 @@ fn place_clearance_moves_the_carrying_hand_base_off_the_tray() {
     use baselines::objretarget::config::{PLACE_SHIFT_MAX, PLACE_SHIFT_SPEED};
     let s = setup("sequential_place");
     let map = baselines::human_map::ArmMap::new(&s.demo, &s.robot).unwrap();
-    let on = adapt(&s.demo, &s.scene, &s.robot, &map, true, true).unwrap();
-    let off = adapt(&s.demo, &s.scene, &s.robot, &map, true, false).unwrap();
+    let on = adapt(&s.demo, &s.observed, &s.robot, &map, true, true).unwrap();
+    let off = adapt(&s.demo, &s.observed, &s.robot, &map, true, false).unwrap();
     let tray = s
         .demo
         .objects()
@@ -762,7 +720,7 @@ fn place_clearance_moves_the_carrying_hand_base_off_the_tray() {
 #[test]
 fn approach_clearance_keeps_the_fingers_out_of_the_object_before_the_grasp() {
     let s = setup("pour_water");
-    let bottle = s.scene.object("bottle").unwrap();
+    let bottle = s.observed.object("bottle").unwrap();
     let i = s.demo.object_index("bottle").unwrap();
     let q = scenes::world::ShapeQuery::new(bottle.shape()).unwrap();
     let c = s.robot.side(Side::Right);
@@ -771,8 +729,7 @@ fn approach_clearance_keeps_the_fingers_out_of_the_object_before_the_grasp() {
         .filter(|&l| l != c.hand_base && kin.is_ancestor(c.hand_base, l))
         .collect();
     let deepest = |cfg: &ObjRetargetConfig| {
-        let none: Vec<String> = vec![];
-        let r = retarget(&input(&s, &none), cfg).unwrap();
+        let r = retarget(&input(&s), cfg).unwrap();
         let grasp = r.holds[0];
         // The method maps the demo's bottle to the trial from the grasp event's first frame.
         let event = s
@@ -821,11 +778,10 @@ fn approach_clearance_keeps_the_fingers_out_of_the_object_before_the_grasp() {
 fn release_opening_keeps_the_hand_as_open_as_the_preshape_after_the_release() {
     use baselines::objretarget::config::PRESHAPE_LEAD;
     let s = setup("pour_water");
-    let none: Vec<String> = vec![];
     let dofs = s.robot.side(Side::Right).hand_dofs.clone();
     // The largest excess of a flexion actuator over the preshape after the release [rad].
     let excess = |cfg: &ObjRetargetConfig| {
-        let r = retarget(&input(&s, &none), cfg).unwrap();
+        let r = retarget(&input(&s), cfg).unwrap();
         let (grasp, release) = (r.holds[0], r.holds[1]);
         let lead = (PRESHAPE_LEAD * s.demo.rate()).round() as usize;
         let preshape = &r.frames[grasp - 1];
@@ -856,10 +812,9 @@ fn release_opening_keeps_the_hand_as_open_as_the_preshape_after_the_release() {
 #[test]
 fn table_clearance_keeps_the_planned_arm_above_the_table() {
     let s = setup("drawer_close");
-    let m = ObjRetarget::default();
     let arm = baselines::objretarget::arm::ArmKinematics::new(&s.robot, Side::Right);
-    let lowest = |abl: &[String]| {
-        let plan = m.plan(&input(&s, abl)).unwrap().plan;
+    let lowest = |abl: &[&str]| {
+        let plan = plan_with(&s, abl);
         plan.targets
             .iter()
             .flat_map(|q| {
@@ -869,7 +824,7 @@ fn table_clearance_keeps_the_planned_arm_above_the_table() {
             .fold(f64::INFINITY, f64::min)
     };
     let with = lowest(&[]);
-    let without = lowest(&["table-clearance".to_string()]);
+    let without = lowest(&["table-clearance"]);
     eprintln!("lowest planned arm point: with {with:.4} m, without {without:.4} m");
     assert!(
         without < -0.01,

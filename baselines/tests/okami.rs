@@ -6,11 +6,8 @@ use baselines::okami::{Okami, Warp, remap, replace_outliers, warp_trajectory};
 use baselines::segment::{StepKind, segment};
 use baselines::{MethodInput, Retargeter};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
-use scenes::robot::RobotModel;
-use std::sync::Arc;
-use tasks::perception::{
-    ObservedDemo, ObservedScene, PerceptionConfig, observe_demo, observe_scene,
-};
+use tasks::fixture::TrialSetup;
+use tasks::perception::PerceptionConfig;
 
 /// A curved palm path with turning orientation.
 fn path() -> Vec<Isometry3<f64>> {
@@ -109,28 +106,16 @@ fn remap_stretches_the_band_and_clips() {
     assert!((remap(2, 1.0, lo, hi) - 75f64.to_radians()).abs() < 1e-12);
 }
 
-fn observed(task_id: &str, trial: u64) -> (Arc<RobotModel>, ObservedDemo, ObservedScene) {
-    let robot = Arc::new(RobotModel::project_default());
-    let task = tasks::registry::by_id(task_id).unwrap();
-    let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
-    let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
-    let layout = task.sample_layout(&robot, trial).unwrap();
-    let scene = task
-        .build(
-            robot.clone(),
-            scenes::config::PhysicsConfig::default(),
-            &layout,
-        )
-        .unwrap();
-    let od = observe_demo(&demo, trial, &PerceptionConfig::default());
-    let os = observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::default());
-    (robot, od, os)
+/// Trial `trial` of the task as `objr run` sets it up, at the default perception.
+fn observed(task_id: &str, trial: u64) -> TrialSetup {
+    TrialSetup::new(task_id, trial, &PerceptionConfig::default()).unwrap()
 }
 
 #[test]
 fn a_pick_and_place_demo_segments_into_reach_manipulation_release() {
-    let (_, od, _) = observed("fruit_place", 0);
-    let seg = segment(&od);
+    let s = observed("fruit_place", 0);
+    let od = &s.demo;
+    let seg = segment(od);
     let right: Vec<StepKind> = seg.steps[1].iter().map(|s| s.kind).collect();
     assert_eq!(
         right,
@@ -150,14 +135,9 @@ fn a_pick_and_place_demo_segments_into_reach_manipulation_release() {
 
 #[test]
 fn okami_plans_are_deterministic_within_limits_and_rated_speeds() {
-    let (robot, od, os) = observed("fruit_place", 0);
-    let input = MethodInput {
-        demo: &od,
-        scene: &os,
-        robot: &robot,
-        control_dt: 0.01,
-        ablations: &[],
-    };
+    let s = observed("fruit_place", 0);
+    let robot = &s.robot;
+    let input = MethodInput::of(&s);
     let a = Okami::default().plan(&input).unwrap();
     let b = Okami::default().plan(&input).unwrap();
     assert_eq!(a, b);
@@ -178,7 +158,7 @@ fn okami_plans_are_deterministic_within_limits_and_rated_speeds() {
             );
             let v = robot.kinematics.dof_joint(d).velocity;
             assert!(
-                (t[d] - prev[d]).abs() / 0.01 <= v + 1e-6,
+                (t[d] - prev[d]).abs() / input.control_dt <= v + 1e-6,
                 "dof {d} too fast"
             );
         }
@@ -190,7 +170,7 @@ fn okami_plans_are_deterministic_within_limits_and_rated_speeds() {
     let mut worst: f64 = 0.0;
     let mut sum = 0.0;
     for (k, t) in a.reference.times.iter().enumerate() {
-        let tick = ((t / 0.01).round() as usize).min(a.plan.targets.len() - 1);
+        let tick = ((t / input.control_dt).round() as usize).min(a.plan.targets.len() - 1);
         let base = robot.link_pose(&a.plan.targets[tick], c.hand_base);
         let d = (base.translation.vector - a.reference.wrists[1][k].translation.vector).norm();
         worst = worst.max(d);
@@ -207,12 +187,8 @@ fn okami_plans_are_deterministic_within_limits_and_rated_speeds() {
         "reference wrist {worst} m from the planned hand base"
     );
     // The ablation switches the re-mapping off (a different plan).
-    let ab = vec!["no-remap".to_string()];
-    let c = Okami::default()
-        .plan(&MethodInput {
-            ablations: &ab,
-            ..input
-        })
-        .unwrap();
+    let mut no_remap = Okami::default();
+    no_remap.set_switches(&["no-remap"]).unwrap();
+    let c = no_remap.plan(&input).unwrap();
     assert_ne!(a.plan, c.plan);
 }

@@ -9,14 +9,12 @@ use baselines::{MethodInput, Retargeter};
 use nalgebra::{Isometry3, Point3, Vector3};
 use scenes::description::Side;
 use scenes::robot::RobotModel;
-use std::sync::Arc;
-use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+use tasks::fixture::TrialSetup;
+use tasks::perception::PerceptionConfig;
 
 fn demo_cloud(task: &str, object: &str) -> Vec<Point3<f64>> {
-    let task = tasks::registry::by_id(task).unwrap();
-    let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
-    let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
-    let od = observe_demo(&demo, 0, &PerceptionConfig::ideal());
+    let s = TrialSetup::new(task, 0, &PerceptionConfig::ideal()).unwrap();
+    let od = &s.demo;
     od.objects()[od.object_index(object).unwrap()]
         .cloud()
         .to_vec()
@@ -104,47 +102,14 @@ fn the_grasp_point_lies_in_front_of_the_palm_and_postures_are_within_limits() {
 
 #[test]
 fn orion_plans_are_deterministic_within_limits_and_rated_speeds() {
-    let robot = Arc::new(RobotModel::project_default());
     // The first drawer_close trial ORION plans (its IK or registration fails on some; see
     // results/reference).
-    let task = tasks::registry::by_id("drawer_close").unwrap();
-    let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
-    let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
-    let observed = |trial: u64| {
-        let layout = task.sample_layout(&robot, trial).unwrap();
-        let scene = task
-            .build(
-                robot.clone(),
-                scenes::config::PhysicsConfig::default(),
-                &layout,
-            )
-            .unwrap();
-        (
-            observe_demo(&demo, trial, &PerceptionConfig::default()),
-            observe_scene(task.as_ref(), &scene, "1", &PerceptionConfig::default()),
-        )
-    };
-    let (od, os) = (0..5)
-        .map(observed)
-        .find(|(od, os)| {
-            Orion::default()
-                .plan(&MethodInput {
-                    demo: od,
-                    scene: os,
-                    robot: &robot,
-                    control_dt: 0.01,
-                    ablations: &[],
-                })
-                .is_ok()
-        })
+    let s = (0..5)
+        .map(|trial| TrialSetup::new("drawer_close", trial, &PerceptionConfig::default()).unwrap())
+        .find(|s| Orion::default().plan(&MethodInput::of(s)).is_ok())
         .expect("ORION plans one of drawer_close trials 0-4");
-    let input = MethodInput {
-        demo: &od,
-        scene: &os,
-        robot: &robot,
-        control_dt: 0.01,
-        ablations: &[],
-    };
+    let robot = &s.robot;
+    let input = MethodInput::of(&s);
     let a = Orion::default().plan(&input).unwrap();
     assert_eq!(a, Orion::default().plan(&input).unwrap());
     a.reference.validate().unwrap();
@@ -161,7 +126,7 @@ fn orion_plans_are_deterministic_within_limits_and_rated_speeds() {
             assert!(t[dof] >= lo[dof] - 1e-9 && t[dof] <= hi[dof] + 1e-9);
             let v = robot.kinematics.dof_joint(dof).velocity;
             assert!(
-                (t[dof] - prev[dof]).abs() / 0.01 <= v + 1e-6,
+                (t[dof] - prev[dof]).abs() / input.control_dt <= v + 1e-6,
                 "dof {dof} too fast"
             );
         }

@@ -11,7 +11,6 @@
 //! commanded and the human's shoulder, elbow, wrist and arm-plane normal at six samples;
 //! `DOFS=1`: the largest difference of each arm joint.
 
-use harness::paper::ABLATION_VARIANTS;
 use harness::plan_compare::{commanded_yardstick, joint_distance, palm_distance, used_arm_dofs};
 use harness::run::variant;
 use harness::trial::{TrialKey, plan_trial};
@@ -34,13 +33,12 @@ fn main() {
         _ => PerceptionConfig::default(),
     };
     let robot = Arc::new(scenes::robot::RobotModel::project_default());
-    let method = baselines::by_id("objretarget").expect("objretarget");
     let d = tasks::demonstrator::Demonstrator::load("1").expect("demonstrator");
     let mut variants: Vec<Vec<String>> = vec![vec![]];
     variants.extend(
-        ABLATION_VARIANTS
+        harness::report::ablation_variants()
             .iter()
-            .map(|v| v.iter().map(|s| s.to_string()).collect()),
+            .map(|v| v.split(',').map(str::to_string).collect()),
     );
     // Per variant: (Σ mean distance, Σ max distance, Σ mpjpe, Σ elbow, n).
     let mut sums = vec![[0.0f64; 6]; variants.len()];
@@ -62,6 +60,10 @@ fn main() {
                     demonstrator: "1".into(),
                     trial,
                 };
+                let switches: Vec<&str> = v.iter().map(String::as_str).collect();
+                let method = baselines::configured("objretarget", &switches)
+                    .expect("objretarget's switches")
+                    .expect("objretarget");
                 let p = plan_trial(
                     &key,
                     task.as_ref(),
@@ -69,7 +71,6 @@ fn main() {
                     &demo,
                     &perception,
                     &robot,
-                    v,
                 )
                 .expect("trial");
                 let Ok(out) = p.planned else {

@@ -42,7 +42,6 @@ fn main() {
         &demo,
         &perception,
         &robot,
-        &[],
     )
     .expect("trial");
     let out = planned.planned.expect("plan");

@@ -8,8 +8,8 @@
 
 use baselines::MethodInput;
 use scenes::executor::{ExecOptions, HealthLimits, execute};
-use std::sync::Arc;
-use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+use tasks::fixture::TrialSetup;
+use tasks::perception::PerceptionConfig;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
@@ -27,31 +27,26 @@ fn main() {
     } else {
         vec![tasks_arg.as_str()]
     };
-    let robot = Arc::new(scenes::robot::RobotModel::project_default());
     let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
     let perception = PerceptionConfig::default();
     for id in ids {
         let task = tasks::registry::by_id(id).unwrap();
         let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
         for trial in first..first + n {
-            let layout = task.sample_layout(&robot, trial).unwrap();
-            let physics = scenes::config::PhysicsConfig::default();
-            let od = observe_demo(&demo, trial, &perception);
-            let scene0 = task.build(robot.clone(), physics.clone(), &layout).unwrap();
-            let os = observe_scene(task.as_ref(), &scene0, "1", &perception);
-            let Ok(out) = method.plan(&MethodInput {
-                demo: &od,
-                scene: &os,
-                robot: &robot,
-                control_dt: physics.control_dt(),
-                ablations: &[],
-            }) else {
+            let setup = TrialSetup::with_demo(
+                tasks::registry::by_id(id).unwrap(),
+                demo.clone(),
+                trial,
+                &perception,
+            )
+            .unwrap();
+            let Ok(out) = method.plan(&MethodInput::of(&setup)) else {
                 println!("{id} {trial}: no plan");
                 continue;
             };
             let mut line = format!("{id} {trial}:");
             for &f in &factors {
-                let mut scene = task.build(robot.clone(), physics.clone(), &layout).unwrap();
+                let mut scene = setup.rebuild().unwrap();
                 let log = execute(
                     &mut scene.world,
                     &out.plan,

@@ -42,7 +42,6 @@ fn main() {
                     &demo,
                     &perception,
                     &robot,
-                    &[],
                 )
                 .expect("trial");
                 n += 1;

@@ -10,7 +10,7 @@
 //! method's plan failure is; any other oracle error (an invalid plan: a bug) stops the run.
 
 use crate::atomic::{io, write_atomic};
-use crate::error::RunError;
+use crate::error::HarnessError;
 use crate::progress::{Progress, Reporter};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -51,9 +51,9 @@ pub struct CeilingRun<'a> {
 }
 
 /// One trial of the observed oracle.
-fn trial(run: &CeilingRun, task: &str, trial: u64) -> Result<CeilingRow, RunError> {
+fn trial(run: &CeilingRun, task: &str, trial: u64) -> Result<CeilingRow, HarnessError> {
     let t = tasks::registry::by_id(task)
-        .ok_or_else(|| RunError::BadInput(format!("unknown task '{task}'")))?;
+        .ok_or_else(|| HarnessError::BadInput(format!("unknown task '{task}'")))?;
     let physics = scenes::config::PhysicsConfig::default();
     match tasks::perception::run_observed_oracle(
         t.as_ref(),
@@ -85,12 +85,12 @@ fn trial(run: &CeilingRun, task: &str, trial: u64) -> Result<CeilingRow, RunErro
             plan_error: e.to_string(),
             sim_s: 0.0,
         }),
-        Err(e) => Err(RunError::Io(e.to_string())),
+        Err(e) => Err(HarnessError::Io(e.to_string())),
     }
 }
 
 /// Reads a scale's `oracle.csv` (none yet: no rows).
-pub fn load(dir: &Path) -> Result<Vec<CeilingRow>, RunError> {
+pub fn load(dir: &Path) -> Result<Vec<CeilingRow>, HarnessError> {
     let path = dir.join(FILE);
     if !path.exists() {
         return Ok(vec![]);
@@ -101,7 +101,7 @@ pub fn load(dir: &Path) -> Result<Vec<CeilingRow>, RunError> {
         .enumerate()
         .map(|(i, r)| {
             r.map_err(|e| {
-                RunError::BadInput(format!(
+                HarnessError::BadInput(format!(
                     "{}: row {}: {e} (expected the columns task, demonstrator, trial, success, \
                      failure, plan_error, sim_s)",
                     path.display(),
@@ -122,7 +122,7 @@ pub fn run_scale(
     threads: usize,
     resume: bool,
     progress: Progress,
-) -> Result<Vec<CeilingRow>, RunError> {
+) -> Result<Vec<CeilingRow>, HarnessError> {
     std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
     let mut done: BTreeMap<(String, String, u64), CeilingRow> = BTreeMap::new();
     if resume {
@@ -144,9 +144,9 @@ pub fn run_scale(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads.max(1))
         .build()
-        .map_err(|e| RunError::Io(format!("thread pool: {e}")))?;
+        .map_err(|e| HarnessError::Io(format!("thread pool: {e}")))?;
     let reporter = Reporter::new(progress, todo.len());
-    let fresh: Vec<Result<CeilingRow, RunError>> = pool.install(|| {
+    let fresh: Vec<Result<CeilingRow, HarnessError>> = pool.install(|| {
         use rayon::prelude::*;
         todo.par_iter()
             .map(|(t, _, i)| {

@@ -23,7 +23,7 @@
 //! ```
 
 use crate::report::load;
-use crate::run::{Row, RunError, read_csv};
+use crate::run::{HarnessError, TrialRow, read_csv};
 use crate::trial::TrialKey;
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -115,14 +115,12 @@ impl CheckReport {
     }
 }
 
-fn by_key(rows: Vec<Row>) -> BTreeMap<TrialKey, Row> {
-    rows.into_iter()
-        .map(|r| (r.key().expect("read_csv checked the key"), r))
-        .collect()
+fn by_key(rows: Vec<TrialRow>) -> BTreeMap<TrialKey, TrialRow> {
+    rows.into_iter().map(|r| (r.key(), r)).collect()
 }
 
 /// Compares `run` with `reference`.
-pub fn check(reference: &Path, run: &Path) -> Result<CheckReport, RunError> {
+pub fn check(reference: &Path, run: &Path) -> Result<CheckReport, HarnessError> {
     let reference_rows = by_key(read_csv(&reference.join("trials.csv"))?);
     let run_rows = by_key(read_csv(&run.join("trials.csv"))?);
     let mut report = CheckReport::default();
@@ -142,11 +140,11 @@ pub fn check(reference: &Path, run: &Path) -> Result<CheckReport, RunError> {
     let floors_path = reference.join("floors.toml");
     if floors_path.exists() {
         let text = std::fs::read_to_string(&floors_path)
-            .map_err(|e| RunError::BadInput(format!("{}: {e}", floors_path.display())))?;
+            .map_err(|e| HarnessError::BadInput(format!("{}: {e}", floors_path.display())))?;
         let floors: Floors = toml::from_str(&text)
-            .map_err(|e| RunError::BadInput(format!("{}: {e}", floors_path.display())))?;
+            .map_err(|e| HarnessError::BadInput(format!("{}: {e}", floors_path.display())))?;
         if !(floors.alpha > 0.0 && floors.alpha < 1.0) {
-            return Err(RunError::BadInput(format!(
+            return Err(HarnessError::BadInput(format!(
                 "{}: alpha = {}: expected 0 < alpha < 1",
                 floors_path.display(),
                 floors.alpha
@@ -155,7 +153,7 @@ pub fn check(reference: &Path, run: &Path) -> Result<CheckReport, RunError> {
         let rows = load(run)?;
         for f in floors.floor {
             if f.baseline_trials == 0 || f.baseline_successes > f.baseline_trials {
-                return Err(RunError::BadInput(format!(
+                return Err(HarnessError::BadInput(format!(
                     "{}: floor {}/{}: baseline {}/{}: expected 0 ≤ successes ≤ trials, trials > 0",
                     floors_path.display(),
                     f.method,

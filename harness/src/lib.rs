@@ -1,6 +1,9 @@
-//! `harness`: what users run: the robot self-check ([`selfcheck`]), the task viewer with the
-//! privileged oracle ([`scene`]), demo files ([`demo`]), one trial ([`trial`]) and the trial
-//! runner with its run directory ([`run`]), the trial metrics ([`metrics`]), the paper's tables
+//! `harness`: what users run. The command line is [`cli`] (the `objr` binary calls
+//! [`cli::main`]; [`cli::main_with`] adds methods of your own), with one error type
+//! ([`error`]). Behind it: the robot self-check ([`selfcheck`]), the task viewer with the
+//! privileged oracle ([`scene`]), demo files ([`demo`]), one trial ([`trial`]), the trial
+//! runner's plan ([`run`]) and its execution into a run directory ([`execute`], rows
+//! [`trials_csv`]), the trial metrics ([`metrics`]), the paper's tables
 //! and figure ([`report`]) and the one-command paper run ([`paper`]), shard merging
 //! ([`merge`]) and the CI regression gate ([`check`]). Trials are
 //! recorded as Foxglove MCAP by [`record`] and replayed by key
@@ -9,8 +12,10 @@
 mod atomic;
 pub mod ceiling;
 pub mod check;
+pub mod cli;
 pub mod demo;
 pub mod error;
+pub mod execute;
 pub mod merge;
 pub mod metric_tests;
 pub mod metrics;

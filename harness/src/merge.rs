@@ -7,7 +7,9 @@
 //! run the report.
 
 use crate::paper::PaperConfig;
-use crate::run::{Provenance, Row, RunConfig, RunError, read_csv, write_atomic, write_csv};
+use crate::run::{
+    HarnessError, Provenance, RunConfig, TrialRow, read_csv, write_atomic, write_csv,
+};
 use crate::trial::TrialKey;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -21,17 +23,17 @@ pub enum AnyConfig {
 
 impl AnyConfig {
     /// Reads `DIR/config.toml`.
-    pub fn read(dir: &Path) -> Result<Self, RunError> {
+    pub fn read(dir: &Path) -> Result<Self, HarnessError> {
         let path = dir.join("config.toml");
         let text = std::fs::read_to_string(&path)
-            .map_err(|e| RunError::BadInput(format!("{}: {e}", path.display())))?;
+            .map_err(|e| HarnessError::BadInput(format!("{}: {e}", path.display())))?;
         if let Ok(c) = toml::from_str::<RunConfig>(&text) {
             return Ok(AnyConfig::Run(c));
         }
         toml::from_str::<PaperConfig>(&text)
             .map(AnyConfig::Paper)
             .map_err(|e| {
-                RunError::BadInput(format!(
+                HarnessError::BadInput(format!(
                     "{}: neither an `objr run` nor an `objr paper` configuration: {e}",
                     path.display()
                 ))
@@ -58,26 +60,26 @@ impl AnyConfig {
         }
     }
 
-    fn to_toml(&self) -> Result<String, RunError> {
+    fn to_toml(&self) -> Result<String, HarnessError> {
         match self {
             AnyConfig::Run(c) => toml::to_string(c),
             AnyConfig::Paper(c) => toml::to_string(c),
         }
-        .map_err(|e| RunError::Io(format!("config: {e}")))
+        .map_err(|e| HarnessError::Io(format!("config: {e}")))
     }
 
     /// The whole plan's keys (every shard). A run's demonstrator id is taken from its rows.
-    fn plan(&self, rows: &[Row]) -> Result<Vec<TrialKey>, RunError> {
+    fn plan(&self, rows: &[TrialRow]) -> Result<Vec<TrialKey>, HarnessError> {
         match self {
             AnyConfig::Paper(c) => Ok(crate::paper::plan(c)),
             AnyConfig::Run(c) => {
                 let ids: BTreeSet<String> = rows
                     .iter()
-                    .filter_map(|r| r.key())
+                    .map(|r| r.key())
                     .map(|k| k.demonstrator)
                     .collect();
                 if ids.len() > 1 {
-                    return Err(RunError::BadInput(format!(
+                    return Err(HarnessError::BadInput(format!(
                         "the shards name several demonstrators ({}) for one run",
                         ids.into_iter().collect::<Vec<_>>().join(", ")
                     )));
@@ -86,7 +88,7 @@ impl AnyConfig {
                     (Some(id), _) => id,
                     (None, crate::run::DemoSource::Synthetic { demonstrator }) => {
                         tasks::demonstrator::Demonstrator::load(demonstrator)
-                            .map_err(|e| RunError::BadInput(e.to_string()))?
+                            .map_err(|e| HarnessError::BadInput(e.to_string()))?
                             .id
                     }
                     (None, crate::run::DemoSource::File { .. }) => return Ok(vec![]),
@@ -97,12 +99,12 @@ impl AnyConfig {
     }
 }
 
-fn read_provenance(dir: &Path) -> Result<Provenance, RunError> {
+fn read_provenance(dir: &Path) -> Result<Provenance, HarnessError> {
     let path = dir.join("provenance.json");
     let text = std::fs::read_to_string(&path)
-        .map_err(|e| RunError::BadInput(format!("{}: {e}", path.display())))?;
+        .map_err(|e| HarnessError::BadInput(format!("{}: {e}", path.display())))?;
     serde_json::from_str(&text).map_err(|e| {
-        RunError::BadInput(format!("{}: not a provenance record: {e}", path.display()))
+        HarnessError::BadInput(format!("{}: not a provenance record: {e}", path.display()))
     })
 }
 
@@ -114,12 +116,14 @@ pub struct MergeSummary {
 }
 
 /// Merges `dirs` into `out`.
-pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeSummary, RunError> {
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeSummary, HarnessError> {
     if dirs.is_empty() {
-        return Err(RunError::BadInput("merge: no run directories given".into()));
+        return Err(HarnessError::BadInput(
+            "merge: no run directories given".into(),
+        ));
     }
     let mut first: Option<(PathBuf, Provenance, AnyConfig)> = None;
-    let mut rows: BTreeMap<TrialKey, (Row, PathBuf)> = BTreeMap::new();
+    let mut rows: BTreeMap<TrialKey, (TrialRow, PathBuf)> = BTreeMap::new();
     let mut all_rows = vec![];
     let mut duplicates = 0;
     let mut shards = BTreeSet::new();
@@ -131,7 +135,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeSummary, RunError> {
             None => first = Some((d.clone(), prov, config.clone())),
             Some((d0, p0, c0)) => {
                 if &prov != p0 {
-                    return Err(RunError::BadInput(format!(
+                    return Err(HarnessError::BadInput(format!(
                         "provenance of {} differs from {}: {:?} vs {:?}",
                         d.display(),
                         d0.display(),
@@ -140,7 +144,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeSummary, RunError> {
                     )));
                 }
                 if config.unsharded() != c0.unsharded() {
-                    return Err(RunError::BadInput(format!(
+                    return Err(HarnessError::BadInput(format!(
                         "configuration of {} differs from {} (beyond the shard)",
                         d.display(),
                         d0.display()
@@ -149,11 +153,11 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeSummary, RunError> {
             }
         }
         for r in read_csv(&d.join("trials.csv"))? {
-            let key = r.key().expect("read_csv checked the key");
+            let key = r.key();
             match rows.get(&key) {
                 Some((old, from)) => {
                     if old.deterministic_part() != r.deterministic_part() {
-                        return Err(RunError::BadInput(format!(
+                        return Err(HarnessError::BadInput(format!(
                             "trial {key} differs between {} and {}",
                             from.display(),
                             d.display()
@@ -172,7 +176,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeSummary, RunError> {
     let n = config.shard().1;
     let expected: BTreeSet<(u64, u64)> = (0..n).map(|i| (i, n)).collect();
     if shards != expected {
-        return Err(RunError::BadInput(format!(
+        return Err(HarnessError::BadInput(format!(
             "shards given: {}; expected all of 0/{n} … {}/{n}",
             shards
                 .iter()
@@ -195,7 +199,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeSummary, RunError> {
         .map(|k| k.to_string())
         .collect();
     if !missing.is_empty() || !extra.is_empty() {
-        return Err(RunError::BadInput(format!(
+        return Err(HarnessError::BadInput(format!(
             "incomplete merge: {} planned trials missing (first: {}), {} not in the plan (first: {})",
             missing.len(),
             missing.first().map_or("–", String::as_str),
@@ -203,12 +207,13 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeSummary, RunError> {
             extra.first().map_or("–", String::as_str)
         )));
     }
-    std::fs::create_dir_all(out).map_err(|e| RunError::Io(format!("{}: {e}", out.display())))?;
-    let ordered: Vec<Row> = plan.iter().map(|k| rows[k].0.clone()).collect();
+    std::fs::create_dir_all(out)
+        .map_err(|e| HarnessError::Io(format!("{}: {e}", out.display())))?;
+    let ordered: Vec<TrialRow> = plan.iter().map(|k| rows[k].0.clone()).collect();
     write_csv(&out.join("trials.csv"), &ordered)?;
     let merged = config.unsharded();
     write_atomic(&out.join("config.toml"), merged.to_toml()?.as_bytes())?;
-    let p = serde_json::to_string_pretty(&prov).map_err(|e| RunError::Io(e.to_string()))?;
+    let p = serde_json::to_string_pretty(&prov).map_err(|e| HarnessError::Io(e.to_string()))?;
     write_atomic(&out.join("provenance.json"), p.as_bytes())?;
     if let AnyConfig::Paper(c) = &merged {
         crate::report::report(

@@ -7,7 +7,7 @@
 //! p-value ([`crate::stats::wilcoxon_signed_rank`]). `physics_invalid` trials are left out, as
 //! in the tables.
 
-use crate::report::rows::{METRIC_COLUMNS, TrialRow};
+use crate::report::rows::{METRIC_COLUMNS, ReportRow};
 use crate::stats::{
     BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED, bootstrap_mean_interval, wilcoxon_signed_rank,
 };
@@ -34,9 +34,9 @@ pub struct MetricTest {
 
 /// The paired values of metric `m` (index into [`METRIC_COLUMNS`]) of rows `a` and `b`,
 /// matched on (task, demonstrator, trial), in `a`'s order.
-pub fn paired_values(a: &[&TrialRow], b: &[&TrialRow], m: usize) -> Vec<(f64, f64)> {
-    let valid = |r: &&&TrialRow| r.failure != "physics_invalid";
-    let index: BTreeMap<(&str, &str, u64), &TrialRow> = b
+pub fn paired_values(a: &[&ReportRow], b: &[&ReportRow], m: usize) -> Vec<(f64, f64)> {
+    let valid = |r: &&&ReportRow| r.failure != "physics_invalid";
+    let index: BTreeMap<(&str, &str, u64), &ReportRow> = b
         .iter()
         .filter(valid)
         .map(|r| {
@@ -66,9 +66,9 @@ pub fn paired_values(a: &[&TrialRow], b: &[&TrialRow], m: usize) -> Vec<(f64, f6
 /// The test of metric `m` between `a` and `b`; `None` without a pair.
 pub fn metric_test(
     a_name: &str,
-    a: &[&TrialRow],
+    a: &[&ReportRow],
     b_name: &str,
-    b: &[&TrialRow],
+    b: &[&ReportRow],
     m: usize,
 ) -> Option<MetricTest> {
     let pairs = paired_values(a, b, m);
@@ -94,7 +94,7 @@ pub fn metric_test(
 }
 
 /// Every metric of one comparison (the metrics without a pair left out).
-pub fn compare(a_name: &str, a: &[&TrialRow], b_name: &str, b: &[&TrialRow]) -> Vec<MetricTest> {
+pub fn compare(a_name: &str, a: &[&ReportRow], b_name: &str, b: &[&ReportRow]) -> Vec<MetricTest> {
     (0..METRIC_COLUMNS.len())
         .filter_map(|m| metric_test(a_name, a, b_name, b, m))
         .collect()
@@ -168,10 +168,10 @@ mod tests {
     use super::*;
     use crate::trial::TrialKey;
 
-    fn row(method: &str, trial: u64, mpjpe: Option<f64>, failure: &str) -> TrialRow {
+    fn row(method: &str, trial: u64, mpjpe: Option<f64>, failure: &str) -> ReportRow {
         let mut metrics = [None; METRIC_COLUMNS.len()];
         metrics[2] = mpjpe;
-        TrialRow {
+        ReportRow {
             key: TrialKey {
                 task: "fruit_place".into(),
                 method: method.into(),
@@ -228,10 +228,10 @@ mod tests {
 
     #[test]
     fn a_consistent_shift_is_a_verdict() {
-        let a: Vec<TrialRow> = (0..8)
+        let a: Vec<ReportRow> = (0..8)
             .map(|i| row("a", i, Some(0.1 + 0.01 * i as f64), ""))
             .collect();
-        let b: Vec<TrialRow> = (0..8)
+        let b: Vec<ReportRow> = (0..8)
             .map(|i| {
                 row(
                     "b",
@@ -253,10 +253,10 @@ mod tests {
 
     #[test]
     fn identical_metrics_show_no_difference() {
-        let a: Vec<TrialRow> = (0..8)
+        let a: Vec<ReportRow> = (0..8)
             .map(|i| row("a", i, Some(0.1 + 0.01 * i as f64), ""))
             .collect();
-        let b: Vec<TrialRow> = (0..8)
+        let b: Vec<ReportRow> = (0..8)
             .map(|i| row("b", i, Some(0.1 + 0.01 * i as f64), ""))
             .collect();
         let t = metric_test(

@@ -4,8 +4,9 @@
 //! The plan (N trials per cell, trial indices S … S+N−1, default perception):
 //! - Table I: all six tasks × the registered methods among OKAMI, ORION, ObjRetarget, plus
 //!   `direct` (the floor), variant full, demonstrator 1;
-//! - Tables II and III: ObjRetarget's variants `hand-init`, `hand-geometry,hand-init`,
-//!   `arm-init`, `arm-plane` on all six tasks, demonstrator 1 (the full variant is Table I's);
+//! - Tables II and III: ObjRetarget's variants that the tables show
+//!   ([`crate::report::ablation_variants`]: `hand-init`, `hand-geometry,hand-init`,
+//!   `arm-init`, `arm-plane`) on all six tasks, demonstrator 1 (the full variant is Table I's);
 //! - Fig. 5: ObjRetarget full on the Fig. 5 tasks by demonstrators 2 and 3 (demonstrator 1 is
 //!   Table I's).
 //!
@@ -13,19 +14,12 @@
 //! that is not registered is left out and the report says its cells are empty.
 
 use crate::report::{ReportOptions, report};
-use crate::run::{Demos, RunError, RunOptions, RunSummary, execute, synthetic_demos, variant};
+use crate::run::{Demos, HarnessError, RunOptions, RunSummary, execute, synthetic_demos};
 use crate::trial::TrialKey;
 use serde::{Deserialize, Serialize};
 
 /// Table I's methods, in the table's order (`direct` is the floor column).
 pub const TABLE1_METHODS: [&str; 4] = ["okami", "orion", "objretarget", "direct"];
-/// ObjRetarget's ablated variants of Tables II (first two) and III (last two).
-pub const ABLATION_VARIANTS: [&[&str]; 4] = [
-    &["hand-init"],
-    &["hand-init", "hand-geometry"],
-    &["arm-init"],
-    &["arm-plane"],
-];
 /// Fig. 5's extra demonstrators (demonstrator 1 comes from Table I).
 pub const FIG5_DEMONSTRATORS: [&str; 2] = ["2", "3"];
 
@@ -82,12 +76,10 @@ pub fn plan(config: &PaperConfig) -> Vec<TrialKey> {
         }
     }
     if config.methods.iter().any(|m| m == "objretarget") {
-        for v in ABLATION_VARIANTS {
-            let switches: Vec<String> = v.iter().map(|s| s.to_string()).collect();
-            let name = variant("objretarget", &switches);
+        for name in crate::report::ablation_variants() {
             for t in &tasks {
                 for i in trials.clone() {
-                    keys.push(key(t, "objretarget", name.clone(), "1", i));
+                    keys.push(key(t, "objretarget", name.into(), "1", i));
                 }
             }
         }
@@ -103,10 +95,10 @@ pub fn plan(config: &PaperConfig) -> Vec<TrialKey> {
 }
 
 /// Runs the paper's plan into `opts.out` and writes the report there.
-pub fn run(config: &PaperConfig, opts: &RunOptions) -> Result<RunSummary, RunError> {
+pub fn run(config: &PaperConfig, opts: &RunOptions) -> Result<RunSummary, HarnessError> {
     for t in &config.fig5_tasks {
         if tasks::registry::by_id(t).is_none() {
-            return Err(RunError::BadInput(format!(
+            return Err(HarnessError::BadInput(format!(
                 "--fig5-tasks: unknown task '{t}' (expected one of: {})",
                 tasks::registry::ids().join(", ")
             )));
@@ -128,7 +120,7 @@ pub fn run(config: &PaperConfig, opts: &RunOptions) -> Result<RunSummary, RunErr
         .filter(|(i, _)| *i as u64 % config.shard.1 == config.shard.0)
         .map(|(_, k)| k)
         .collect();
-    let text = toml::to_string(config).map_err(|e| RunError::Io(format!("config: {e}")))?;
+    let text = toml::to_string(config).map_err(|e| HarnessError::Io(format!("config: {e}")))?;
     let summary = execute(
         &keys,
         &demos,

@@ -170,30 +170,16 @@ mod tests {
     use super::*;
     use baselines::{MethodInput, Retargeter};
     use std::sync::Arc;
-    use tasks::perception::{PerceptionConfig, observe_demo, observe_scene};
+    use tasks::fixture::TrialSetup;
+    use tasks::perception::PerceptionConfig;
 
     /// The direct method's plan of fruit_place trial 0 (noise-free), with its demonstration.
     fn direct_plan() -> (Arc<RobotModel>, HumanDemo, baselines::MethodOutput) {
-        let robot = Arc::new(RobotModel::project_default());
-        let task = tasks::registry::by_id("fruit_place").unwrap();
-        let d = tasks::demonstrator::Demonstrator::load("1").unwrap();
-        let demo = tasks::demo::synthesize(task.as_ref(), &d, 0).unwrap();
-        let physics = scenes::config::PhysicsConfig::default();
-        let layout = task.sample_layout(&robot, 0).unwrap();
-        let scene = task.build(robot.clone(), physics.clone(), &layout).unwrap();
-        let pc = PerceptionConfig::ideal();
-        let od = observe_demo(&demo, 0, &pc);
-        let os = observe_scene(task.as_ref(), &scene, "1", &pc);
+        let s = TrialSetup::new("fruit_place", 0, &PerceptionConfig::ideal()).unwrap();
         let out = baselines::direct::Direct
-            .plan(&MethodInput {
-                demo: &od,
-                scene: &os,
-                robot: &robot,
-                control_dt: physics.control_dt(),
-                ablations: &[],
-            })
+            .plan(&MethodInput::of(&s))
             .unwrap();
-        (robot, demo, out)
+        (s.robot, s.human, out)
     }
 
     /// Turning the first shoulder joint of the used arm by δ for the whole plan swings the arm

@@ -39,7 +39,7 @@
 
 use crate::provenance::Provenance;
 use crate::trial::{Episode, TrialKey};
-use crate::trials_csv::{COLUMNS, Row};
+use crate::trials_csv::{TrialRow, columns};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion};
 use scenes::kinematics::Shape;
 use serde_json::{Value, json};
@@ -61,7 +61,7 @@ fn trial_frame_schema() -> Value {
 }
 
 fn trial_row_schema() -> Value {
-    let props: serde_json::Map<String, Value> = COLUMNS
+    let props: serde_json::Map<String, Value> = columns()
         .iter()
         .filter(|c| !c.ends_with("_wall_s"))
         .map(|c| (c.to_string(), json!({"type": "string"})))
@@ -83,7 +83,7 @@ pub fn file_name(key: &TrialKey) -> String {
 pub fn write(
     path: &Path,
     key: &TrialKey,
-    row: &Row,
+    row: &TrialRow,
     episode: &Episode,
     provenance: &Provenance,
 ) -> Result<(), String> {
@@ -284,9 +284,9 @@ pub fn write(
     observations(&mut w, episode)?;
 
     // The row without its wall-clock timings, so a replay writes an identical file.
-    let row_value: serde_json::Map<String, Value> = COLUMNS
+    let row_value: serde_json::Map<String, Value> = columns()
         .iter()
-        .zip(&row.0)
+        .zip(row.cells())
         .filter(|(c, _)| !c.ends_with("_wall_s"))
         .map(|(c, v)| (c.to_string(), json!(v)))
         .collect();
@@ -298,7 +298,7 @@ pub fn write(
     )?;
     let mut meta = BTreeMap::new();
     meta.insert("trial_key".to_string(), key.to_string());
-    meta.insert("seed".to_string(), row.0[5].clone());
+    meta.insert("seed".to_string(), format!("{:#018x}", row.seed));
     meta.insert("git_commit".to_string(), provenance.git_commit.clone());
     meta.insert(
         "git_dirty".to_string(),

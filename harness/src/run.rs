@@ -9,24 +9,25 @@
 //! resumed gives the same file as an uninterrupted one.
 //!
 //! The metric columns come from [`crate::metrics`] (empty where there was nothing to measure).
-//! [`execute`] runs any list of keys (a run's plan, or `objr paper`'s several cells).
+//! [`execute`] ([`crate::execute`]) runs any list of keys (a run's plan, or `objr paper`'s
+//! several cells).
 //! The trials.csv schema ([`crate::trials_csv`]), the provenance ([`crate::provenance`]) and
 //! the error type ([`crate::error`]) have homes of their own and are re-exported here.
 
 pub use crate::atomic::write_atomic;
-pub use crate::error::RunError;
+pub use crate::error::HarnessError;
 pub use crate::provenance::{Provenance, provenance};
 pub use crate::trials_csv::{
-    COLUMNS, COLUMNS_V1, COLUMNS_V2, OldLayout, Row, read_csv, read_csv_any, write_csv,
+    COLUMNS_V1, COLUMNS_V2, OldLayout, TrialRow, columns, read_csv, read_csv_any, write_csv,
 };
 
+pub use crate::execute::execute;
+
 use crate::atomic::io;
-use crate::trial::{Conditions, TrialKey, run_trial_episode};
+use crate::trial::TrialKey;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, Mutex};
 use tasks::demo::HumanDemo;
 use tasks::perception::PerceptionConfig;
 
@@ -60,14 +61,14 @@ pub struct RunConfig {
     pub layer_off: Vec<String>,
 }
 
-/// Every ablation switch some method of the registry understands (each method declares its
-/// own in `Retargeter::ablations`), in registry order without repeats.
+/// Every ablation switch some method of the registry declares (each in
+/// `Retargeter::switches`), in registry order without repeats.
 pub fn ablations() -> Vec<&'static str> {
     let mut out: Vec<&'static str> = vec![];
     for m in baselines::all() {
-        for &a in m.ablations() {
-            if !out.contains(&a) {
-                out.push(a);
+        for s in m.switches() {
+            if !out.contains(&s.id) {
+                out.push(s.id);
             }
         }
     }
@@ -76,9 +77,9 @@ pub fn ablations() -> Vec<&'static str> {
 
 /// Checks that trials `first .. first + trials` are trial indices (u64): `--seed` names the
 /// first trial index and `--trials` how many follow it.
-pub fn check_trial_range(first: u64, trials: u64) -> Result<(), RunError> {
+pub fn check_trial_range(first: u64, trials: u64) -> Result<(), HarnessError> {
     if first.checked_add(trials).is_none() {
-        return Err(RunError::BadInput(format!(
+        return Err(HarnessError::BadInput(format!(
             "--seed {first} --trials {trials}: the trials would run past the last trial index {}; expected --seed + --trials <= {}",
             u64::MAX - 1,
             u64::MAX
@@ -111,8 +112,7 @@ pub fn plan(config: &RunConfig, demonstrator: &str) -> Vec<TrialKey> {
 /// "full".
 pub fn variant(method: &str, ablate: &[String]) -> String {
     let known = baselines::by_id(method)
-        .map(|m| m.ablations())
-        .unwrap_or(&[]);
+        .map_or(vec![], |m| baselines::retargeter::switch_ids(m.switches()));
     let mut v: Vec<&str> = ablate
         .iter()
         .map(String::as_str)
@@ -127,22 +127,25 @@ pub fn variant(method: &str, ablate: &[String]) -> String {
 }
 
 /// Checks `--ablate` switches: each must be a known switch understood by some selected method.
-pub fn resolve_ablations(arg: Option<&str>, methods: &[String]) -> Result<Vec<String>, RunError> {
+pub fn resolve_ablations(
+    arg: Option<&str>,
+    methods: &[String],
+) -> Result<Vec<String>, HarnessError> {
     let Some(arg) = arg else { return Ok(vec![]) };
     let mut out: Vec<String> = vec![];
     for a in arg.split(',').map(str::trim).filter(|s| !s.is_empty()) {
         let known = ablations();
         if !known.contains(&a) {
-            return Err(RunError::BadInput(format!(
+            return Err(HarnessError::BadInput(format!(
                 "unknown ablation switch '{a}' (expected one of: {})",
                 known.join(", ")
             )));
         }
         let used = methods
             .iter()
-            .any(|m| baselines::by_id(m).is_some_and(|m| m.ablations().contains(&a)));
+            .any(|m| baselines::by_id(m).is_some_and(|m| m.switches().iter().any(|s| s.id == a)));
         if !used {
-            return Err(RunError::BadInput(format!(
+            return Err(HarnessError::BadInput(format!(
                 "ablation switch '{a}' applies to none of the selected methods ({})",
                 methods.join(", ")
             )));
@@ -156,14 +159,14 @@ pub fn resolve_ablations(arg: Option<&str>, methods: &[String]) -> Result<Vec<St
 }
 
 /// Resolves `--task`/`--method` lists (`all` or comma-separated ids).
-pub fn resolve_ids(arg: &str, known: &[&str], what: &str) -> Result<Vec<String>, RunError> {
+pub fn resolve_ids(arg: &str, known: &[&str], what: &str) -> Result<Vec<String>, HarnessError> {
     if arg == "all" {
         return Ok(known.iter().map(|s| s.to_string()).collect());
     }
     let mut out = vec![];
     for id in arg.split(',').map(str::trim).filter(|s| !s.is_empty()) {
         if !known.contains(&id) {
-            return Err(RunError::BadInput(format!(
+            return Err(HarnessError::BadInput(format!(
                 "unknown {what} '{id}' (expected all or one of: {})",
                 known.join(", ")
             )));
@@ -173,14 +176,14 @@ pub fn resolve_ids(arg: &str, known: &[&str], what: &str) -> Result<Vec<String>,
         }
     }
     if out.is_empty() {
-        return Err(RunError::BadInput(format!("no {what} given")));
+        return Err(HarnessError::BadInput(format!("no {what} given")));
     }
     Ok(out)
 }
 
 /// Parses `i/n`.
-pub fn parse_shard(s: &str) -> Result<(u64, u64), RunError> {
-    let bad = || RunError::BadInput(format!("--shard '{s}': expected i/n with 0 ≤ i < n"));
+pub fn parse_shard(s: &str) -> Result<(u64, u64), HarnessError> {
+    let bad = || HarnessError::BadInput(format!("--shard '{s}': expected i/n with 0 ≤ i < n"));
     let (i, n) = s.split_once('/').ok_or_else(bad)?;
     let (i, n): (u64, u64) = (
         i.trim().parse().map_err(|_| bad())?,
@@ -196,14 +199,14 @@ pub fn parse_shard(s: &str) -> Result<(u64, u64), RunError> {
 /// (`SLURM_ARRAY_TASK_ID` of `SLURM_ARRAY_TASK_COUNT`) or a Kubernetes indexed job
 /// (`JOB_COMPLETION_INDEX` of `OBJR_SHARDS`, since the job's completion count is not exposed
 /// to the pod).
-pub fn shard_from_env() -> Result<Option<(u64, u64)>, RunError> {
+pub fn shard_from_env() -> Result<Option<(u64, u64)>, HarnessError> {
     shard_from_vars(|k| std::env::var(k).ok())
 }
 
 /// [`shard_from_env`] with the variables read through `get`.
 pub fn shard_from_vars(
     get: impl Fn(&str) -> Option<String>,
-) -> Result<Option<(u64, u64)>, RunError> {
+) -> Result<Option<(u64, u64)>, HarnessError> {
     let pair = match (get("SLURM_ARRAY_TASK_ID"), get("SLURM_ARRAY_TASK_COUNT")) {
         (Some(i), Some(n)) => Some((i, n)),
         _ => match (get("JOB_COMPLETION_INDEX"), get("OBJR_SHARDS")) {
@@ -230,7 +233,7 @@ pub struct RunOptions {
 /// What a run did.
 #[derive(Debug, Clone)]
 pub struct RunSummary {
-    pub rows: Vec<Row>,
+    pub rows: Vec<TrialRow>,
     pub ran: usize,
     pub skipped: usize,
 }
@@ -239,28 +242,31 @@ pub struct RunSummary {
 pub type Demos = BTreeMap<(String, String), HumanDemo>;
 
 /// Synthesises `demonstrator`'s demonstration of each task (demo seed 0).
-pub fn synthetic_demos(tasks: &[String], demonstrator: &str) -> Result<(String, Demos), RunError> {
+pub fn synthetic_demos(
+    tasks: &[String],
+    demonstrator: &str,
+) -> Result<(String, Demos), HarnessError> {
     let d = tasks::demonstrator::Demonstrator::load(demonstrator)
-        .map_err(|e| RunError::BadInput(e.to_string()))?;
+        .map_err(|e| HarnessError::BadInput(e.to_string()))?;
     let mut out = BTreeMap::new();
     for t in tasks {
         let task = tasks::registry::by_id(t)
-            .ok_or_else(|| RunError::BadInput(format!("unknown task '{t}'")))?;
+            .ok_or_else(|| HarnessError::BadInput(format!("unknown task '{t}'")))?;
         let demo = tasks::demo::synthesize(task.as_ref(), &d, 0)
-            .map_err(|e| RunError::Io(e.to_string()))?;
+            .map_err(|e| HarnessError::Io(e.to_string()))?;
         out.insert((t.clone(), d.id.clone()), demo);
     }
     Ok((d.id, out))
 }
 
 /// Loads or synthesises the demonstration of each task of a run.
-fn demos(config: &RunConfig) -> Result<(String, Demos), RunError> {
+fn demos(config: &RunConfig) -> Result<(String, Demos), HarnessError> {
     match &config.demo {
         DemoSource::File { path } => {
             let demo = tasks::demo_file::read(Path::new(path))
-                .map_err(|e| RunError::BadInput(e.to_string()))?;
+                .map_err(|e| HarnessError::BadInput(e.to_string()))?;
             if config.tasks.iter().any(|t| *t != demo.task) {
-                return Err(RunError::BadInput(format!(
+                return Err(HarnessError::BadInput(format!(
                     "--demo {path} is a demonstration of {}, but the run asks for {}",
                     demo.task,
                     config.tasks.join(",")
@@ -276,16 +282,16 @@ fn demos(config: &RunConfig) -> Result<(String, Demos), RunError> {
 }
 
 /// The ablation switches of a key's variant ("full" = none).
-pub fn variant_switches(variant: &str) -> Vec<String> {
+pub fn variant_switches(variant: &str) -> Vec<&str> {
     if variant == "full" {
         vec![]
     } else {
-        variant.split(',').map(String::from).collect()
+        variant.split(',').collect()
     }
 }
 
 /// Runs the configuration's trials (its shard), writing the run directory.
-pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError> {
+pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, HarnessError> {
     let (demonstrator, demos) = demos(config)?;
     let keys: Vec<TrialKey> = plan(config, &demonstrator)
         .into_iter()
@@ -294,7 +300,8 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
         .map(|(_, k)| k)
         .collect();
     let config_text = toml::to_string(config).map_err(|e| io(&opts.out, e))?;
-    let layer = scenes::layer::Layer::with_off(&config.layer_off).map_err(RunError::BadInput)?;
+    let layer =
+        scenes::layer::Layer::with_off(&config.layer_off).map_err(HarnessError::BadInput)?;
     execute(
         &keys,
         &demos,
@@ -303,235 +310,6 @@ pub fn run(config: &RunConfig, opts: &RunOptions) -> Result<RunSummary, RunError
         &config_text,
         opts,
     )
-}
-
-/// The first field in which two perception configurations differ, as
-/// `field: <a's value> there, <b's value> now`.
-fn perception_difference(a: &PerceptionConfig, b: &PerceptionConfig) -> String {
-    let flat = |c: &PerceptionConfig| -> Vec<(String, String)> {
-        let mut out = vec![];
-        let table = toml::Table::try_from(c).expect("a perception config serializes");
-        for (k, v) in table {
-            match v {
-                toml::Value::Table(t) => out.extend(
-                    t.into_iter()
-                        .map(|(k2, v2)| (format!("{k}.{k2}"), v2.to_string())),
-                ),
-                v => out.push((k, v.to_string())),
-            }
-        }
-        out
-    };
-    flat(a)
-        .into_iter()
-        .zip(flat(b))
-        .find(|(x, y)| x != y)
-        .map_or_else(String::new, |((k, x), (_, y))| {
-            format!("{k}: {x} there, {y} now")
-        })
-}
-
-/// Runs `keys` (skipping those already done with `--resume`), writing `trials.csv` (rows in
-/// key order), `config.toml` (`config_text`) and `provenance.json` into `opts.out`. A resume
-/// into a directory whose `provenance.json` names other sources than this binary's
-/// (`sources_fnv1a`), or whose `config.toml` has another `[perception]` table than
-/// `perception`, is refused.
-pub fn execute(
-    keys: &[TrialKey],
-    demos: &Demos,
-    perception: &PerceptionConfig,
-    layer: &scenes::layer::Layer,
-    config_text: &str,
-    opts: &RunOptions,
-) -> Result<RunSummary, RunError> {
-    for k in keys {
-        if tasks::registry::by_id(&k.task).is_none() || baselines::by_id(&k.method).is_none() {
-            return Err(RunError::BadInput(format!(
-                "trial {k}: unknown task or method"
-            )));
-        }
-        if !demos.contains_key(&(k.task.clone(), k.demonstrator.clone())) {
-            return Err(RunError::BadInput(format!(
-                "trial {k}: no demonstration of {} by demonstrator {}",
-                k.task, k.demonstrator
-            )));
-        }
-    }
-    std::fs::create_dir_all(&opts.out).map_err(|e| io(&opts.out, e))?;
-    let csv_path = opts.out.join("trials.csv");
-    let journal_path = opts.out.join("trials.journal.jsonl");
-    let mut done: BTreeMap<TrialKey, Row> = BTreeMap::new();
-    let prov_record = provenance();
-    if opts.resume {
-        // The trials already there must come from a build of the same sources: a resumed
-        // directory is one run, and its provenance is rewritten below.
-        let prov_path = opts.out.join("provenance.json");
-        if let Ok(text) = std::fs::read_to_string(&prov_path) {
-            let before: Provenance = serde_json::from_str(&text).map_err(|e| {
-                RunError::BadInput(format!(
-                    "{}: not a provenance record: {e}",
-                    prov_path.display()
-                ))
-            })?;
-            if !before.sources_fnv1a.is_empty() && before.sources_fnv1a != prov_record.sources_fnv1a
-            {
-                return Err(RunError::BadInput(format!(
-                    "{}: field sources_fnv1a is {}, but this binary was built from sources {}: \
-                     its trials were run by another build; resume with that build or run into \
-                     a fresh directory",
-                    prov_path.display(),
-                    before.sources_fnv1a,
-                    prov_record.sources_fnv1a
-                )));
-            }
-        }
-        // … and from the same perception model (the trial keys do not name it).
-        let config_path = opts.out.join("config.toml");
-        if (csv_path.exists() || journal_path.exists())
-            && let Ok(text) = std::fs::read_to_string(&config_path)
-        {
-            let origin = config_path.display().to_string();
-            let before = PerceptionConfig::parse(&text, &origin)
-                .map_err(|e| RunError::BadInput(e.to_string()))?;
-            if before != *perception {
-                return Err(RunError::BadInput(format!(
-                    "{origin}: its [perception] table differs from this run's --perception \
-                     ({}); resume with the same perception or run into a fresh directory",
-                    perception_difference(&before, perception)
-                )));
-            }
-            // … and through the same execution layer (the keys do not name it either).
-            let table: toml::Table =
-                toml::from_str(&text).map_err(|e| RunError::BadInput(format!("{origin}: {e}")))?;
-            let before_off: Vec<String> = match table.get("layer_off") {
-                None => vec![],
-                Some(v) => v.clone().try_into().map_err(|_| {
-                    RunError::BadInput(format!(
-                        "{origin}: field layer_off: expected a list of switch names"
-                    ))
-                })?,
-            };
-            let before_layer = scenes::layer::Layer::with_off(&before_off)
-                .map_err(|e| RunError::BadInput(format!("{origin}: field layer_off: {e}")))?;
-            if before_layer != *layer {
-                return Err(RunError::BadInput(format!(
-                    "{origin}: field layer_off is {:?}, this run's is {:?}; resume with the same \
-                     --layer-off or run into a fresh directory",
-                    before_layer.off(),
-                    layer.off()
-                )));
-            }
-        }
-        if csv_path.exists() {
-            for r in read_csv(&csv_path)? {
-                done.insert(r.key().expect("checked"), r);
-            }
-        }
-        if journal_path.exists() {
-            let text = std::fs::read_to_string(&journal_path).map_err(|e| io(&journal_path, e))?;
-            // A line cut short by the interruption is ignored (that trial runs again).
-            for line in text.lines() {
-                if let Ok(r) = serde_json::from_str::<Row>(line)
-                    && let Some(k) = r.key()
-                {
-                    done.insert(k, r);
-                }
-            }
-        }
-    } else if journal_path.exists() {
-        std::fs::remove_file(&journal_path).map_err(|e| io(&journal_path, e))?;
-    }
-    let todo: Vec<TrialKey> = keys
-        .iter()
-        .filter(|k| !done.contains_key(k))
-        .cloned()
-        .collect();
-    write_atomic(&opts.out.join("config.toml"), config_text.as_bytes())?;
-    if prov_record.binary_matches_tree == Some(false) {
-        eprintln!(
-            "warning: this binary was built from other sources than the checkout at {} \
-             (provenance.json records binary_matches_tree = false): rebuild before a run \
-             whose results are meant to be the commit's",
-            prov_record.git_commit
-        );
-    }
-    let prov = serde_json::to_string_pretty(&prov_record).map_err(|e| io(&opts.out, e))?;
-    write_atomic(&opts.out.join("provenance.json"), prov.as_bytes())?;
-
-    let robot = Arc::new(scenes::robot::RobotModel::project_default());
-    let mcap_dir = opts.out.join("mcap");
-    if opts.record {
-        std::fs::create_dir_all(&mcap_dir).map_err(|e| io(&mcap_dir, e))?;
-    }
-    let journal = Mutex::new(
-        std::fs::OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(&journal_path)
-            .map_err(|e| io(&journal_path, e))?,
-    );
-    let progress = crate::progress::Reporter::new(opts.progress, todo.len());
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(opts.threads.max(1))
-        .build()
-        .map_err(|e| RunError::Io(format!("thread pool: {e}")))?;
-    let results: Vec<Result<Row, RunError>> = pool.install(|| {
-        use rayon::prelude::*;
-        todo.par_iter()
-            .map(|key| {
-                let task = tasks::registry::by_id(&key.task).expect("resolved ids");
-                let method = baselines::by_id(&key.method).expect("resolved ids");
-                let demo = demos
-                    .get(&(key.task.clone(), key.demonstrator.clone()))
-                    .expect("a demonstration for every key");
-                let ablations = variant_switches(&key.variant);
-                let conditions = Conditions {
-                    perception,
-                    ablations: &ablations,
-                    layer: *layer,
-                };
-                let (r, episode) = run_trial_episode(
-                    key,
-                    task.as_ref(),
-                    method.as_ref(),
-                    demo,
-                    &robot,
-                    &conditions,
-                )
-                .map_err(Box::new)?;
-                let row = Row::from_result(&r);
-                if opts.record
-                    && let Some(ep) = &episode
-                {
-                    let path = mcap_dir.join(crate::record::file_name(key));
-                    crate::record::write(&path, key, &row, ep, &prov_record)
-                        .map_err(|e| io(&path, e))?;
-                }
-                let line = serde_json::to_string(&row).map_err(|e| io(&journal_path, e))?;
-                {
-                    let mut j = journal.lock().expect("journal lock");
-                    writeln!(j, "{line}")
-                        .and_then(|_| j.flush())
-                        .map_err(|e| io(&journal_path, e))?;
-                }
-                progress.trial_done(r.outcome.success);
-                Ok(row)
-            })
-            .collect()
-    });
-    progress.finish();
-    let ran = todo.len();
-    for (key, r) in todo.into_iter().zip(results) {
-        done.insert(key, r?);
-    }
-    let rows: Vec<Row> = keys.iter().filter_map(|k| done.get(k).cloned()).collect();
-    write_csv(&csv_path, &rows)?;
-    let _ = std::fs::remove_file(&journal_path);
-    Ok(RunSummary {
-        skipped: keys.len() - ran,
-        ran,
-        rows,
-    })
 }
 
 #[cfg(test)]
@@ -597,8 +375,8 @@ mod tests {
     fn ablation_switches_are_the_methods_own_and_must_apply_to_a_selected_method() {
         let known = ablations();
         for m in baselines::all() {
-            for a in m.ablations() {
-                assert!(known.contains(a), "{a} of {}", m.id());
+            for s in m.switches() {
+                assert!(known.contains(&s.id), "{} of {}", s.id, m.id());
             }
         }
         let obj = vec!["objretarget".to_string()];

@@ -4,6 +4,7 @@
 //! observations of the trial instead of its truth (`tasks::perception::ObservedView`): the
 //! ceiling of what the execution layer makes of observation error.
 
+use crate::error::HarnessError;
 use serde::Serialize;
 use tasks::success::Outcome;
 
@@ -26,17 +27,6 @@ pub struct SceneReport {
     pub plan_error: Option<String>,
 }
 
-/// Why a scene could not be shown.
-#[derive(Debug, thiserror::Error)]
-pub enum SceneError {
-    #[error("unknown task '{0}' (expected one of: {1})")]
-    UnknownTask(String, String),
-    #[error("--demonstrator: {0}")]
-    Demonstrator(String),
-    #[error(transparent)]
-    Task(#[from] tasks::task::TaskError),
-}
-
 /// What the oracle plans from: the truth, or `demonstrator`'s trial as `perception` observes it.
 #[derive(Debug, Clone, Copy)]
 pub enum OracleSees<'a> {
@@ -48,9 +38,8 @@ pub enum OracleSees<'a> {
 }
 
 /// Runs the oracle on trial `seed` of `task`.
-pub fn run(task: &str, seed: u64, sees: OracleSees) -> Result<SceneReport, SceneError> {
-    let t = tasks::registry::by_id(task)
-        .ok_or_else(|| SceneError::UnknownTask(task.into(), tasks::registry::ids().join(", ")))?;
+pub fn run(task: &str, seed: u64, sees: OracleSees) -> Result<SceneReport, HarnessError> {
+    let t = tasks::registry::by_id(task).ok_or_else(|| crate::demo::unknown_task(task))?;
     let physics = scenes::config::PhysicsConfig::default();
     let t0 = std::time::Instant::now();
     let played = match sees {
@@ -61,7 +50,7 @@ pub fn run(task: &str, seed: u64, sees: OracleSees) -> Result<SceneReport, Scene
         } => {
             // The demonstrator id seeds the observation noise, as in `objr run`.
             let id = tasks::demonstrator::Demonstrator::load(demonstrator)
-                .map_err(|e| SceneError::Demonstrator(e.to_string()))?
+                .map_err(|e| HarnessError::BadInput(format!("--demonstrator: {e}")))?
                 .id;
             tasks::perception::run_observed_oracle(t.as_ref(), seed, &physics, &id, perception)
         }

@@ -18,9 +18,9 @@
 //! goes on, and a sweep with more scales or trials adds only the new ones.
 
 use crate::atomic::write_atomic;
-use crate::error::RunError;
+use crate::error::HarnessError;
 pub use crate::report::fig6::SweepPoint;
-use crate::report::rows::{TrialRow, load};
+use crate::report::rows::{ReportRow, load};
 use crate::run::{DemoSource, RunConfig, RunOptions};
 use std::path::{Path, PathBuf};
 use tasks::perception::PerceptionConfig;
@@ -52,29 +52,29 @@ pub fn scale_dir(out: &Path, scale: f64) -> PathBuf {
 }
 
 /// Parses `--scales` (comma-separated numbers).
-pub fn parse_scales(arg: &str) -> Result<Vec<f64>, RunError> {
+pub fn parse_scales(arg: &str) -> Result<Vec<f64>, HarnessError> {
     let mut out: Vec<f64> = vec![];
     for part in arg.split(',').map(str::trim).filter(|s| !s.is_empty()) {
         let s: f64 = part.parse().map_err(|_| {
-            RunError::BadInput(format!(
+            HarnessError::BadInput(format!(
                 "--scales: '{part}' is not a number (expected comma-separated scales >= 0, \
                  e.g. 0,0.5,1,1.5,2)"
             ))
         })?;
         if !(s.is_finite() && s >= 0.0) {
-            return Err(RunError::BadInput(format!(
+            return Err(HarnessError::BadInput(format!(
                 "--scales: {part}: expected a finite scale >= 0"
             )));
         }
         if out.contains(&s) {
-            return Err(RunError::BadInput(format!(
+            return Err(HarnessError::BadInput(format!(
                 "--scales: {part} is given twice"
             )));
         }
         out.push(s);
     }
     if out.is_empty() {
-        return Err(RunError::BadInput(
+        return Err(HarnessError::BadInput(
             "--scales: expected at least one scale".into(),
         ));
     }
@@ -83,11 +83,11 @@ pub fn parse_scales(arg: &str) -> Result<Vec<f64>, RunError> {
 
 impl SweepConfig {
     /// The run of scale `scale`.
-    fn run_config(&self, scale: f64) -> Result<RunConfig, RunError> {
+    fn run_config(&self, scale: f64) -> Result<RunConfig, HarnessError> {
         let perception = self.perception.scaled(scale);
         perception
             .validate(&format!("the perception scaled by {scale}"))
-            .map_err(|e| RunError::BadInput(format!("--scales: {e}")))?;
+            .map_err(|e| HarnessError::BadInput(format!("--scales: {e}")))?;
         Ok(RunConfig {
             tasks: self.tasks.clone(),
             methods: self.methods.clone(),
@@ -104,16 +104,16 @@ impl SweepConfig {
     }
 
     /// Checks what no run would: a sweep of an ideal perception has nothing to scale.
-    fn validate(&self) -> Result<(), RunError> {
+    fn validate(&self) -> Result<(), HarnessError> {
         if self.perception.ideal {
-            return Err(RunError::BadInput(
+            return Err(HarnessError::BadInput(
                 "--perception ideal: a sweep scales the perception's noise, and ideal has none \
                  (scale 0 is the noise-free point)"
                     .into(),
             ));
         }
         if self.scales.is_empty() {
-            return Err(RunError::BadInput(
+            return Err(HarnessError::BadInput(
                 "--scales: expected at least one scale".into(),
             ));
         }
@@ -123,7 +123,7 @@ impl SweepConfig {
 
 /// Runs every scale into `opts.out/scale-<s>/` and writes the figure, its CSV and
 /// `report.md` into `opts.out`. Returns the points (per task and pooled).
-pub fn run(config: &SweepConfig, opts: &RunOptions) -> Result<Vec<SweepPoint>, RunError> {
+pub fn run(config: &SweepConfig, opts: &RunOptions) -> Result<Vec<SweepPoint>, HarnessError> {
     config.validate()?;
     // Every scale's configuration is checked before the first trial runs.
     let runs: Vec<RunConfig> = config
@@ -171,11 +171,11 @@ pub fn run(config: &SweepConfig, opts: &RunOptions) -> Result<Vec<SweepPoint>, R
 
 /// The points of a finished sweep, read from its scale directories: for each method and
 /// scale, each task's (in `config.tasks` order) and then all tasks' (`task` = `all`).
-pub fn points(config: &SweepConfig, out: &Path) -> Result<Vec<SweepPoint>, RunError> {
+pub fn points(config: &SweepConfig, out: &Path) -> Result<Vec<SweepPoint>, HarnessError> {
     let trials = config.first_trial..config.first_trial + config.trials;
-    let mut rows_by_scale: Vec<Vec<TrialRow>> = vec![];
+    let mut rows_by_scale: Vec<Vec<ReportRow>> = vec![];
     for &s in &config.scales {
-        let rows: Vec<TrialRow> = load(&scale_dir(out, s))?
+        let rows: Vec<ReportRow> = load(&scale_dir(out, s))?
             .into_iter()
             .filter(|r| {
                 r.key.variant == "full"
@@ -246,10 +246,10 @@ fn push_points(
 }
 
 /// The id of the sweep's demonstrator (a built-in id or a profile's).
-fn demonstrator_id(config: &SweepConfig) -> Result<String, RunError> {
+fn demonstrator_id(config: &SweepConfig) -> Result<String, HarnessError> {
     Ok(
         tasks::demonstrator::Demonstrator::load(&config.demonstrator)
-            .map_err(|e| RunError::BadInput(e.to_string()))?
+            .map_err(|e| HarnessError::BadInput(e.to_string()))?
             .id,
     )
 }
@@ -360,15 +360,16 @@ pub fn markdown(config: &SweepConfig, points: &[SweepPoint]) -> String {
 }
 
 /// Writes `fig6.csv`, `fig6.svg`, `fig6.png` and `report.md` into `out`.
-pub fn write(config: &SweepConfig, points: &[SweepPoint], out: &Path) -> Result<(), RunError> {
-    std::fs::create_dir_all(out).map_err(|e| RunError::Io(format!("{}: {e}", out.display())))?;
+pub fn write(config: &SweepConfig, points: &[SweepPoint], out: &Path) -> Result<(), HarnessError> {
+    std::fs::create_dir_all(out)
+        .map_err(|e| HarnessError::Io(format!("{}: {e}", out.display())))?;
     write_atomic(&out.join("fig6.csv"), csv(points).as_bytes())?;
     let pooled: Vec<&SweepPoint> = points.iter().filter(|p| p.task == "all").collect();
     let svg = crate::report::fig6::svg(&pooled, &lines(config))
-        .map_err(|e| RunError::Io(format!("fig6.svg: {e}")))?;
+        .map_err(|e| HarnessError::Io(format!("fig6.svg: {e}")))?;
     write_atomic(&out.join("fig6.svg"), svg.as_bytes())?;
     crate::report::fig6::png(&pooled, &lines(config), &out.join("fig6.png"))
-        .map_err(|e| RunError::Io(format!("fig6.png: {e}")))?;
+        .map_err(|e| HarnessError::Io(format!("fig6.png: {e}")))?;
     write_atomic(&out.join("report.md"), markdown(config, points).as_bytes())
 }
 

@@ -90,12 +90,11 @@ pub struct Episode {
     pub observed_scene: tasks::perception::ObservedScene,
 }
 
-/// What a trial is run under, besides its key, task, method, demonstration and robot: the
-/// perception model, the method's ablations and the execution layer's switches.
+/// What a trial is run under, besides its key, task, method (its switches set), demonstration
+/// and robot: the perception model and the execution layer's switches.
 #[derive(Debug, Clone, Copy)]
 pub struct Conditions<'a> {
     pub perception: &'a PerceptionConfig,
-    pub ablations: &'a [String],
     pub layer: scenes::layer::Layer,
 }
 
@@ -133,7 +132,6 @@ pub fn plan_trial(
     demo: &HumanDemo,
     perception: &PerceptionConfig,
     robot: &Arc<scenes::robot::RobotModel>,
-    ablations: &[String],
 ) -> Result<PlannedTrial, TrialError> {
     let physics = scenes::config::PhysicsConfig::default();
     let layout = task
@@ -156,15 +154,11 @@ pub fn plan_trial(
         scene: &observed_scene,
         robot,
         control_dt: physics.control_dt(),
-        ablations,
     });
     let plan_wall_s = t0.elapsed().as_secs_f64();
     let planned = planned.and_then(|o| match o.reference.validate() {
         Ok(()) => Ok(o),
-        Err(detail) => Err(baselines::MethodError::Reference {
-            method: method.id(),
-            detail,
-        }),
+        Err(detail) => Err(baselines::MethodError::Reference { detail }),
     });
     Ok(PlannedTrial {
         scene,
@@ -185,11 +179,7 @@ pub fn run_trial_episode(
     robot: &Arc<scenes::robot::RobotModel>,
     conditions: &Conditions,
 ) -> Result<(TrialResult, Option<Episode>), TrialError> {
-    let Conditions {
-        perception,
-        ablations,
-        layer,
-    } = *conditions;
+    let Conditions { perception, layer } = *conditions;
     let PlannedTrial {
         mut scene,
         seed,
@@ -197,7 +187,7 @@ pub fn run_trial_episode(
         plan_wall_s,
         observed_demo,
         observed_scene,
-    } = plan_trial(key, task, method, demo, perception, robot, ablations)?;
+    } = plan_trial(key, task, method, demo, perception, robot)?;
     let output = match planned {
         Ok(o) => o,
         Err(e) => {
@@ -207,7 +197,7 @@ pub fn run_trial_episode(
                     seed,
                     outcome: Outcome::all_failed(task.stage_names(), FailureLabel::PlanFailed),
                     success_once: false,
-                    plan_error: Some(e.to_string()),
+                    plan_error: Some(format!("{}: {e}", method.id())),
                     health: None,
                     metrics: Default::default(),
                     ik: None,
@@ -259,4 +249,36 @@ pub fn run_trial_episode(
             observed_scene,
         }),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The trial fixture of tests and examples (`tasks::fixture::TrialSetup`) gives a method
+    /// what the harness's trial gives it: the same observed demonstration and scene.
+    #[test]
+    fn the_trial_fixture_observes_what_the_harness_trial_observes() {
+        let perception = PerceptionConfig::default();
+        let setup = tasks::fixture::TrialSetup::new("fruit_place", 2, &perception).unwrap();
+        let key = TrialKey {
+            task: "fruit_place".into(),
+            method: "direct".into(),
+            variant: "full".into(),
+            demonstrator: "1".into(),
+            trial: 2,
+        };
+        let planned = plan_trial(
+            &key,
+            setup.task.as_ref(),
+            &baselines::direct::Direct,
+            &setup.human,
+            &perception,
+            &setup.robot,
+        )
+        .unwrap();
+        assert_eq!(planned.seed, setup.layout.seed);
+        assert!(planned.observed_demo == setup.demo);
+        assert!(planned.observed_scene == setup.observed);
+    }
 }

@@ -3,7 +3,7 @@
 //! are refused naming the row and column.
 
 use harness::report::{ReportOptions, report};
-use harness::run::{COLUMNS, Row, write_csv};
+use harness::run::{TrialRow, columns, write_csv};
 use std::path::PathBuf;
 
 fn dir(name: &str) -> PathBuf {
@@ -21,29 +21,24 @@ fn row(
     trial: u64,
     ok: bool,
     slip: &str,
-) -> Row {
-    let mut v = vec![String::new(); COLUMNS.len()];
-    let mut set = |c: &str, x: &str| {
-        let i = COLUMNS.iter().position(|k| *k == c).unwrap();
-        v[i] = x.to_string();
-    };
-    set("task", task);
-    set("method", method);
-    set("variant", variant);
-    set("demonstrator", dem);
-    set("trial", &trial.to_string());
-    set("seed", "0x0");
-    set("success", if ok { "true" } else { "false" });
-    set("failure", if ok { "" } else { "missed_grasp" });
-    set("slip_m", slip);
-    set("health", "ok");
-    Row(v)
+) -> TrialRow {
+    TrialRow {
+        task: task.into(),
+        method: method.into(),
+        variant: variant.into(),
+        demonstrator: dem.into(),
+        trial,
+        success: ok,
+        failure: if ok { "" } else { "missed_grasp" }.into(),
+        slip_m: slip.parse().ok(),
+        ..TrialRow::example()
+    }
 }
 
 /// okami succeeds on trials < 10 of every task, objretarget on trials < 15, both 20 trials
 /// of fruit_place and pour_water; objretarget's `hand-init` variant on trials < 5 with a slip
 /// of 0.03 m (0.01 m for the full method); demonstrator 2 on fruit_place: trials < 18.
-fn rows() -> Vec<Row> {
+fn rows() -> Vec<TrialRow> {
     let mut out = vec![];
     for task in ["fruit_place", "pour_water"] {
         for t in 0..20 {
@@ -176,10 +171,17 @@ fn tables_hold_counts_intervals_and_paper_values() {
 #[test]
 fn a_bad_cell_is_refused_with_its_row_and_column() {
     let d = dir("bad");
-    let mut r = rows();
-    let slip = COLUMNS.iter().position(|c| *c == "slip_m").unwrap();
-    r[4].0[slip] = "lots".into();
-    write_csv(&d.join("trials.csv"), &r).unwrap();
+    let r = rows();
+    let slip = columns().iter().position(|c| c == "slip_m").unwrap();
+    let mut text = columns().join(",") + "\n";
+    for (i, row) in r.iter().enumerate() {
+        let mut cells = row.cells();
+        if i == 4 {
+            cells[slip] = "lots".into();
+        }
+        text += &(cells.join(",") + "\n");
+    }
+    std::fs::write(d.join("trials.csv"), text).unwrap();
     let e = report(&d, &d, &ReportOptions::default())
         .unwrap_err()
         .to_string();
@@ -212,7 +214,17 @@ fn an_older_trials_csv_is_reported_with_its_tracking_errors() {
         set("variant", "full".into());
         set("demonstrator", "1".into());
         set("trial", (t % 4).to_string());
+        set("seed", "0x0000000000000000".into());
         set("success", "false".into());
+        set("success_once", "false".into());
+        set("stage_1", "false".into());
+        set("failure", "missed_grasp".into());
+        set("sim_s", "12.0000".into());
+        set("stage_names", "mango in basket".into());
+        set("health", "ok".into());
+        for w in ["plan_wall_s", "sim_wall_s", "total_wall_s"] {
+            set(w, "1.000".into());
+        }
         set("mpjpe_m", format!("{}e-1", 1 + t));
         text += &(cells.join(",") + "\n");
     }

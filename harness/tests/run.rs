@@ -4,7 +4,7 @@
 
 use harness::check::check;
 use harness::merge::merge;
-use harness::run::{DemoSource, Row, RunConfig, RunOptions, read_csv, run, write_csv};
+use harness::run::{DemoSource, RunConfig, RunOptions, TrialRow, read_csv, run, write_csv};
 use std::path::PathBuf;
 use tasks::perception::PerceptionConfig;
 
@@ -48,7 +48,7 @@ fn opts(out: &std::path::Path, threads: usize, resume: bool) -> RunOptions {
     }
 }
 
-fn stable(rows: &[Row]) -> Vec<Vec<String>> {
+fn stable(rows: &[TrialRow]) -> Vec<Vec<String>> {
     rows.iter().map(|r| r.deterministic_part()).collect()
 }
 
@@ -158,12 +158,7 @@ fn thread_count_resume_and_shards_do_not_change_results() {
         std::fs::copy(shard_dirs[0].join(f), doctored.join(f)).unwrap();
     }
     let mut rs = read_csv(&shard_dirs[0].join("trials.csv")).unwrap();
-    rs[0].0[6] = if rs[0].0[6] == "true" {
-        "false"
-    } else {
-        "true"
-    }
-    .into();
+    rs[0].success = !rs[0].success;
     write_csv(&doctored.join("trials.csv"), &rs).unwrap();
     let e = merge(
         &[
@@ -202,14 +197,9 @@ fn thread_count_resume_and_shards_do_not_change_results() {
     let reference = dir(T, "reference");
     std::fs::create_dir_all(&reference).unwrap();
     let mut rs = read_csv(&one.join("trials.csv")).unwrap();
-    rs[1].0[6] = if rs[1].0[6] == "true" {
-        "false"
-    } else {
-        "true"
-    }
-    .into();
+    rs[1].success = !rs[1].success;
     let mut extra = rs[2].clone();
-    extra.0[4] = "99".into();
+    extra.trial = 99;
     rs.push(extra);
     write_csv(&reference.join("trials.csv"), &rs).unwrap();
     let bad = check(&reference, &two).unwrap();
@@ -224,7 +214,7 @@ fn thread_count_resume_and_shards_do_not_change_results() {
     assert!(bad.missing[0].ends_with("/99"), "{:?}", bad.missing);
     // Floors: direct's baseline recorded as 3/3 at alpha 0.01 needs 3/3 of 3 trials.
     std::fs::copy(one.join("trials.csv"), reference.join("trials.csv")).unwrap();
-    let successes = a.rows.iter().filter(|r| r.0[6] == "true").count();
+    let successes = a.rows.iter().filter(|r| r.success).count();
     std::fs::write(
         reference.join("floors.toml"),
         "alpha = 0.01\n[[floor]]\nmethod = \"direct\"\nvariant = \"full\"\nbaseline_successes = 3\nbaseline_trials = 3\n",

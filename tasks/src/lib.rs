@@ -3,12 +3,14 @@
 //! oracle that proves each solvable ([`oracle`]); synthetic human demonstrations ([`demo`], files: [`demo_file`], Foxglove MCAP helpers:
 //! [`foxglove`]) by
 //! demonstrator profiles ([`demonstrator`]), and the perception model that is all a method
-//! sees of them and of a trial ([`perception`]).
+//! sees of them and of a trial ([`perception`]). [`fixture`] sets up one trial as `objr run`
+//! does, for tests and examples.
 pub mod bimanual_place;
 pub mod demo;
 pub mod demo_file;
 pub mod demonstrator;
 pub mod drawer_close;
+pub mod fixture;
 pub mod foxglove;
 pub mod fruit_place;
 pub mod layout;

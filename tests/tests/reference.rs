@@ -70,3 +70,21 @@ fn the_reference_suite_reproduces_exactly() {
     // Passed: remove the scratch output (a failing test leaves it to inspect).
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// The README's regeneration command ("CI regression") is the suite's: the same tasks, methods,
+/// trials and output directory.
+#[test]
+fn the_readme_regenerates_the_suite() {
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md"))
+            .unwrap()
+            .replace("\\\n", " ");
+    let words = |s: &str| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    let command = format!(
+        "cargo run --release -- run --task {TASKS} --method {METHODS} --trials 2 --seed 0 --out results/reference"
+    );
+    assert!(
+        words(&readme).contains(&command),
+        "README's CI regression section does not give `{command}`"
+    );
+}

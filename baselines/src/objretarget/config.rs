@@ -2,30 +2,67 @@
 //! source: the paper's value where it gives one (it gives none of the λs or w_f; δ is the
 //! perception model's, see `tasks::perception`), otherwise our reasoning, stated here.
 
+use crate::retargeter::Switch;
 use crate::solver::LmOptions;
 use crate::vector_hand::VectorHandConfig;
 
-/// Ablation switch ids (the CLI's `--ablate`), as the issue defines them.
-/// `grip-closure`, `thumb-preshape`, `palm-clearance`, `place-clearance`,
-/// `approach-clearance`, `table-clearance` and `release-opening` turn off our seven additions
-/// (`super::grip`, the thumb preshape, the approach clearance and the release opening of the
-/// module doc, `super::adapt`'s palm clearance and its place clearance, `super::arm`'s table
-/// clearance), which are not the
-/// paper's, so their contribution can be measured (the place clearance is part of the palm
-/// clearance: `palm-clearance` off turns it off too).
-pub const ABLATIONS: [&str; 12] = [
-    "arm-init",
-    "hand-init",
-    "hand-geometry",
-    "arm-plane",
-    "init-retarget",
-    "grip-closure",
-    "thumb-preshape",
-    "palm-clearance",
-    "place-clearance",
-    "approach-clearance",
-    "table-clearance",
-    "release-opening",
+/// The switches (the CLI's `--ablate`). The paper's four module ablations and their pair
+/// `init-retarget` come first; `grip-closure`, `thumb-preshape`, `palm-clearance`,
+/// `place-clearance`, `approach-clearance`, `table-clearance` and `release-opening` turn off
+/// our seven additions (`super::grip`, the thumb preshape, the approach clearance and the
+/// release opening of the module doc, `super::adapt`'s palm clearance and its place clearance,
+/// `super::arm`'s table clearance), which are not the paper's, so their contribution can be
+/// measured (the place clearance is part of the palm clearance: `palm-clearance` off turns it
+/// off too).
+pub const SWITCHES: [Switch; 12] = [
+    Switch {
+        id: "arm-init",
+        what: "the arm initialization: the refinement starts from the home configuration at every frame",
+    },
+    Switch {
+        id: "hand-init",
+        what: "the hand initialization: the open hand outside contact and as the polytope solve's start",
+    },
+    Switch {
+        id: "hand-geometry",
+        what: "the polytope hand model: step 2's vector retargeting throughout",
+    },
+    Switch {
+        id: "arm-plane",
+        what: "the arm-plane term (lambda_p = 0)",
+    },
+    Switch {
+        id: "init-retarget",
+        what: "arm-init and hand-init together",
+    },
+    Switch {
+        id: "grip-closure",
+        what: "ours: closing each contacting finger onto the observed object while it is held",
+    },
+    Switch {
+        id: "thumb-preshape",
+        what: "ours: setting the thumb's yaw 1 s before a grasp",
+    },
+    Switch {
+        id: "palm-clearance",
+        what: "ours: backing the palm off objects the human palm only touched (with place-clearance)",
+    },
+    Switch {
+        id: "place-clearance",
+        what: "ours: sliding the carrying hand along its fingers until the hand base clears the tray's rim",
+    },
+    Switch {
+        id: "approach-clearance",
+        what: "ours: opening, before a grasp, the fingers the plan puts 2 mm into the object",
+    },
+    Switch {
+        id: "table-clearance",
+        what: "ours: keeping the arm links 1 cm above the table",
+    },
+    Switch {
+        id: "release-opening",
+        what: "ours: keeping the hand at least as open as its preshape after a release",
+    },
 ];
 
 /// λ_ori of L_ref [m²/rad²]: an orientation error of 0.2 rad weighs like 4 cm of position
@@ -272,10 +309,10 @@ impl Default for ObjRetargetConfig {
 impl ObjRetargetConfig {
     /// The full method with the given ablation switches turned off; unknown ids are an error
     /// naming them.
-    pub fn with_ablations(ablations: &[String]) -> Result<Self, String> {
+    pub fn with_ablations<S: AsRef<str>>(ablations: &[S]) -> Result<Self, String> {
         let mut c = Self::default();
         for a in ablations {
-            match a.as_str() {
+            match a.as_ref() {
                 "arm-init" => c.arm_init = false,
                 "hand-init" => c.hand_init = false,
                 "hand-geometry" => c.hand_geometry = false,
@@ -294,7 +331,7 @@ impl ObjRetargetConfig {
                 other => {
                     return Err(format!(
                         "unknown ablation '{other}' (expected one of {})",
-                        ABLATIONS.join(", ")
+                        crate::retargeter::switch_ids(&SWITCHES).join(", ")
                     ));
                 }
             }
@@ -309,9 +346,7 @@ mod tests {
 
     #[test]
     fn switches_map_as_the_issue_defines() {
-        let s = |v: &[&str]| {
-            ObjRetargetConfig::with_ablations(&v.iter().map(|x| x.to_string()).collect::<Vec<_>>())
-        };
+        let s = |v: &[&str]| ObjRetargetConfig::with_ablations(v);
         let full = s(&[]).unwrap();
         assert!(full.arm_init && full.hand_init && full.hand_geometry && full.arm_plane);
         let both = s(&["init-retarget"]).unwrap();

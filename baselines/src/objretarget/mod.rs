@@ -116,12 +116,12 @@
 //! does not move fruit_place's hand). On sequential_place's, `place-clearance` off puts the
 //! first carton down with the hand base on the tray's rim and it tips over (see [`adapt`]).
 //!
-//! Ablations ([`config::ABLATIONS`]): `arm-init` (refinement starts from the home
+//! Ablations ([`config::SWITCHES`]): `arm-init` (refinement starts from the home
 //! configuration at every frame), `hand-init` (the open hand outside contact and as the
 //! polytope solve's start), `hand-geometry` (step 2 throughout), `arm-plane` (λ_p = 0),
 //! `init-retarget` (= `arm-init` + `hand-init`), and our additions' `grip-closure`,
 //! `thumb-preshape`, `palm-clearance`, `place-clearance`, `approach-clearance`,
-//! `table-clearance` and `release-opening`. Switches of other methods are ignored.
+//! `table-clearance` and `release-opening`.
 //!
 //! The reference returned for the metrics: the adapted hand-base path x_w^ref (wrists) and
 //! the shoulder-mapped human shoulder, elbow and wrist (arm keypoints), at the plan times of
@@ -140,12 +140,12 @@ mod schedule;
 pub use schedule::schedule;
 
 use crate::human_map::ArmMap;
-use crate::retargeter::{MethodError, MethodInput, MethodOutput, Retargeter};
+use crate::retargeter::{MethodError, MethodInput, MethodOutput, Retargeter, Switch};
 use crate::solver::LmReport;
 use crate::vector_hand::{HandKinematics, VectorHand};
 use adapt::Adapted;
 use arm::ArmKinematics;
-use config::{ABLATIONS, ObjRetargetConfig};
+use config::{ObjRetargetConfig, SWITCHES};
 use nalgebra::{Isometry3, Point3};
 use scenes::description::Side;
 use scenes::human::shoulder_index;
@@ -156,10 +156,10 @@ const ID: &str = "objretarget";
 /// Points sampled on each object's model surface for the contact detection.
 const SURFACE_POINTS: usize = 2000;
 
-/// The ObjRetarget method. `config: None` = the full method with the run's ablation switches.
+/// The ObjRetarget method with its configuration (default: the full method).
 #[derive(Debug, Clone, Default)]
 pub struct ObjRetarget {
-    pub config: Option<ObjRetargetConfig>,
+    pub config: ObjRetargetConfig,
 }
 
 /// What the method computed, per frame of the demonstration (before timing).
@@ -215,10 +215,7 @@ struct SideInputs<'a> {
 }
 
 fn missing(what: &str) -> MethodError {
-    MethodError::Missing {
-        method: ID,
-        what: what.into(),
-    }
+    MethodError::Missing { what: what.into() }
 }
 
 /// Runs steps 1–5 of the module doc.
@@ -363,24 +360,21 @@ impl Retargeter for ObjRetarget {
         ID
     }
 
-    fn ablations(&self) -> &'static [&'static str] {
-        &ABLATIONS
+    fn label(&self) -> &'static str {
+        "ObjRetarget"
+    }
+
+    fn switches(&self) -> &'static [Switch] {
+        &SWITCHES
+    }
+
+    fn set_switches(&mut self, switches: &[&str]) -> Result<(), String> {
+        self.config = ObjRetargetConfig::with_ablations(switches)?;
+        Ok(())
     }
 
     fn plan(&self, input: &MethodInput) -> Result<MethodOutput, MethodError> {
-        let cfg = match &self.config {
-            Some(c) => c.clone(),
-            None => {
-                let mine: Vec<String> = input
-                    .ablations
-                    .iter()
-                    .filter(|a| ABLATIONS.contains(&a.as_str()))
-                    .cloned()
-                    .collect();
-                ObjRetargetConfig::with_ablations(&mine).map_err(|e| missing(&e))?
-            }
-        };
-        let r = retarget(input, &cfg)?;
+        let r = retarget(input, &self.config)?;
         Ok(schedule(input, &r))
     }
 }

@@ -1,14 +1,14 @@
 //! Fig. 5: ObjRetarget's success per demonstrator with Wilson whiskers, drawn as SVG and
 //! PNG (plotters, with the font the repository ships).
 
-use super::rows::{ReportOptions, TrialRow, successes};
+use super::rows::{ReportOptions, ReportRow, successes};
 use crate::stats::wilson;
 use std::collections::BTreeSet;
 use std::path::Path;
 
 /// Fig. 5's data: (task, demonstrator, successes, trials).
 pub(super) fn fig5_data(
-    rows: &[TrialRow],
+    rows: &[ReportRow],
     opts: &ReportOptions,
 ) -> Vec<(String, String, u64, u64)> {
     let demonstrators: BTreeSet<&str> = rows
@@ -19,7 +19,7 @@ pub(super) fn fig5_data(
     let mut out = vec![];
     for t in &opts.fig5_tasks {
         for d in &demonstrators {
-            let cell: Vec<&TrialRow> = rows
+            let cell: Vec<&ReportRow> = rows
                 .iter()
                 .filter(|r| {
                     r.key.method == "objretarget"

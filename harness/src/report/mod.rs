@@ -36,16 +36,18 @@ mod tables;
 pub use crate::stats::{mcnemar_exact, wilson};
 pub use paired::{Paired, paired};
 pub use rows::{
-    FIG5_TASKS, METRIC_COLUMNS, PAPER_METHODS, PAPER_TASKS, ReportOptions, TrialRow, load, load_any,
+    FIG5_TASKS, METRIC_COLUMNS, PAPER_METHODS, PAPER_TASKS, ReportOptions, ReportRow, load,
+    load_any,
 };
 
 use crate::atomic::write_atomic;
-use crate::error::RunError;
+use crate::error::HarnessError;
 use fig5::{fig5_data, fig5_png, fig5_svg};
 use format::{csv_text, interval, md_table, pct};
 use paired::{mcnemar_report, metric_tests_report};
 use paper_values::paper_values;
 use std::path::Path;
+pub use tables::ablation_variants;
 use tables::{TABLE2_ROWS, TABLE3_ROWS, ablation_table, table1};
 
 /// The files `report` wrote.
@@ -57,7 +59,7 @@ pub struct ReportFiles {
 }
 
 /// Builds every table and the figure from `DIR/trials.csv` and writes them into `out`.
-pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFiles, RunError> {
+pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFiles, HarnessError> {
     let (rows, older) = load_any(dir)?;
     let paper = paper_values();
     let (t1, methods) = table1(&rows, opts, &paper);
@@ -100,7 +102,7 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
     // No Fig. 5 tasks (`--fig5-tasks ''`): no figure, no section.
     let with_fig5 = !opts.fig5_tasks.is_empty();
     let svg = if with_fig5 {
-        fig5_svg(&f5, &opts.fig5_tasks).map_err(|e| RunError::Io(format!("fig5: {e}")))?
+        fig5_svg(&f5, &opts.fig5_tasks).map_err(|e| HarnessError::Io(format!("fig5: {e}")))?
     } else {
         String::new()
     };
@@ -167,14 +169,15 @@ pub fn report(dir: &Path, out: &Path, opts: &ReportOptions) -> Result<ReportFile
              Run it again to fill them.\n\n{markdown}"
         );
     }
-    std::fs::create_dir_all(out).map_err(|e| RunError::Io(format!("{}: {e}", out.display())))?;
+    std::fs::create_dir_all(out)
+        .map_err(|e| HarnessError::Io(format!("{}: {e}", out.display())))?;
     let mut files = vec![];
     if with_fig5 {
         fig5_png(&f5, &opts.fig5_tasks, &out.join("fig5.png"))
-            .map_err(|e| RunError::Io(format!("fig5.png: {e}")))?;
+            .map_err(|e| HarnessError::Io(format!("fig5.png: {e}")))?;
         files.push("fig5.png".into());
     }
-    let mut put = |name: &str, bytes: &[u8]| -> Result<(), RunError> {
+    let mut put = |name: &str, bytes: &[u8]| -> Result<(), HarnessError> {
         write_atomic(&out.join(name), bytes)?;
         files.push(name.to_string());
         Ok(())
@@ -201,8 +204,8 @@ mod tests {
     use super::*;
     use crate::trial::TrialKey;
 
-    fn row(task: &str, method: &str, variant: &str, trial: u64, success: bool) -> TrialRow {
-        TrialRow {
+    fn row(task: &str, method: &str, variant: &str, trial: u64, success: bool) -> ReportRow {
+        ReportRow {
             key: TrialKey {
                 task: task.into(),
                 method: method.into(),
@@ -255,7 +258,7 @@ mod tests {
         ];
         rows[2].failure = "physics_invalid".into();
         rows[1].metrics[0] = None;
-        let refs: Vec<&TrialRow> = rows.iter().collect();
+        let refs: Vec<&ReportRow> = rows.iter().collect();
         assert_eq!(metric_mean(&refs, 0), Some((0.01, 1)));
         assert_eq!(metric_mean(&refs, 1), None);
     }

@@ -3,7 +3,7 @@
 //! full method, on the trials both ran.
 
 use super::format::{csv_text, md_table};
-use super::rows::{ReportOptions, TrialRow};
+use super::rows::{ReportOptions, ReportRow};
 use crate::metric_tests::{
     CSV_COLUMNS as METRIC_TEST_COLUMNS, MetricTest, compare, csv_row, direction, format_p,
 };
@@ -23,8 +23,8 @@ pub struct Paired {
 }
 
 /// Pairs rows of `a` and `b` on (task, demonstrator, trial).
-pub fn paired(a_name: &str, a: &[&TrialRow], b_name: &str, b: &[&TrialRow]) -> Paired {
-    let index: BTreeMap<(&str, &str, u64), &TrialRow> = b
+pub fn paired(a_name: &str, a: &[&ReportRow], b_name: &str, b: &[&ReportRow]) -> Paired {
+    let index: BTreeMap<(&str, &str, u64), &ReportRow> = b
         .iter()
         .map(|r| {
             (
@@ -65,16 +65,16 @@ pub fn paired(a_name: &str, a: &[&TrialRow], b_name: &str, b: &[&TrialRow]) -> P
 }
 
 /// One paired comparison: (A's name, A's rows, B's name, B's rows).
-pub(super) type Comparison<'a> = (String, Vec<&'a TrialRow>, String, Vec<&'a TrialRow>);
+pub(super) type Comparison<'a> = (String, Vec<&'a ReportRow>, String, Vec<&'a ReportRow>);
 
 /// The comparisons the paired tests make: every pair of the given methods (variant full), then
 /// ObjRetarget's full method against each of its variants present, at the table demonstrator.
 pub(super) fn comparisons<'a>(
-    rows: &'a [TrialRow],
+    rows: &'a [ReportRow],
     opts: &ReportOptions,
     methods: &[String],
 ) -> Vec<Comparison<'a>> {
-    let select = |m: &str, v: &str| -> Vec<&TrialRow> {
+    let select = |m: &str, v: &str| -> Vec<&ReportRow> {
         rows.iter()
             .filter(|r| {
                 r.key.method == m && r.key.variant == v && r.key.demonstrator == opts.demonstrator
@@ -104,7 +104,7 @@ pub(super) fn comparisons<'a>(
 }
 
 pub(super) fn mcnemar_report(
-    rows: &[TrialRow],
+    rows: &[ReportRow],
     opts: &ReportOptions,
     methods: &[String],
 ) -> (String, String) {
@@ -185,7 +185,7 @@ pub(super) fn mcnemar_report(
 
 /// The paired metric differences (`metric_tests.{md,csv}`; see [`crate::metric_tests`]).
 pub(super) fn metric_tests_report(
-    rows: &[TrialRow],
+    rows: &[ReportRow],
     opts: &ReportOptions,
     methods: &[String],
 ) -> (String, String) {

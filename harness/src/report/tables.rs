@@ -4,18 +4,18 @@
 use super::format::{Table, csv_text, interval, md_table, pct, tex_table};
 use super::paper_values::{PAPER_TABLE1_AVERAGE, PaperValues};
 use super::rows::{
-    PAPER_METHODS, PAPER_TASKS, ReportOptions, TrialRow, method_label, metric_mean, successes,
+    PAPER_METHODS, PAPER_TASKS, ReportOptions, ReportRow, method_label, metric_mean, successes,
     tasks_present,
 };
 use crate::stats::wilson;
 use std::collections::{BTreeMap, BTreeSet};
 
 pub(super) fn table1(
-    rows: &[TrialRow],
+    rows: &[ReportRow],
     opts: &ReportOptions,
     paper: &PaperValues,
 ) -> (Table, Vec<String>) {
-    let full: Vec<&TrialRow> = rows
+    let full: Vec<&ReportRow> = rows
         .iter()
         .filter(|r| r.key.variant == "full" && r.key.demonstrator == opts.demonstrator)
         .collect();
@@ -45,7 +45,7 @@ pub(super) fn table1(
     for t in &tasks {
         let mut r = vec![t.clone()];
         for m in &methods {
-            let cell: Vec<&TrialRow> = full
+            let cell: Vec<&ReportRow> = full
                 .iter()
                 .filter(|x| &x.key.task == t && &x.key.method == m)
                 .copied()
@@ -161,8 +161,19 @@ pub(super) const TABLE3_ROWS: AblationRows = [
     ("full", "Ours", "full"),
 ];
 
+/// ObjRetarget's ablated variants that Tables II and III show, in their order (what
+/// `objr paper` runs besides the full method).
+pub fn ablation_variants() -> Vec<&'static str> {
+    TABLE2_ROWS
+        .iter()
+        .chain(&TABLE3_ROWS)
+        .map(|r| r.2)
+        .filter(|v| *v != "full")
+        .collect()
+}
+
 pub(super) fn ablation_table(
-    rows: &[TrialRow],
+    rows: &[ReportRow],
     opts: &ReportOptions,
     title: &str,
     spec: &AblationRows,
@@ -180,7 +191,7 @@ pub(super) fn ablation_table(
     let mut csv_rows = vec![];
     let mut any = false;
     for (id, label, variant) in spec {
-        let cell: Vec<&TrialRow> = rows
+        let cell: Vec<&ReportRow> = rows
             .iter()
             .filter(|r| {
                 r.key.method == "objretarget"

@@ -17,7 +17,6 @@ pub mod demo;
 pub mod error;
 pub mod execute;
 pub mod merge;
-pub mod metric_tests;
 pub mod metrics;
 pub mod paper;
 pub mod plan_compare;

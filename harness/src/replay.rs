@@ -5,7 +5,7 @@
 //! `DIR/trials.csv`: every column but the timings must be identical.
 
 use crate::merge::AnyConfig;
-use crate::run::{DemoSource, HarnessError, TrialRow, provenance, read_csv, variant_switches};
+use crate::run::{DemoSource, HarnessError, TrialRow, provenance, read_csv};
 use crate::trial::{TrialKey, run_trial_episode};
 use std::path::Path;
 use std::sync::Arc;
@@ -85,7 +85,7 @@ pub fn replay(key: &str, mcap: &Path, run_dir: Option<&Path>) -> Result<Replayed
         )));
     }
     let task = tasks::registry::by_id(&key.task).expect("checked");
-    let method = baselines::configured(&key.method, &variant_switches(&key.variant))
+    let method = baselines::configured(&key.method, &key.switches())
         .map_err(|e| HarnessError::BadInput(format!("trial {key}: variant: {e}")))?
         .expect("checked");
     let robot = Arc::new(scenes::robot::RobotModel::project_default());

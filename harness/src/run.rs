@@ -21,14 +21,13 @@ pub use crate::trials_csv::{
     COLUMNS_V1, COLUMNS_V2, OldLayout, TrialRow, columns, read_csv, read_csv_any, write_csv,
 };
 
-pub use crate::execute::execute;
+pub use crate::execute::{Demos, RunOptions, RunSummary, execute};
 
 use crate::atomic::io;
 use crate::trial::TrialKey;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use tasks::demo::HumanDemo;
+use std::path::Path;
 use tasks::perception::PerceptionConfig;
 
 /// Where the demonstration comes from.
@@ -218,29 +217,6 @@ pub fn shard_from_vars(
         .transpose()
 }
 
-/// Options of a run that do not change its results.
-#[derive(Debug, Clone)]
-pub struct RunOptions {
-    pub out: PathBuf,
-    pub threads: usize,
-    pub resume: bool,
-    /// How progress is shown on stderr (it never changes the results).
-    pub progress: crate::progress::Progress,
-    /// Write one MCAP recording per trial into `out/mcap/` ([`crate::record`]).
-    pub record: bool,
-}
-
-/// What a run did.
-#[derive(Debug, Clone)]
-pub struct RunSummary {
-    pub rows: Vec<TrialRow>,
-    pub ran: usize,
-    pub skipped: usize,
-}
-
-/// The demonstrations of a plan, by (task, demonstrator id).
-pub type Demos = BTreeMap<(String, String), HumanDemo>;
-
 /// Synthesises `demonstrator`'s demonstration of each task (demo seed 0).
 pub fn synthetic_demos(
     tasks: &[String],
@@ -278,15 +254,6 @@ fn demos(config: &RunConfig) -> Result<(String, Demos), HarnessError> {
             Ok((id, out))
         }
         DemoSource::Synthetic { demonstrator } => synthetic_demos(&config.tasks, demonstrator),
-    }
-}
-
-/// The ablation switches of a key's variant ("full" = none).
-pub fn variant_switches(variant: &str) -> Vec<&str> {
-    if variant == "full" {
-        vec![]
-    } else {
-        variant.split(',').collect()
     }
 }
 

@@ -23,6 +23,17 @@ pub struct TrialKey {
     pub trial: u64,
 }
 
+impl TrialKey {
+    /// The switches of its variant, sorted ("full": none).
+    pub fn switches(&self) -> Vec<&str> {
+        if self.variant == "full" {
+            vec![]
+        } else {
+            self.variant.split(',').collect()
+        }
+    }
+}
+
 impl std::fmt::Display for TrialKey {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(

@@ -8,13 +8,38 @@ pub mod resume;
 use crate::atomic::{io, write_atomic};
 use crate::error::HarnessError;
 use crate::provenance::{Provenance, provenance};
-use crate::run::{Demos, RunOptions, RunSummary, variant_switches};
+
 use crate::trial::{Conditions, TrialKey, run_trial_episode};
 use crate::trials_csv::{TrialRow, write_csv};
 use journal::Journal;
 use std::collections::BTreeMap;
+use std::path::PathBuf;
 use std::sync::Arc;
+use tasks::demo::HumanDemo;
 use tasks::perception::PerceptionConfig;
+
+/// Options of a run that do not change its results.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    pub out: PathBuf,
+    pub threads: usize,
+    pub resume: bool,
+    /// How progress is shown on stderr (it never changes the results).
+    pub progress: crate::progress::Progress,
+    /// Write one MCAP recording per trial into `out/mcap/` ([`crate::record`]).
+    pub record: bool,
+}
+
+/// What a run did.
+#[derive(Debug, Clone)]
+pub struct RunSummary {
+    pub rows: Vec<TrialRow>,
+    pub ran: usize,
+    pub skipped: usize,
+}
+
+/// The demonstrations of a plan, by (task, demonstrator id).
+pub type Demos = BTreeMap<(String, String), HumanDemo>;
 
 /// Runs `keys` (skipping those already done with `--resume`), writing `trials.csv` (rows in
 /// key order), `config.toml` (`config_text`) and `provenance.json` into `opts.out`. A resume
@@ -87,7 +112,7 @@ fn check_keys(keys: &[TrialKey], demos: &Demos) -> Result<(), HarnessError> {
         if tasks::registry::by_id(&k.task).is_none() {
             return Err(HarnessError::BadInput(format!("trial {k}: unknown task")));
         }
-        match baselines::configured(&k.method, &variant_switches(&k.variant)) {
+        match baselines::configured(&k.method, &k.switches()) {
             Ok(Some(_)) => {}
             Ok(None) => return Err(HarnessError::BadInput(format!("trial {k}: unknown method"))),
             Err(e) => return Err(HarnessError::BadInput(format!("trial {k}: variant: {e}"))),
@@ -128,7 +153,7 @@ fn run_pool(
         todo.par_iter()
             .map(|key| {
                 let task = tasks::registry::by_id(&key.task).expect("checked ids");
-                let method = baselines::configured(&key.method, &variant_switches(&key.variant))
+                let method = baselines::configured(&key.method, &key.switches())
                     .expect("checked switches")
                     .expect("checked ids");
                 let demo = demos

@@ -18,7 +18,7 @@
 //!   method, on the trials both ran (same task, demonstrator and trial index).
 //! - `metric_tests.csv` (and its section of `report.md`): the same comparisons on every metric
 //!   column, as mean paired differences with bootstrap intervals and Wilcoxon p-values
-//!   ([`crate::metric_tests`]).
+//!   ([`metric_tests`]).
 //!
 //! Metric means are over the trials that have a value (a trial with no grasp has no slip)
 //! and exclude `physics_invalid` trials (their episode was cut short); each cell says how many
@@ -28,6 +28,7 @@ mod fig5;
 pub(crate) mod fig6;
 mod figure;
 mod format;
+pub mod metric_tests;
 mod paired;
 mod paper_values;
 pub(crate) mod rows;

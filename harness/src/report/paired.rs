@@ -3,10 +3,10 @@
 //! full method, on the trials both ran.
 
 use super::format::{csv_text, md_table};
-use super::rows::{ReportOptions, ReportRow};
-use crate::metric_tests::{
+use super::metric_tests::{
     CSV_COLUMNS as METRIC_TEST_COLUMNS, MetricTest, compare, csv_row, direction, format_p,
 };
+use super::rows::{ReportOptions, ReportRow};
 use crate::stats::{BOOTSTRAP_RESAMPLES, mcnemar_exact};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -183,7 +183,7 @@ pub(super) fn mcnemar_report(
     (md, csv)
 }
 
-/// The paired metric differences (`metric_tests.{md,csv}`; see [`crate::metric_tests`]).
+/// The paired metric differences (`metric_tests.{md,csv}`; see [`super::metric_tests`]).
 pub(super) fn metric_tests_report(
     rows: &[ReportRow],
     opts: &ReportOptions,

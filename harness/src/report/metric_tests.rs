@@ -7,7 +7,7 @@
 //! p-value ([`crate::stats::wilcoxon_signed_rank`]). `physics_invalid` trials are left out, as
 //! in the tables.
 
-use crate::report::rows::{METRIC_COLUMNS, ReportRow};
+use super::rows::{METRIC_COLUMNS, ReportRow};
 use crate::stats::{
     BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED, bootstrap_mean_interval, wilcoxon_signed_rank,
 };

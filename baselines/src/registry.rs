@@ -29,9 +29,10 @@ fn factories() -> &'static [Factory] {
     REGISTRY.get_or_init(|| BUILTIN.to_vec())
 }
 
-/// Adds `extra` after the built-in methods, for the rest of the process. Call it once, before
-/// anything looks a method up; an id that is already registered, or a second call, is an
-/// error that says which.
+/// Adds `extra` after the built-in methods, for the rest of the process. An id that is already
+/// taken is refused, naming it. The registry is fixed at its first use: a second call, or a
+/// call after anything has looked a method up (a factory that looks one up included), is
+/// refused saying so.
 pub fn install(extra: &[Factory]) -> Result<(), String> {
     let mut all = BUILTIN.to_vec();
     for f in extra {
@@ -41,9 +42,11 @@ pub fn install(extra: &[Factory]) -> Result<(), String> {
         }
         all.push(*f);
     }
-    REGISTRY
-        .set(all)
-        .map_err(|_| "the method registry was already in use; install methods first".into())
+    REGISTRY.set(all).map_err(|_| {
+        "the method registry is already fixed (installed before, or looked up): install \
+             methods once, before any lookup"
+            .into()
+    })
 }
 
 /// Every registered method, fresh.

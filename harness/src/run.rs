@@ -1,16 +1,11 @@
-//! `objr run`: the trial plan (every task × method × variant × demonstrator × trial index), a
-//! deterministic shard of it, the runner (rayon across trials, each trial single-threaded),
-//! and the run directory: `trials.csv` (one row per trial key, plan order, written
-//! atomically), `config.toml` (the resolved configuration), `provenance.json`.
+//! `objr run`: its resolved configuration ([`RunConfig`], written as `config.toml`), the trial
+//! plan (every task × method × variant × demonstrator × trial index) and a deterministic shard
+//! of it, the demonstrations it needs, and the flag parsing the CLI shares (ids, switches,
+//! shards).
 //!
-//! Interruption-safe: each finished trial is appended to `trials.journal.jsonl` at once;
-//! `--resume` skips the keys already in `trials.csv` or the journal, and the final
-//! `trials.csv` is rewritten atomically from all rows in plan order, so an interrupted run
-//! resumed gives the same file as an uninterrupted one.
-//!
-//! The metric columns come from [`crate::metrics`] (empty where there was nothing to measure).
-//! [`execute`] ([`crate::execute`]) runs any list of keys (a run's plan, or `objr paper`'s
-//! several cells).
+//! Running the keys into a run directory is [`crate::execute`] ([`execute`]: the pool, the
+//! journal that makes a run interruption-safe, and `--resume`), for a run's plan or
+//! `objr paper`'s several cells.
 //! The trials.csv schema ([`crate::trials_csv`]), the provenance ([`crate::provenance`]) and
 //! the error type ([`crate::error`]) have homes of their own and are re-exported here.
 

@@ -459,7 +459,11 @@ fn read_csv_with(
     path: &Path,
     allow_old: bool,
 ) -> Result<(Vec<TrialRow>, Option<OldLayout>), HarnessError> {
-    let mut r = csv::Reader::from_path(path).map_err(|e| io(path, e))?;
+    // Flexible: a row of the wrong width is refused below as bad input, naming the row.
+    let mut r = csv::ReaderBuilder::new()
+        .flexible(true)
+        .from_path(path)
+        .map_err(|e| io(path, e))?;
     let header = r.headers().map_err(|e| io(path, e))?.clone();
     let names: Vec<&str> = header.iter().collect();
     let old = [OldLayout::V1, OldLayout::V2]
@@ -624,9 +628,8 @@ mod tests {
         .unwrap();
         let (rows, old) = read_csv_any(&path).unwrap();
         assert_eq!(old, Some(OldLayout::V2));
+        // Every cell where it was, and the IK cells empty.
         assert_eq!(rows[0], row);
-        row.ik_position_m = Some(1.0);
-        assert_ne!(rows[0], row, "the IK cells are empty");
         let e = read_csv(&path).unwrap_err().to_string();
         assert!(e.contains("before the IK residuals"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();

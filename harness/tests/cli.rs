@@ -16,6 +16,25 @@ fn help_lists_the_self_check() {
     assert!(String::from_utf8_lossy(&o.stdout).contains("self-check"));
 }
 
+/// `objr run --help` lists the registered tasks and methods and every switch each method
+/// declares, with what it takes out (from the registries, not a hand-written list).
+#[test]
+fn run_help_lists_the_registries() {
+    let o = objr(&["run", "--help"]);
+    assert!(o.status.success());
+    let help = String::from_utf8_lossy(&o.stdout);
+    for t in tasks::registry::ids() {
+        assert!(help.contains(t), "{t} missing from:\n{help}");
+    }
+    for m in baselines::all() {
+        assert!(help.contains(m.id()), "{} missing from:\n{help}", m.id());
+        for s in m.switches() {
+            let line = format!("{} ({}): {}", s.id, m.id(), s.what);
+            assert!(help.contains(&line), "`{line}` missing from:\n{help}");
+        }
+    }
+}
+
 #[test]
 fn unknown_command_exits_2_without_panic() {
     let o = objr(&["no-such-command"]);

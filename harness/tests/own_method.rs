@@ -15,10 +15,15 @@ fn objr(args: &[&str]) -> ExitCode {
 
 #[test]
 fn an_installed_method_runs_through_objr_run_and_report() {
+    // An id taken twice, or one of a built-in method, is refused (and installs nothing).
+    let e = baselines::registry::install(&[own_method::MINE, own_method::MINE]).unwrap_err();
+    assert!(e.contains("'slow_direct' is registered twice"), "{e}");
+    let e = baselines::registry::install(&[|| Box::new(baselines::direct::Direct)]).unwrap_err();
+    assert!(e.contains("'direct' is registered twice"), "{e}");
     baselines::registry::install(&[own_method::MINE]).unwrap();
-    // A second method of the same id is refused.
+    // The registry is fixed once installed.
     let e = baselines::registry::install(&[own_method::MINE]).unwrap_err();
-    assert!(e.contains("already"), "{e}");
+    assert!(e.contains("already fixed"), "{e}");
     assert!(baselines::ids().contains(&"slow_direct"));
 
     let dir = std::env::temp_dir().join(format!("objr-own-method-{}", std::process::id()));

@@ -5,8 +5,9 @@
 //!
 //! The README's other commands are checked where they belong: "Add your own method" by
 //! `own_method.rs` (the example's method through `objr run` and `objr report`), the reference
-//! regeneration command by `tests/tests/reference.rs`, and the paper run and `cargo test` by
-//! CI itself.
+//! regeneration command by `tests/tests/reference.rs`, and `cargo test` by CI itself. The
+//! paper run (an hour) is run by hand; `objr paper --trials 1` is what the reference's
+//! regeneration and this test exercise of it.
 
 use std::path::Path;
 use std::process::Command;
@@ -79,6 +80,44 @@ fn the_readme_example_prints_what_the_readme_shows() {
         assert_eq!(printed, shown, "`{cmd}` prints other lines than the README");
     }
     let _ = std::fs::remove_dir_all(&scratch);
+}
+
+/// The replay the README shows ("Replay and recording") reproduces its row of the run it
+/// names and writes the recording.
+#[test]
+fn the_readme_replay_reproduces_its_row() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    // The first inline `objr replay …` with a real key (the CLI table shows its synopsis).
+    let cmd = readme
+        .split('`')
+        .find(|c| c.starts_with("objr replay ") && !c.starts_with("objr replay KEY"))
+        .expect("a replay example");
+    let mcap = std::env::temp_dir().join(format!("objr-readme-{}.mcap", std::process::id()));
+    let args: Vec<String> = cmd
+        .split_whitespace()
+        .skip(1)
+        .map(|a| {
+            if a == "trial.mcap" {
+                mcap.display().to_string()
+            } else {
+                a.to_string()
+            }
+        })
+        .collect();
+    let out = Command::new(env!("CARGO_BIN_EXE_objr"))
+        .args(&args)
+        .current_dir(&root)
+        .output()
+        .unwrap();
+    let printed = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && printed.contains("reproduces its trials.csv row exactly"),
+        "`{cmd}`: {printed}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::metadata(&mcap).unwrap().len() > 0);
+    let _ = std::fs::remove_file(&mcap);
 }
 
 #[test]

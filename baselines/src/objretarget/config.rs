@@ -311,6 +311,14 @@ impl ObjRetargetConfig {
     /// naming them.
     pub fn with_ablations<S: AsRef<str>>(ablations: &[S]) -> Result<Self, String> {
         let mut c = Self::default();
+        c.turn_off(ablations)?;
+        Ok(c)
+    }
+
+    /// Turns the given ablation switches' parts off in this configuration; unknown ids are an
+    /// error naming them.
+    pub fn turn_off<S: AsRef<str>>(&mut self, ablations: &[S]) -> Result<(), String> {
+        let c = self;
         for a in ablations {
             match a.as_ref() {
                 "arm-init" => c.arm_init = false,
@@ -336,7 +344,7 @@ impl ObjRetargetConfig {
                 }
             }
         }
-        Ok(c)
+        Ok(())
     }
 }
 

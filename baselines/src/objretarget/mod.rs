@@ -369,8 +369,7 @@ impl Retargeter for ObjRetarget {
     }
 
     fn set_switches(&mut self, switches: &[&str]) -> Result<(), String> {
-        self.config = ObjRetargetConfig::with_ablations(switches)?;
-        Ok(())
+        self.config.turn_off(switches)
     }
 
     fn plan(&self, input: &MethodInput) -> Result<MethodOutput, MethodError> {

@@ -57,13 +57,13 @@
 //! comparably (bimanual); warped palm poses are kept above a workspace floor
 //! ([`crate::timeline::PALM_FLOOR`]); a reach that starts with the hand still closed from a manipulation
 //! first opens it (the segment holds both the release and the next reach); a palm the IK
-//! leaves more than [`IK_ABORT`] from its target stops the robot there (the plan's last phase
+//! leaves more than [`SAFETY_STOP`] from its target stops the robot there (the plan's last phase
 //! says so); the band remap is
 //! applied to the Inspire actuators in degrees with their URDF ranges as the output limits.
 
 use crate::diff_ik::{ArmTarget, DiffIk, DiffIkParams};
 use crate::human_map::{ArmMap, hand_frame};
-use crate::priority_ik::{IkResidual, Relaxation, relax};
+use crate::priority_ik::{IkResidual, Relaxation, SAFETY_STOP, STOP_HOLD, relax};
 use crate::retargeter::{MethodError, MethodInput, MethodOutput, Retargeter, Switch};
 use crate::segment::{Segmentation, Step, StepKind, palm_points, segment};
 use crate::timeline::{Timeline, above_floor};
@@ -81,14 +81,6 @@ pub const MANIPULATION_LIFT: f64 = 0.05;
 pub const OUTLIER_WINDOW: usize = 5;
 pub const OUTLIER_STEP: f64 = 0.1;
 pub const OUTLIER_ROTATION: f64 = 0.5;
-/// A palm that the differential IK leaves farther than this from its warped target stops
-/// the robot there (a safety stop) [m]. Ours: OKAMI executes whatever its IK gives; here the
-/// arm is then stuck at a joint limit (the RM65's joint 1 sits 0.48 rad from its limit at
-/// home) and would flail towards the target. What was done before the stop is judged as
-/// usual (a stop after the last place can still succeed).
-pub const IK_ABORT: f64 = 0.1;
-/// How long the stopped robot holds before the plan ends [s] (ours).
-pub const STOP_HOLD: f64 = 0.5;
 /// OKAMI's finger scaling factors `[left, right]` (`smpl_gr1_warp_dex.yaml`).
 pub const FINGER_SCALE: [f64; 2] = [1.2, 1.8];
 /// dex-retargeting's output low-pass α in OKAMI's config.
@@ -609,7 +601,7 @@ impl Okami {
                             (qq, pe, re)
                         });
                         let pe = sol.position_error;
-                        if pe > IK_ABORT {
+                        if pe > SAFETY_STOP {
                             stopped = Some((k, side, pe));
                             break;
                         }

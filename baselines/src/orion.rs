@@ -36,8 +36,9 @@
 //!    turns off, a short withdrawal along the human's, and ORION's reset to the home
 //!    configuration before the next step. Position has priority: where the hand pose is out
 //!    of the arm's reach, the orientation weight is relaxed within a bound
-//!    ([`crate::priority_ik`]). A pose the IK cannot reach within [`IK_POSITION`] /
-//!    [`IK_ROTATION`] is an IK failure (no plan); the plan reports its largest residuals.
+//!    ([`crate::priority_ik`]). A palm the IK leaves more than
+//!    [`crate::priority_ik::SAFETY_STOP`] from its target stops the robot there, as OKAMI's
+//!    does (the plan's last phase says so); the plan reports its largest residuals.
 //!
 //! Adaptations: keypoint tracks are the first-frame demo cloud carried by the tracked pose;
 //! the SE(3) fit is closed-form (see [`crate::se3_fit`]), without ORION's rotation smoothness
@@ -48,7 +49,7 @@
 //! palm poses are kept above the workspace floor ([`crate::timeline::PALM_FLOOR`]).
 
 use crate::human_map::{ArmMap, hand_frame};
-use crate::priority_ik::{IkResidual, Relaxation, relax};
+use crate::priority_ik::{IkResidual, Relaxation, SAFETY_STOP, STOP_HOLD, relax};
 use crate::registration::{RegistrationParams, register};
 use crate::retargeter::{MethodError, MethodInput, MethodOutput, Retargeter};
 use crate::se3_fit::{VISIBLE_WEIGHT, fit_motion};
@@ -60,6 +61,15 @@ use scenes::human::shoulder_index;
 use scenes::ik::{IkOptions, IkTarget, solve};
 use scenes::robot::RobotModel;
 
+/// Where the pose IK stopped the robot: the demo frame, the arm and how far its palm was left
+/// from the target [m].
+#[derive(Debug, Clone, Copy)]
+struct Stop {
+    frame: usize,
+    side: Side,
+    position_error: f64,
+}
+
 /// The reaching primitive's pre-grasp: the human's grasp frame this long before contact [s]
 /// (ours: the last part of the human's approach).
 pub const REACH_LEAD: f64 = 0.4;
@@ -68,14 +78,11 @@ pub const REACH_LEAD: f64 = 0.4;
 pub const WITHDRAW_TIME: f64 = 0.5;
 /// Orientation weight of the pose IK [m/rad] (as `direct`: 0.2 rad weighs like 4 cm).
 pub const ROTATION_WEIGHT: f64 = 0.2;
-/// A palm pose is unreachable (an IK failure, no plan) when the IK's nearest pose is farther
-/// than this [m] ...
+/// The warm-started pose IK is taken without restarts when its palm is within this of the
+/// target [m] ...
 pub const IK_POSITION: f64 = 0.05;
-/// ... or turned more than this [rad] from it: the bound of the orientation relaxation
-/// ([`crate::priority_ik::Relaxation::max_rotation`], 45°). Ours (ORION publishes none): a
-/// closer miss is executed as the IK's nearest pose, as an IK-driven controller does, and its
-/// consequence (a missed grasp, a wrong place) is judged physically; a farther one would not
-/// approach the object from the human's side at all.
+/// ... and turned at most this [rad] from it (the bound of the orientation relaxation,
+/// [`crate::priority_ik::Relaxation::max_rotation`], 45°). Ours (ORION publishes none).
 pub const IK_ROTATION: f64 = std::f64::consts::FRAC_PI_4;
 /// Restarts of the pose IK where the warm-started solve does not reach (ours).
 pub const IK_RESTARTS: usize = 12;
@@ -369,7 +376,7 @@ impl Retargeter for Orion {
                   target: &Isometry3<f64>,
                   frame: usize,
                   multistart: bool|
-         -> Result<Vec<f64>, MethodError> {
+         -> Result<Vec<f64>, Stop> {
             let c = robot.side(Side::BOTH[h]);
             let pose_ik = |rotation_weight: f64| {
                 let t = IkTarget {
@@ -404,14 +411,11 @@ impl Retargeter for Orion {
             // Position first: the orientation weight is relaxed where the pose is out of
             // reach (crate::priority_ik).
             let sol = relax(ROTATION_WEIGHT, &relaxation, pose_ik);
-            if sol.position_error > IK_POSITION || sol.rotation_error > IK_ROTATION {
-                return Err(MethodError::Ik {
+            if sol.position_error > SAFETY_STOP {
+                return Err(Stop {
                     frame,
                     side: Side::BOTH[h],
-                    detail: format!(
-                        "hand pose missed by {:.3} m, {:.3} rad",
-                        sol.position_error, sol.rotation_error
-                    ),
+                    position_error: sol.position_error,
                 });
             }
             let mut r = residual.get();
@@ -425,99 +429,112 @@ impl Retargeter for Orion {
             }
         };
         let nseg = seg.steps[0].len();
-        for i in 0..nseg {
-            let (a, b) = (seg.steps[0][i].start, seg.steps[0][i].end);
-            let starting: Vec<&Grasp> = grasps.iter().filter(|g| g.first == i).collect();
-            let active: Vec<&Grasp> = grasps
-                .iter()
-                .filter(|g| g.first <= i && i <= g.last)
-                .collect();
-            let ending: Vec<&Grasp> = grasps.iter().filter(|g| g.last == i).collect();
-            if !starting.is_empty() {
-                // Reaching primitive: open hand, joint-space move to the pre-grasp, straight
-                // approach, close (all hands starting a grasp here together).
-                let names: Vec<&str> = starting
+        // The steps in order, until the IK stops the robot (a safety stop).
+        let stopped = (|| -> Result<(), Stop> {
+            for i in 0..nseg {
+                let (a, b) = (seg.steps[0][i].start, seg.steps[0][i].end);
+                let starting: Vec<&Grasp> = grasps.iter().filter(|g| g.first == i).collect();
+                let active: Vec<&Grasp> = grasps
                     .iter()
-                    .map(|g| demo.objects()[g.object].name())
+                    .filter(|g| g.first <= i && i <= g.last)
                     .collect();
-                tl.phase(&format!("keyframe {i}: reach {}", names.join("+")));
-                let mut goal = tl.q.clone();
-                for g in &starting {
-                    set_hand(&mut goal, g.hand, &open_posture(robot, Side::BOTH[g.hand]));
-                    goal = ik(&goal, g.hand, &g.pregrasp, g.start, true)?;
-                }
-                tl.move_to(&goal, PRIMITIVE_TIME);
-                let steps = 20;
-                let mut q = tl.q.clone();
-                let froms: Vec<Isometry3<f64>> = starting.iter().map(|g| g.pregrasp).collect();
-                for s in 1..=steps {
-                    let u = scenes::script::min_jerk(s as f64 / steps as f64);
-                    for (g, from) in starting.iter().zip(&froms) {
-                        let p = from.lerp_slerp(&g.path[0], u);
-                        q = ik(&q, g.hand, &p, g.start, false)?;
+                let ending: Vec<&Grasp> = grasps.iter().filter(|g| g.last == i).collect();
+                if !starting.is_empty() {
+                    // Reaching primitive: open hand, joint-space move to the pre-grasp, straight
+                    // approach, close (all hands starting a grasp here together).
+                    let names: Vec<&str> = starting
+                        .iter()
+                        .map(|g| demo.objects()[g.object].name())
+                        .collect();
+                    tl.phase(&format!("keyframe {i}: reach {}", names.join("+")));
+                    let mut goal = tl.q.clone();
+                    for g in &starting {
+                        set_hand(&mut goal, g.hand, &open_posture(robot, Side::BOTH[g.hand]));
+                        goal = ik(&goal, g.hand, &g.pregrasp, g.start, true)?;
                     }
-                    tl.move_to(&q, PRIMITIVE_TIME / steps as f64);
-                }
-                tl.phase(&format!("keyframe {i}: close"));
-                let mut goal = tl.q.clone();
-                for g in &starting {
-                    set_hand(&mut goal, g.hand, &grasp_posture(robot, Side::BOTH[g.hand]));
-                    tl.grasp_begin(Side::BOTH[g.hand]);
-                }
-                tl.move_to(&goal, 0.0);
-            }
-            if !active.is_empty() {
-                tl.phase(&format!("keyframe {i}: follow"));
-                for k in a.max(1)..=b {
+                    tl.move_to(&goal, PRIMITIVE_TIME);
+                    let steps = 20;
                     let mut q = tl.q.clone();
-                    let mut wrists = [base_now(&q, 0), base_now(&q, 1)];
-                    let mut any = false;
-                    for g in &active {
-                        if k < g.start || k > g.end {
-                            continue;
+                    let froms: Vec<Isometry3<f64>> = starting.iter().map(|g| g.pregrasp).collect();
+                    for s in 1..=steps {
+                        let u = scenes::script::min_jerk(s as f64 / steps as f64);
+                        for (g, from) in starting.iter().zip(&froms) {
+                            let p = from.lerp_slerp(&g.path[0], u);
+                            q = ik(&q, g.hand, &p, g.start, false)?;
                         }
-                        let p = g.path[k - g.start];
-                        q = ik(&q, g.hand, &p, k, false)?;
-                        wrists[g.hand] = p;
-                        any = true;
+                        tl.move_to(&q, PRIMITIVE_TIME / steps as f64);
                     }
-                    if any {
-                        tl.move_to(&q, 1.0 / demo.rate());
-                        tl.sample(k, wrists, arm_kp(k));
+                    tl.phase(&format!("keyframe {i}: close"));
+                    let mut goal = tl.q.clone();
+                    for g in &starting {
+                        set_hand(&mut goal, g.hand, &grasp_posture(robot, Side::BOTH[g.hand]));
+                        tl.grasp_begin(Side::BOTH[g.hand]);
+                    }
+                    tl.move_to(&goal, 0.0);
+                }
+                if !active.is_empty() {
+                    tl.phase(&format!("keyframe {i}: follow"));
+                    for k in a.max(1)..=b {
+                        let mut q = tl.q.clone();
+                        let mut wrists = [base_now(&q, 0), base_now(&q, 1)];
+                        let mut any = false;
+                        for g in &active {
+                            if k < g.start || k > g.end {
+                                continue;
+                            }
+                            let p = g.path[k - g.start];
+                            q = ik(&q, g.hand, &p, k, false)?;
+                            wrists[g.hand] = p;
+                            any = true;
+                        }
+                        if any {
+                            tl.move_to(&q, 1.0 / demo.rate());
+                            tl.sample(k, wrists, arm_kp(k));
+                        }
                     }
                 }
-            }
-            if !ending.is_empty() {
-                tl.phase(&format!("keyframe {i}: release"));
-                let mut goal = tl.q.clone();
-                for g in &ending {
-                    set_hand(&mut goal, g.hand, &open_posture(robot, Side::BOTH[g.hand]));
-                    tl.grasp_end(Side::BOTH[g.hand]);
-                }
-                tl.move_to(&goal, 0.0);
-                let wn = ending.iter().map(|g| g.withdraw.len()).max().unwrap_or(0);
-                for s in 0..wn {
-                    let mut q = tl.q.clone();
+                if !ending.is_empty() {
+                    tl.phase(&format!("keyframe {i}: release"));
+                    let mut goal = tl.q.clone();
                     for g in &ending {
-                        if let Some(p) = g.withdraw.get(s) {
-                            // A withdrawal the arm cannot follow ends early (reset next).
-                            if let Ok(next) = ik(&q, g.hand, p, g.end, false) {
-                                q = next;
+                        set_hand(&mut goal, g.hand, &open_posture(robot, Side::BOTH[g.hand]));
+                        tl.grasp_end(Side::BOTH[g.hand]);
+                    }
+                    tl.move_to(&goal, 0.0);
+                    let wn = ending.iter().map(|g| g.withdraw.len()).max().unwrap_or(0);
+                    for s in 0..wn {
+                        let mut q = tl.q.clone();
+                        for g in &ending {
+                            if let Some(p) = g.withdraw.get(s) {
+                                // A withdrawal the arm cannot follow ends early (reset next).
+                                if let Ok(next) = ik(&q, g.hand, p, g.end, false) {
+                                    q = next;
+                                }
                             }
                         }
+                        tl.move_to(&q, 1.0 / demo.rate());
                     }
-                    tl.move_to(&q, 1.0 / demo.rate());
-                }
-                // ORION's reset to the home configuration before the next step.
-                tl.phase(&format!("keyframe {i}: reset"));
-                let mut goal = tl.q.clone();
-                for g in &ending {
-                    for &d in &robot.side(Side::BOTH[g.hand]).arm_dofs {
-                        goal[d] = home[d];
+                    // ORION's reset to the home configuration before the next step.
+                    tl.phase(&format!("keyframe {i}: reset"));
+                    let mut goal = tl.q.clone();
+                    for g in &ending {
+                        for &d in &robot.side(Side::BOTH[g.hand]).arm_dofs {
+                            goal[d] = home[d];
+                        }
                     }
+                    tl.move_to(&goal, PRIMITIVE_TIME);
                 }
-                tl.move_to(&goal, PRIMITIVE_TIME);
             }
+            Ok(())
+        })()
+        .err();
+        if let Some(stop) = stopped {
+            // The safety stop: the robot holds where the IK could still follow.
+            tl.phase(&format!(
+                "ik stop at demo frame {} ({:?} palm {:.3} m from its target)",
+                stop.frame, stop.side, stop.position_error
+            ));
+            tl.hold(STOP_HOLD);
         }
         let (plan, reference) = tl.finish();
         reference

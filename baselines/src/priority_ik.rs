@@ -22,6 +22,17 @@
 
 use serde::{Deserialize, Serialize};
 
+/// A palm that a baseline's IK leaves farther than this from its target stops the robot there,
+/// a safety stop [m]; what was done before the stop is judged as usual (a stop after the last
+/// place can still succeed). Ours, the same for OKAMI and ORION: neither publishes one. Their
+/// controllers execute whatever their IK gives, but on this arm an unreachable target leaves a
+/// joint at its limit (the RM65's joint 1 sits 0.48 rad from its limit at home) and the arm
+/// would flail towards it. A closer miss is executed as the IK's nearest pose, and its
+/// consequence (a missed grasp, a wrong place) is judged physically.
+pub const SAFETY_STOP: f64 = 0.1;
+/// How long the stopped robot holds before the plan ends [s] (ours).
+pub const STOP_HOLD: f64 = 0.5;
+
 /// How far the orientation relaxation goes (all values ours: neither OKAMI nor ORION
 /// publishes one for an arm that cannot reach the human's pose).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -183,7 +183,7 @@ fn okami_plans_are_deterministic_within_limits_and_rated_speeds() {
     );
     // At most the safety stop's palm distance plus the wrist's lever (0.11 m) × 0.4 rad.
     assert!(
-        worst < baselines::okami::IK_ABORT + 0.05,
+        worst < baselines::priority_ik::SAFETY_STOP + 0.05,
         "reference wrist {worst} m from the planned hand base"
     );
     // The ablation switches the re-mapping off (a different plan).

@@ -133,3 +133,36 @@ fn orion_plans_are_deterministic_within_limits_and_rated_speeds() {
         prev = t.clone();
     }
 }
+
+/// Where the registered hand path leaves the arm's reach, ORION's plan stops the robot there
+/// (the safety stop it shares with OKAMI, `priority_ik::SAFETY_STOP`) instead of producing no
+/// plan: sequential_place trial 0 at the default perception, whose carry the right arm cannot
+/// follow (its IK leaves the palm 0.12 m short), plans up to there and ends with the stop.
+#[test]
+fn an_unreachable_hand_pose_stops_the_plan_instead_of_failing_it() {
+    let s = TrialSetup::new("sequential_place", 0, &PerceptionConfig::default()).unwrap();
+    let out = Orion::default().plan(&MethodInput::of(&s)).unwrap();
+    let last = out.plan.phases.last().unwrap();
+    assert!(
+        last.name.starts_with("ik stop at demo frame"),
+        "{:?}",
+        out.plan.phases
+    );
+    let stop = last.start_tick;
+    // The robot holds from the stop to the end: every later target is the stop's.
+    assert!(stop < out.plan.targets.len());
+    for q in &out.plan.targets[stop..] {
+        assert_eq!(q, &out.plan.targets[stop]);
+    }
+    // What it did before the stop was planned: a reach and a grasp at least.
+    assert!(
+        out.plan.phases.iter().any(|p| p.name.contains("close")),
+        "{:?}",
+        out.plan.phases
+    );
+    let ik = out.ik.unwrap();
+    assert!(
+        ik.position_m <= baselines::priority_ik::SAFETY_STOP,
+        "{ik:?}"
+    );
+}

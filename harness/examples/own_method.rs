@@ -90,5 +90,8 @@ impl Retargeter for SlowDirect {
 pub const MINE: baselines::registry::Factory = || Box::new(SlowDirect::default());
 
 fn main() -> ExitCode {
-    harness::cli::main_with(&[MINE])
+    harness::cli::main_with(&harness::cli::Extensions {
+        methods: &[MINE],
+        ..Default::default()
+    })
 }

@@ -22,14 +22,16 @@ fn help_lists_the_self_check() {
 fn run_help_lists_the_registries() {
     let o = objr(&["run", "--help"]);
     assert!(o.status.success());
-    let help = String::from_utf8_lossy(&o.stdout);
+    // Words only: clap may wrap the lines to the terminal's width.
+    let words = |s: &str| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    let help = words(&String::from_utf8_lossy(&o.stdout));
     for t in tasks::registry::ids() {
         assert!(help.contains(t), "{t} missing from:\n{help}");
     }
     for m in baselines::all() {
         assert!(help.contains(m.id()), "{} missing from:\n{help}", m.id());
         for s in m.switches() {
-            let line = format!("{} ({}): {}", s.id, m.id(), s.what);
+            let line = words(&format!("{} ({}): {}", s.id, m.id(), s.what));
             assert!(help.contains(&line), "`{line}` missing from:\n{help}");
         }
     }

@@ -4,7 +4,8 @@
 //! under it. The one figure that may differ is a wall-clock time ("… s simulated in 6.7 s").
 //!
 //! The README's other commands are checked where they belong: "Add your own method" by
-//! `own_method.rs` (the example's method through `objr run` and `objr report`), the reference
+//! `own_method.rs` (the example's method through `objr run` and `objr report`), "Add your own
+//! task" by `own_task.rs` (the example's task through `objr scene` and `objr run`), the reference
 //! regeneration command by `tests/tests/reference.rs`, and `cargo test` by CI itself. The
 //! paper run (an hour) is run by hand; `objr paper --trials 1` is what the reference's
 //! regeneration and this test exercise of it.

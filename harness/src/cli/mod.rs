@@ -1,7 +1,7 @@
 //! `objr`, the command line, as a library: [`main`] is the `objr` binary; [`main_with`] is
-//! the same command line with methods of your own registered after the built-in ones
-//! (`harness/examples/own_method.rs`); [`run_args`] runs one command line in-process, for
-//! tests. The flags are in `args.rs`; each subcommand's handler is here.
+//! the same command line with methods and tasks of your own ([`Extensions`]) registered after
+//! the built-in ones (`harness/examples/own_method.rs`, `own_task.rs`); [`run_args`] runs one
+//! command line in-process, for tests. The flags are in `args.rs`; each subcommand's handler is here.
 
 mod args;
 
@@ -480,12 +480,27 @@ pub fn main() -> ExitCode {
     run_args(std::env::args_os())
 }
 
-/// `objr` with `methods` registered after the built-in ones ([`baselines::registry::install`]):
-/// a binary of your own whose `main` calls this takes every command of `objr`, and `run`,
-/// `paper --methods` and `report` know your methods. A method id that is already taken is
-/// bad input (exit 2).
-pub fn main_with(methods: &[baselines::registry::Factory]) -> ExitCode {
-    if let Err(e) = baselines::registry::install(methods) {
+/// What a binary of your own adds to `objr`: methods and tasks, after the built-in ones.
+#[derive(Default)]
+pub struct Extensions<'a> {
+    pub methods: &'a [baselines::registry::Factory],
+    pub tasks: &'a [tasks::registry::Factory],
+}
+
+impl Extensions<'_> {
+    /// Registers them ([`baselines::registry::install`], [`tasks::registry::install`]); an id
+    /// that is already taken, or a registry already in use, is refused.
+    pub fn install(&self) -> Result<(), String> {
+        baselines::registry::install(self.methods)?;
+        tasks::registry::install(self.tasks)
+    }
+}
+
+/// `objr` with `extensions` registered after the built-in methods and tasks: a binary of your
+/// own whose `main` calls this takes every command of `objr`, and `run`, `scene`, `paper`
+/// and `report` know what it adds. An id that is already taken is bad input (exit 2).
+pub fn main_with(extensions: &Extensions) -> ExitCode {
+    if let Err(e) = extensions.install() {
         eprintln!("objr: {e}");
         return ExitCode::from(2);
     }

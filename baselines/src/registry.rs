@@ -10,10 +10,10 @@
 //! ([`Retargeter::set_switches`]) never reach another.
 
 use crate::retargeter::Retargeter;
-use std::sync::OnceLock;
+use tasks::registry::Registry;
 
 /// Makes a fresh method value.
-pub type Factory = fn() -> Box<dyn Retargeter>;
+pub type Factory = tasks::registry::Maker<dyn Retargeter>;
 
 /// The built-in methods, in the registry's order.
 pub const BUILTIN: [Factory; 4] = [
@@ -23,45 +23,28 @@ pub const BUILTIN: [Factory; 4] = [
     || Box::new(crate::orion::Orion::default()),
 ];
 
-static REGISTRY: OnceLock<Vec<Factory>> = OnceLock::new();
+static METHODS: Registry<dyn Retargeter> = Registry::new("method", &BUILTIN, |m| m.id());
 
-fn factories() -> &'static [Factory] {
-    REGISTRY.get_or_init(|| BUILTIN.to_vec())
-}
-
-/// Adds `extra` after the built-in methods, for the rest of the process. An id that is already
-/// taken is refused, naming it. The registry is fixed at its first use: a second call, or a
-/// call after anything has looked a method up (a factory that looks one up included), is
-/// refused saying so.
+/// Adds `extra` after the built-in methods, for the rest of the process
+/// ([`tasks::registry::Registry::install`]: an id taken twice, or a registry already in use,
+/// is refused).
 pub fn install(extra: &[Factory]) -> Result<(), String> {
-    let mut all = BUILTIN.to_vec();
-    for f in extra {
-        let id = f().id();
-        if all.iter().any(|g| g().id() == id) {
-            return Err(format!("method '{id}' is registered twice"));
-        }
-        all.push(*f);
-    }
-    REGISTRY.set(all).map_err(|_| {
-        "the method registry is already fixed (installed before, or looked up): install \
-             methods once, before any lookup"
-            .into()
-    })
+    METHODS.install(extra)
 }
 
 /// Every registered method, fresh.
 pub fn all() -> Vec<Box<dyn Retargeter>> {
-    factories().iter().map(|f| f()).collect()
+    METHODS.all()
 }
 
 /// The ids of every registered method.
 pub fn ids() -> Vec<&'static str> {
-    all().iter().map(|m| m.id()).collect()
+    METHODS.ids()
 }
 
 /// A fresh value of the registered method with this id.
 pub fn by_id(id: &str) -> Option<Box<dyn Retargeter>> {
-    all().into_iter().find(|m| m.id() == id)
+    METHODS.by_id(id)
 }
 
 /// The registered method with this id and these switches set (`Ok(None)`: no such method; an

@@ -284,9 +284,10 @@ pub fn write(
     observations(&mut w, episode)?;
 
     // The row without its wall-clock timings, so a replay writes an identical file.
+    let cells = row.cells();
     let row_value: serde_json::Map<String, Value> = columns()
         .iter()
-        .zip(row.cells())
+        .zip(cells.iter().cloned())
         .filter(|(c, _)| !c.ends_with("_wall_s"))
         .map(|(c, v)| (c.to_string(), json!(v)))
         .collect();
@@ -298,7 +299,11 @@ pub fn write(
     )?;
     let mut meta = BTreeMap::new();
     meta.insert("trial_key".to_string(), key.to_string());
-    meta.insert("seed".to_string(), format!("{:#018x}", row.seed));
+    let seed = columns()
+        .iter()
+        .position(|c| c == "seed")
+        .expect("a seed column");
+    meta.insert("seed".to_string(), cells[seed].clone());
     meta.insert("git_commit".to_string(), provenance.git_commit.clone());
     meta.insert(
         "git_dirty".to_string(),

@@ -41,26 +41,15 @@ mod cell {
         }
     }
 
-    /// Simulated time: `{:.4}`.
-    pub mod fixed4 {
-        use super::*;
-        pub fn serialize<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
-            s.serialize_str(&format!("{v:.4}"))
-        }
-        pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-            number(d)?.ok_or_else(|| D::Error::custom("''"))
-        }
+    /// A number that must be there, written with `DIGITS` decimals (`sim_s` 4, the
+    /// wall-clock timings 3).
+    pub fn fixed<S: Serializer, const DIGITS: usize>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&format!("{v:.DIGITS$}"))
     }
 
-    /// A wall-clock time: `{:.3}`.
-    pub mod fixed3 {
-        use super::*;
-        pub fn serialize<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
-            s.serialize_str(&format!("{v:.3}"))
-        }
-        pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-            number(d)?.ok_or_else(|| D::Error::custom("''"))
-        }
+    /// A number that must be there.
+    pub fn required<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        number(d)?.ok_or_else(|| D::Error::custom("''"))
     }
 
     /// A stage's success: `true`, `false`, or empty for a stage the task does not have.
@@ -146,7 +135,10 @@ pub struct TrialRow {
     #[serde(with = "cell::metric", default)]
     pub ik_rotation_rad: Option<f64>,
     /// Simulated time [s].
-    #[serde(with = "cell::fixed4")]
+    #[serde(
+        serialize_with = "cell::fixed::<_, 4>",
+        deserialize_with = "cell::required"
+    )]
     pub sim_s: f64,
     /// The task's stage names, `;`-separated.
     pub stage_names: String,
@@ -154,11 +146,20 @@ pub struct TrialRow {
     pub plan_error: String,
     /// `ok`, or what the physics health monitor stopped the episode for.
     pub health: String,
-    #[serde(with = "cell::fixed3")]
+    #[serde(
+        serialize_with = "cell::fixed::<_, 3>",
+        deserialize_with = "cell::required"
+    )]
     pub plan_wall_s: f64,
-    #[serde(with = "cell::fixed3")]
+    #[serde(
+        serialize_with = "cell::fixed::<_, 3>",
+        deserialize_with = "cell::required"
+    )]
     pub sim_wall_s: f64,
-    #[serde(with = "cell::fixed3")]
+    #[serde(
+        serialize_with = "cell::fixed::<_, 3>",
+        deserialize_with = "cell::required"
+    )]
     pub total_wall_s: f64,
 }
 
@@ -536,10 +537,13 @@ fn read_csv_with(
 
 /// Writes rows as `trials.csv` (atomically).
 pub fn write_csv(path: &Path, rows: &[TrialRow]) -> Result<(), HarnessError> {
-    let mut w = csv::Writer::from_writer(vec![]);
+    // The header is written by hand, so that a file without rows has one too.
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(vec![]);
     w.write_record(columns()).map_err(|e| io(path, e))?;
     for r in rows {
-        w.write_record(r.cells()).map_err(|e| io(path, e))?;
+        w.serialize(r).map_err(|e| io(path, e))?;
     }
     let bytes = w.into_inner().map_err(|e| io(path, e))?;
     write_atomic(path, &bytes)

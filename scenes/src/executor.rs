@@ -292,6 +292,25 @@ pub struct ExecOptions {
     /// take over again. Needs [`Self::hand`]; a plan with no grasps plays its finger angles as
     /// they are.
     pub grasp_closure: Option<GraspClosure>,
+    /// Execution layer: the thumb is placed first. In each of the plan's grasps the thumb's
+    /// rotation (the actuator that places the thumb, which the closure leaves to the plan) is
+    /// commanded from the grasp's first tick to the angle the plan holds the object with (its
+    /// target on the grasp's last tick), at its rated speed, while the closers approach at the
+    /// closure's slower speed; a plan whose thumb already holds that angle plays as before.
+    /// This follows the "Thumb Reflex" grasp of Tan, Xie, Correll's RH56DFX controller
+    /// (`correlllab/rh56_controller`, `grasp_executor.py`: at the grasp pose the thumb is
+    /// positioned first, then the fingers close) and the pre-grasp thumb placement of PAL's REEM
+    /// hand grasp controller. Without it, a plan that turns the thumb during the grasp (OKAMI's
+    /// retargeted thumb follows the human's, who opposes it as the lift begins) swings the thumb
+    /// into an object the fingers are already closing on. Thumb Reflex's 0.5 s wait before the
+    /// fingers close is not modelled: holding the closers until the thumb had arrived and then
+    /// 0.5 s measured worse (docs/hand_controller.md). Needs [`Self::grasp_closure`].
+    #[serde(default = "on")]
+    pub thumb_first: bool,
+}
+
+fn on() -> bool {
+    true
 }
 
 /// Settings of the execution layer's grasp closure ([`ExecOptions::grasp_closure`]).
@@ -391,6 +410,7 @@ impl Default for ExecOptions {
             hand: Some(crate::rh56::Rh56Options::default()),
             wait_for_hand: true,
             grasp_closure: Some(GraspClosure::default()),
+            thumb_first: true,
         }
     }
 }
@@ -507,6 +527,17 @@ pub fn execute(
     };
     // The target of tick `k` as the layer sends it: in a grasp, each closer aims at its closed
     // limit.
+    // The thumb-first placement: each side's thumb rotation, in a grasp, at the plan's target
+    // on the grasp's last tick.
+    let placers: Vec<(crate::description::Side, usize)> = if opts.thumb_first && !closers.is_empty()
+    {
+        crate::description::Side::BOTH
+            .iter()
+            .map(|&s| (s, world.robot().side(s).hand_dofs[0]))
+            .collect()
+    } else {
+        vec![]
+    };
     let goal_of = |k: usize| -> std::borrow::Cow<'_, [f64]> {
         let mut g = std::borrow::Cow::Borrowed(plan.targets[k].as_slice());
         for &(s, d) in &closers {
@@ -514,8 +545,18 @@ pub fn execute(
                 g.to_mut()[d] = closed_limit[d];
             }
         }
+        for &(s, d) in &placers {
+            if let Some(gr) = plan
+                .grasps
+                .iter()
+                .find(|g| g.side == s && g.start_tick <= k && k < g.end_tick)
+            {
+                g.to_mut()[d] = plan.targets[gr.end_tick - 1][d];
+            }
+        }
         g
     };
+
     let mut grasping = vec![false; closers.len()];
     // Whether each closer has touched in its current grasp (its force reading reached the
     // closure's `touch`).

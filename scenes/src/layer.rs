@@ -7,7 +7,12 @@ use crate::executor::{ExecOptions, GraspClosure};
 use serde::{Deserialize, Serialize};
 
 /// The switch names, in the order they are documented (README "Shared by every method").
-pub const SWITCHES: [&str; 3] = ["hand-controller", "wait-for-hand", "grasp-closure"];
+pub const SWITCHES: [&str; 4] = [
+    "hand-controller",
+    "wait-for-hand",
+    "grasp-closure",
+    "thumb-first",
+];
 
 /// Which execution-layer behaviours are on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -20,6 +25,13 @@ pub struct Layer {
     pub wait_for_hand: bool,
     /// The force-limited grasp closure in the plan's grasps ([`ExecOptions::grasp_closure`]).
     pub grasp_closure: bool,
+    /// The thumb placed before the closure ([`ExecOptions::thumb_first`]); needs the closure.
+    #[serde(default = "on")]
+    pub thumb_first: bool,
+}
+
+fn on() -> bool {
+    true
 }
 
 impl Default for Layer {
@@ -28,6 +40,7 @@ impl Default for Layer {
             hand_controller: true,
             wait_for_hand: true,
             grasp_closure: true,
+            thumb_first: true,
         }
     }
 }
@@ -42,6 +55,7 @@ impl Layer {
                 "hand-controller" => layer.hand_controller = false,
                 "wait-for-hand" => layer.wait_for_hand = false,
                 "grasp-closure" => layer.grasp_closure = false,
+                "thumb-first" => layer.thumb_first = false,
                 other => {
                     return Err(format!(
                         "unknown execution-layer switch '{other}' (expected one of {})",
@@ -55,7 +69,12 @@ impl Layer {
 
     /// The names of the switches that are off, in [`SWITCHES`] order.
     pub fn off(&self) -> Vec<String> {
-        let on = [self.hand_controller, self.wait_for_hand, self.grasp_closure];
+        let on = [
+            self.hand_controller,
+            self.wait_for_hand,
+            self.grasp_closure,
+            self.thumb_first,
+        ];
         SWITCHES
             .iter()
             .zip(on)
@@ -77,6 +96,9 @@ impl Layer {
         if !self.grasp_closure || opts.hand.is_none() {
             opts.grasp_closure = None::<GraspClosure>;
         }
+        if !self.thumb_first || opts.grasp_closure.is_none() {
+            opts.thumb_first = false;
+        }
         opts
     }
 }
@@ -92,6 +114,9 @@ mod tests {
         let off = |n: &str| Layer::with_off(&[n.to_string()]).unwrap();
         let o = off("grasp-closure").apply(ExecOptions::default());
         assert!(o.grasp_closure.is_none() && o.hand.is_some() && o.wait_for_hand);
+        assert!(!o.thumb_first, "the thumb placement needs the closure");
+        let o = off("thumb-first").apply(ExecOptions::default());
+        assert!(!o.thumb_first && o.grasp_closure.is_some() && o.wait_for_hand);
         let o = off("wait-for-hand").apply(ExecOptions::default());
         assert!(!o.wait_for_hand && o.hand.is_some() && o.grasp_closure.is_some());
         let o = off("hand-controller").apply(ExecOptions::default());

@@ -325,6 +325,16 @@ fn preshape_grasp_with(
     opts: ExecOptions,
     hold: f64,
 ) -> (scenes::world::World, scenes::executor::EpisodeLog, usize) {
+    preshape_grasp_turning(opts, hold, 0.0)
+}
+
+/// [`preshape_grasp_with`], with the plan turning the right thumb's rotation by `turn` [rad]
+/// on the grasp's last tick (as a plan does that opposes the thumb late).
+fn preshape_grasp_turning(
+    opts: ExecOptions,
+    hold: f64,
+    turn: f64,
+) -> (scenes::world::World, scenes::executor::EpisodeLog, usize) {
     let setup = setup_grasp(&heavy_block()).expect("setup");
     let close = close_tick(&setup.plan);
     let mut targets = setup.plan.targets[..close].to_vec();
@@ -333,6 +343,8 @@ fn preshape_grasp_with(
         last,
         (hold / setup.plan.control_dt) as usize,
     ));
+    let rotation = thumb_rotation(&setup.world);
+    targets.last_mut().expect("ticks")[rotation] += turn;
     let plan = RobotPlan {
         grasps: vec![scenes::executor::Grasp {
             side: scenes::description::Side::Right,
@@ -360,15 +372,60 @@ fn each_switch_of_the_execution_layer_changes_the_episode() {
     let measured = |l: &scenes::executor::EpisodeLog| -> Vec<Vec<f64>> {
         l.frames.iter().map(|f| f.measured.clone()).collect()
     };
-    let (_, all_on, _) = preshape_grasp_with(opts(Layer::default()), 1.5);
+    // The plan turns the thumb late, so that placing it first changes the episode too.
+    let (_, all_on, _) = preshape_grasp_turning(opts(Layer::default()), 1.5, 0.3);
     for name in SWITCHES {
         let layer = Layer::with_off(&[name.to_string()]).unwrap();
-        let (_, off, _) = preshape_grasp_with(opts(layer), 1.5);
+        let (_, off, _) = preshape_grasp_turning(opts(layer), 1.5, 0.3);
         assert!(
             measured(&off) != measured(&all_on),
             "turning off '{name}' left the episode unchanged"
         );
     }
+}
+
+/// The right thumb's rotation actuator (the first of the hand's actuators).
+fn thumb_rotation(world: &scenes::world::World) -> usize {
+    world
+        .robot()
+        .side(scenes::description::Side::Right)
+        .hand_dofs[0]
+}
+
+#[test]
+fn the_thumb_is_placed_at_the_grasp_angle_before_the_fingers_close() {
+    let opts = |thumb_first: bool| ExecOptions {
+        record_every: 1,
+        thumb_first,
+        ..ExecOptions::default()
+    };
+    let turn = 0.3;
+    let (world, first, close) = preshape_grasp_turning(opts(true), 1.5, turn);
+    let (_, late, _) = preshape_grasp_turning(opts(false), 1.5, turn);
+    let rotation = thumb_rotation(&world);
+    let index = hand_dofs(world.robot())[RIGHT_INDEX];
+    let start = first.frames[close].measured[rotation];
+    // 0.4 s into the grasp (the rotation's rated speed covers 0.3 rad in 0.15 s): placed with
+    // the switch, still where it was without it.
+    let t = close + (0.4 / world.config().control_dt()) as usize;
+    let placed = first.frames[t].measured[rotation];
+    assert!(
+        (placed - (start + turn)).abs() < 0.03,
+        "thumb rotation {placed:.3} rad at 0.4 s, expected {:.3}",
+        start + turn
+    );
+    let unplaced = late.frames[t].measured[rotation];
+    assert!(
+        (unplaced - start).abs() < 0.01,
+        "without the switch the thumb turned to {unplaced:.3} rad (from {start:.3})"
+    );
+    // The index has moved less than the thumb by then: the thumb is placed first.
+    let index_moved = first.frames[t].measured[index] - first.frames[close].measured[index];
+    assert!(
+        index_moved < placed - start,
+        "the index moved {index_moved:.3} rad while the thumb turned {:.3}",
+        placed - start
+    );
 }
 
 #[test]

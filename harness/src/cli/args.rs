@@ -264,7 +264,8 @@ pub(super) struct RunArgs {
     #[arg(long)]
     pub(super) record: bool,
     /// Execution-layer switches to turn off for every method, comma-separated:
-    /// hand-controller (also ends the two others), wait-for-hand, grasp-closure.
+    /// hand-controller (also ends the three others), wait-for-hand, grasp-closure (also ends
+    /// thumb-first), thumb-first.
     #[arg(long)]
     pub(super) layer_off: Option<String>,
     /// Output directory.

@@ -69,6 +69,17 @@ pub struct PhysicsConfig {
     pub contact_clustering: bool,
     /// Rapier `length_unit` [m]: sets its internal tolerances; 1 = scene in metres.
     pub length_unit: f64,
+    /// Distance within which contacts are generated ahead of touching [m] (Rapier
+    /// `prediction_distance`; 2 cm, Rapier's default). A speculative contact acts only once its
+    /// gap closes within a step, so the distance has to cover one step's closing travel: 1 cm
+    /// is 5 m/s × dt, the health monitor's fastest valid object speed
+    /// ([`crate::executor::HealthLimits::max_object_speed`]). At 2 cm, pour water's 60 water
+    /// balls (5 mm radius) keep all 1,770 ball–ball pairs and ~1,100 contacts that never act;
+    /// 1 cm cut that task's physics time by 35 % and changed noise-free ObjRetarget's success
+    /// count no more than 3 cm did (73 and 72 of 120 against 78), but it turns the
+    /// demo-layout bimanual_place test's marginal lemon release into a roll-off, so it is not
+    /// yet the default (docs/physics.md).
+    pub prediction_distance: f64,
     /// Friction coefficient of finger and palm surfaces (rubber-like pads: 0.8–1.0).
     pub finger_friction: f64,
     /// Friction coefficient of arm links and the torso (painted aluminium; an assumption).
@@ -111,6 +122,7 @@ impl Default for PhysicsConfig {
             contact_recycling: false,
             contact_clustering: false,
             length_unit: 1.0,
+            prediction_distance: 0.02,
             finger_friction: 1.0,
             arm_friction: 0.5,
             table_friction: 0.6,
@@ -203,6 +215,7 @@ impl PhysicsConfig {
         pos("contact_damping_ratio", self.contact_damping_ratio)?;
         pos("static_contact_hz", self.static_contact_hz)?;
         pos("length_unit", self.length_unit)?;
+        pos("prediction_distance", self.prediction_distance)?;
         nonneg("finger_friction", self.finger_friction)?;
         nonneg("arm_friction", self.arm_friction)?;
         nonneg("table_friction", self.table_friction)?;

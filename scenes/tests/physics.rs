@@ -405,3 +405,62 @@ fn results_do_not_depend_on_the_thread_that_runs_them() {
     assert_eq!(sequential.0, a);
     assert_eq!(sequential.1, b);
 }
+
+/// Where a 5 mm water ball thrown at the fastest valid object speed (the health monitor's
+/// `max_object_speed`) straight at the bottle's 3 mm wall ends up, for start positions spread
+/// over one step's travel: `true` if every ball stayed on the near side of the wall.
+fn fast_balls_stay_out(config: PhysicsConfig) -> bool {
+    use scenes::library::{BOTTLE_CAVITY, Cavity, WATER_BALL_RADIUS, bottle};
+    use scenes::objects::ObjectShape;
+    let at = Isometry3::translation(0.6, 0.2, 0.0);
+    let speed = HealthLimits::default().max_object_speed;
+    let step = speed * config.dt;
+    (0..10).all(|k| {
+        let mut w = World::with_default_robot(config.clone()).unwrap();
+        w.add_object(bottle(at)).unwrap();
+        // 6 cm from the bottle's axis along -y, at mid-height, moving towards it.
+        let start = 0.06 + step * k as f64 / 10.0;
+        let mut ball = ObjectSpec::rigid(
+            "ball",
+            ObjectShape::Sphere {
+                radius: WATER_BALL_RADIUS,
+            },
+            0.0025,
+            0.05,
+            Isometry3::translation(0.6, 0.2 - start, 0.1),
+        );
+        ball.linear_velocity = Vector3::new(0.0, speed, 0.0);
+        let b = w.add_object(ball).unwrap();
+        // It reaches the wall within four steps; 40 ms later it has bounced or passed.
+        for _ in 0..20 {
+            w.step();
+        }
+        let Cavity::Cylinder { radius, .. } = BOTTLE_CAVITY else {
+            unreachable!("the bottle's cavity is a cylinder")
+        };
+        let local = at.inverse_transform_point(&w.object_pose(b).translation.vector.into());
+        local.y < -radius
+    })
+}
+
+/// The contact prediction distance covers one step's travel at the fastest valid speed, so a
+/// water ball thrown that fast does not tunnel through the bottle's wall; with a tenth of the
+/// distance, some do (the check can fail).
+#[test]
+fn contact_prediction_stops_the_fastest_valid_ball_at_a_wall() {
+    let config = PhysicsConfig::default();
+    assert!(config.prediction_distance >= HealthLimits::default().max_object_speed * config.dt);
+    assert!(
+        fast_balls_stay_out(config.clone()),
+        "a ball passed the wall"
+    );
+    let short = PhysicsConfig {
+        prediction_distance: config.prediction_distance / 10.0,
+        ..config
+    };
+    assert!(
+        !fast_balls_stay_out(short),
+        "with a tenth of the prediction distance every ball still stopped: the test is not \
+         sensitive to it"
+    );
+}

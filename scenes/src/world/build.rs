@@ -51,6 +51,9 @@ impl World {
             p.contact_recycling = config.contact_recycling;
             p.contact_clustering = config.contact_clustering;
             p.length_unit = config.length_unit as f32;
+            // Rapier scales its normalized distances by the length unit.
+            p.normalized_prediction_distance =
+                (config.prediction_distance / config.length_unit) as f32;
         }
         // Table and floor.
         let env_groups =

@@ -410,7 +410,7 @@ fn results_do_not_depend_on_the_thread_that_runs_them() {
 /// `max_object_speed`) straight at the bottle's 3 mm wall ends up, for start positions spread
 /// over one step's travel: `true` if every ball stayed on the near side of the wall.
 fn fast_balls_stay_out(config: PhysicsConfig) -> bool {
-    use scenes::library::{BOTTLE_CAVITY, Cavity, WATER_BALL_RADIUS, bottle};
+    use scenes::library::{BOTTLE_CAVITY, Cavity, WATER_BALL_RADIUS, WATER_MASS, bottle};
     use scenes::objects::ObjectShape;
     let at = Isometry3::translation(0.6, 0.2, 0.0);
     let speed = HealthLimits::default().max_object_speed;
@@ -425,13 +425,14 @@ fn fast_balls_stay_out(config: PhysicsConfig) -> bool {
             ObjectShape::Sphere {
                 radius: WATER_BALL_RADIUS,
             },
-            0.0025,
+            // One of pour water's 60 balls, with the water's μ 0.05 (`library::fill_with_water`).
+            WATER_MASS / 60.0,
             0.05,
             Isometry3::translation(0.6, 0.2 - start, 0.1),
         );
         ball.linear_velocity = Vector3::new(0.0, speed, 0.0);
         let b = w.add_object(ball).unwrap();
-        // It reaches the wall within four steps; 40 ms later it has bounced or passed.
+        // It reaches the wall within four steps; by 40 ms it has bounced or passed.
         for _ in 0..20 {
             w.step();
         }

@@ -271,13 +271,15 @@ pub fn write(
             &fox::color(0.2, 0.4, 1.0, 1.0),
             3.0,
         ));
+        // Drawn when the robot reached the sample's plan time, beside the robot of that frame.
+        let t = f.time - t0;
         w.put(
             "/reference",
             &scene_schema,
-            tau,
+            t,
             &json!({"deletions": [], "entities": [
-                fox::entity(tau, "world", "reference", false, &reference),
-                fox::entity(tau, "world", "robot_arm", false, &robot_prims)]}),
+                fox::entity(t, "world", "reference", false, &reference),
+                fox::entity(t, "world", "robot_arm", false, &robot_prims)]}),
         )?;
     }
 

@@ -215,6 +215,13 @@ pub struct LinkContact {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Frame {
     pub time: f64,
+    /// Plan time this instant has reached [s]: the plan's cursor (how many of its targets
+    /// have been sent) × its control period. It equals `time` − the first frame's `time`
+    /// while the plan plays tick by tick, stands still while the execution layer waits for
+    /// the hand ([`ExecOptions::wait_for_hand`]) and stays where the grasp check stopped the
+    /// plan ([`ExecOptions::grasp_check`]). The arm metrics compare the plan's reference
+    /// with the frame that reached its sample's plan time.
+    pub plan_time: f64,
     pub commanded: Vec<f64>,
     pub measured: Vec<f64>,
     /// World pose of every robot link.
@@ -449,7 +456,7 @@ impl Default for ExecOptions {
     }
 }
 
-fn record(world: &World, commanded: &[f64]) -> Frame {
+fn record(world: &World, commanded: &[f64], plan_time: f64) -> Frame {
     let mut contacts: Vec<LinkContact> = vec![];
     for c in world.contacts() {
         let (link, object) = match (c.a, c.b) {
@@ -479,6 +486,7 @@ fn record(world: &World, commanded: &[f64]) -> Frame {
     }
     Frame {
         time: world.time(),
+        plan_time,
         commanded: commanded.to_vec(),
         measured: world.configuration(),
         links: world.link_poses(),
@@ -510,7 +518,7 @@ pub fn execute(
     let dt = plan.control_dt;
     let settle_ticks = (opts.settle_time / dt).round() as usize;
     let n = plan.targets.len();
-    let mut frames = vec![record(world, &plan.targets[0])];
+    let mut frames = vec![record(world, &plan.targets[0], 0.0)];
     let mut health = None;
     let mut step_count = 0usize;
     let speed: Vec<f64> = {
@@ -624,6 +632,10 @@ pub fn execute(
     // Each side's closers, as indices into `closers`.
     let closers_of: [Vec<usize>; 2] = crate::description::Side::BOTH
         .map(|s| (0..closers.len()).filter(|&i| closers[i].0 == s).collect());
+    // The plan time a frame has reached: the cursor's, or where the grasp check stopped it.
+    let reached = |cursor: usize, aborted: &Option<GraspAbort>| {
+        aborted.map_or(cursor, |a| a.tick) as f64 * dt
+    };
     'outer: while cursor < n + settle_ticks {
         if check && hold.is_none() && cursor < n {
             let k = cursor;
@@ -752,12 +764,12 @@ pub fn execute(
                 && let Some(h) = check_health(world, &opts.health)
             {
                 health = Some(h);
-                frames.push(record(world, q));
+                frames.push(record(world, q, reached(cursor, &aborted)));
                 break 'outer;
             }
         }
         if (tick + 1).is_multiple_of(opts.record_every.max(1)) {
-            frames.push(record(world, q));
+            frames.push(record(world, q, reached(cursor, &aborted)));
         }
         tick += 1;
     }

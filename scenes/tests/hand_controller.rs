@@ -300,6 +300,32 @@ fn the_plan_waits_for_a_hand_slower_than_it_assumed() {
     let end = |l: &scenes::executor::EpisodeLog| l.frames.last().unwrap().measured[pitch];
     assert!(end(&waited) > 0.55, "thumb at {:.3} rad", end(&waited));
     assert!(end(&rushed) < 0.3, "thumb at {:.3} rad", end(&rushed));
+    // Each frame records the plan time it reached: episode time without the wait; with it,
+    // the plan's clock stands still while the plan waits and never passes the plan's end.
+    let t0 = rushed.frames[0].time;
+    for f in &rushed.frames {
+        assert!(
+            (f.plan_time - (f.time - t0)).abs() < 1e-9,
+            "{} vs {}",
+            f.plan_time,
+            f.time
+        );
+    }
+    let still = waited
+        .frames
+        .windows(2)
+        .filter(|w| w[1].plan_time == w[0].plan_time)
+        .count();
+    assert!(still > 0, "the plan time never stood still");
+    let t0 = waited.frames[0].time;
+    for f in &waited.frames {
+        assert!(f.plan_time <= f.time - t0 + 1e-9);
+    }
+    let reached = waited.frames.last().unwrap().plan_time;
+    assert!(
+        (reached - rushed.frames.last().unwrap().plan_time).abs() < 1e-9,
+        "both reach the plan's end: {reached} s"
+    );
 }
 
 /// The power-grasp script up to its closure, then the fingers held at their preshape (the
@@ -496,6 +522,11 @@ fn a_grasp_that_closes_on_nothing_stops_the_plan() {
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     assert!(moved < 0.01, "a joint moved {moved:.4} rad after the stop");
+    // The plan's clock stays where the check stopped it.
+    let stopped_at = stop.tick as f64 * plan.control_dt;
+    for f in log.frames.iter().filter(|f| f.time >= stop.time) {
+        assert!((f.plan_time - stopped_at).abs() < 1e-9, "{} s", f.plan_time);
+    }
 
     let (_, played, _, _) = preshape_grasp_in(opts(false), 1.5, 0.0, &heavy_block(), &block_away());
     assert!(played.aborted.is_none());

@@ -197,6 +197,7 @@ mod tests {
     fn frame(objects: Vec<Isometry3<f64>>, contacts: Vec<LinkContact>) -> Frame {
         Frame {
             time: 0.0,
+            plan_time: 0.0,
             commanded: vec![],
             measured: vec![],
             links: vec![],

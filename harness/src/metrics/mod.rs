@@ -211,21 +211,26 @@ pub fn active_sides(demo: &HumanDemo) -> Vec<Side> {
 }
 
 /// The recorded frame nearest to plan time `tau`, if the episode reached it (what the
-/// metrics and the recordings compare at each reference sample).
+/// metrics and the recordings compare at each reference sample). Frames are matched by the
+/// plan time they reached ([`Frame::plan_time`]), not by episode time. While the execution
+/// layer waits for the hand, the plan's clock stands still until the hand has caught up with
+/// the plan (or the wait ran out); of the frames that share the nearest plan time, the last
+/// is taken, the one where the plan went on. Without waits this is the frame nearest to
+/// episode time `frames[0].time + tau` (on a tie, the earlier).
 pub fn frame_at(log: &EpisodeLog, tau: f64) -> Option<&Frame> {
-    let t0 = log.frames.first()?.time;
-    let t = t0 + tau;
     let last = log.frames.last()?;
-    if t > last.time + 1e-9 {
+    if tau > last.plan_time + 1e-9 {
         return None;
     }
-    let i = log.frames.partition_point(|f| f.time < t);
-    let pick = match (i.checked_sub(1), log.frames.get(i)) {
-        (Some(a), Some(b)) if (t - log.frames[a].time) <= (b.time - t) => a,
-        (Some(a), None) => a,
-        _ => i,
+    let f = &log.frames;
+    let i = f.partition_point(|x| x.plan_time < tau);
+    let nearest = match (i.checked_sub(1), f.get(i)) {
+        (Some(a), Some(b)) if (tau - f[a].plan_time) <= (b.plan_time - tau) => f[a].plan_time,
+        (Some(a), None) => f[a].plan_time,
+        _ => f[i].plan_time,
     };
-    log.frames.get(pick)
+    let pick = f.partition_point(|x| x.plan_time <= nearest) - 1;
+    f.get(pick)
 }
 
 /// The links of one hand (the hand base and everything below it) and of its thumb.
@@ -537,6 +542,61 @@ mod tests {
         Point3::new(x, y, z)
     }
 
+    /// A log whose frames are 0.1 s apart in episode time, starting at 5 s, with the given
+    /// plan times.
+    fn log_with_plan_times(plan_times: &[f64]) -> EpisodeLog {
+        EpisodeLog {
+            frames: plan_times
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| Frame {
+                    time: 5.0 + 0.1 * i as f64,
+                    plan_time: p,
+                    commanded: vec![],
+                    measured: vec![],
+                    links: vec![],
+                    objects: vec![],
+                    object_joints: vec![],
+                    contacts: vec![],
+                    hand_force: vec![],
+                })
+                .collect(),
+            health: None,
+            sim_time: 5.0 + 0.1 * plan_times.len().saturating_sub(1) as f64,
+            aborted: None,
+        }
+    }
+
+    #[test]
+    fn frames_are_matched_by_the_plan_time_they_reached_not_by_episode_time() {
+        // The plan waits for the hand at plan time 0.2 s for three frames (0.3 s of episode
+        // time), then goes on.
+        let log = log_with_plan_times(&[0.0, 0.1, 0.2, 0.2, 0.2, 0.2, 0.3, 0.4]);
+        let index = |tau: f64| {
+            let f = frame_at(&log, tau).expect("reached");
+            log.frames.iter().position(|g| std::ptr::eq(g, f)).unwrap()
+        };
+        assert_eq!(index(0.0), 0);
+        assert_eq!(index(0.1), 1);
+        // The wait's last frame, where the hand had caught up and the plan went on, not the
+        // first that reached the waited-at plan time.
+        assert_eq!(index(0.2), 5);
+        // After the wait the robot is 0.3 s behind: plan time 0.3 s is frame 6 (episode time
+        // 5.6 s), where episode-time matching would take frame 3.
+        assert_eq!(index(0.3), 6);
+        assert_eq!(index(0.4), 7);
+        // Between samples: the nearer, and the earlier on a tie.
+        assert_eq!(index(0.34), 6);
+        assert_eq!(index(0.36), 7);
+        // Between the wait and the next plan time: the plan's clock passed 0.24 s between
+        // the wait's last frame and the next one.
+        assert_eq!(index(0.24), 5);
+        assert_eq!(index(0.26), 6);
+        // Past the last plan time reached: not reached, even though the episode lasted 0.7 s.
+        assert!(frame_at(&log, 0.45).is_none());
+        assert!(frame_at(&log_with_plan_times(&[]), 0.0).is_none());
+    }
+
     #[test]
     fn quaternion_distance_is_the_rotation_angle_and_ignores_the_sign() {
         let a = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.3);
@@ -702,6 +762,7 @@ mod tests {
                 }
                 Frame {
                     time: t,
+                    plan_time: t,
                     commanded: vec![],
                     measured: vec![],
                     links: links.clone(),

@@ -622,8 +622,7 @@ pub fn execute(
     // Whether the plan's cursor stood still the tick before (the plan waited for the hand).
     let mut paused = false;
     // The grasp check's stop: where it stopped the plan, and the command held from then on.
-    let mut aborted: Option<GraspAbort> = None;
-    let mut hold: Option<Vec<f64>> = None;
+    let mut stop: Option<(GraspAbort, Vec<f64>)> = None;
     let check = opts.grasp_check && opts.grasp_closure.is_some() && !closers.is_empty();
     // How many ticks in a row each side's hand has looked empty, and how many it must: the
     // force reading's lag and the tick it is taken in.
@@ -633,11 +632,11 @@ pub fn execute(
     let closers_of: [Vec<usize>; 2] = crate::description::Side::BOTH
         .map(|s| (0..closers.len()).filter(|&i| closers[i].0 == s).collect());
     // The plan time a frame has reached: the cursor's, or where the grasp check stopped it.
-    let reached = |cursor: usize, aborted: &Option<GraspAbort>| {
-        aborted.map_or(cursor, |a| a.tick) as f64 * dt
+    let reached = |cursor: usize, stop: &Option<(GraspAbort, Vec<f64>)>| {
+        stop.as_ref().map_or(cursor, |(a, _)| a.tick) as f64 * dt
     };
     'outer: while cursor < n + settle_ticks {
-        if check && hold.is_none() && cursor < n {
+        if check && stop.is_none() && cursor < n {
             let k = cursor;
             let kin = &world.robot().kinematics;
             let closed = |i: usize| {
@@ -663,18 +662,18 @@ pub fn execute(
                 }
             }
             if let Some(side) = empty {
-                aborted = Some(GraspAbort {
+                let at = GraspAbort {
                     side,
                     tick: cursor,
                     time: world.time(),
-                });
-                hold = Some(command.clone());
+                };
+                stop = Some((at, command.clone()));
                 cursor = n;
             }
         }
         let k = cursor.min(n - 1);
-        let goal = match &hold {
-            Some(h) => std::borrow::Cow::Borrowed(h.as_slice()),
+        let goal = match &stop {
+            Some((_, h)) => std::borrow::Cow::Borrowed(h.as_slice()),
             None => goal_of(k),
         };
         let q: &[f64] = &goal;
@@ -685,7 +684,7 @@ pub fn execute(
         let mut speed_now = std::borrow::Cow::Borrowed(&speed);
         // Whether a closer of a grasp has not touched yet.
         let mut untouched = false;
-        if let (Some(gc), Some(h), None) = (&opts.grasp_closure, hand.as_mut(), &hold) {
+        if let (Some(gc), Some(h), None) = (&opts.grasp_closure, hand.as_mut(), &stop) {
             for (i, &(s, d)) in closers.iter().enumerate() {
                 let active = in_grasp(s, k);
                 if active != grasping[i] {
@@ -764,12 +763,12 @@ pub fn execute(
                 && let Some(h) = check_health(world, &opts.health)
             {
                 health = Some(h);
-                frames.push(record(world, q, reached(cursor, &aborted)));
+                frames.push(record(world, q, reached(cursor, &stop)));
                 break 'outer;
             }
         }
         if (tick + 1).is_multiple_of(opts.record_every.max(1)) {
-            frames.push(record(world, q, reached(cursor, &aborted)));
+            frames.push(record(world, q, reached(cursor, &stop)));
         }
         tick += 1;
     }
@@ -780,6 +779,6 @@ pub fn execute(
         frames,
         health,
         sim_time: world.time(),
-        aborted,
+        aborted: stop.map(|(a, _)| a),
     })
 }

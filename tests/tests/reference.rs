@@ -85,10 +85,26 @@ fn reproduce(
     r
 }
 
+/// Every floor the reference lists can fail (its required count is above 0) and is met.
+fn assert_floors(dir: &str, r: &harness::check::CheckReport) {
+    for f in &r.floors {
+        assert!(
+            f.required.is_some_and(|k| k > 0),
+            "results/{dir}: a floor of 0 cannot fail: {f:?}"
+        );
+        assert!(
+            f.passed(),
+            "results/{dir}: below its statistical floor: {f:?}"
+        );
+    }
+}
+
 #[test]
 fn the_reference_suite_reproduces_exactly() {
+    // No floors today (every method completes 0-4 of 120 at this perception); any added later
+    // are checked the same way as the noise-free suite's.
     let r = reproduce("reference", Default::default());
-    assert!(r.floors.is_empty(), "{:?}", r.floors);
+    assert_floors("reference", &r);
 }
 
 #[test]
@@ -102,13 +118,7 @@ fn the_noise_free_reference_suite_reproduces_exactly_and_holds_its_floors() {
         !r.floors.is_empty(),
         "results/reference-ideal/floors.toml lists no floor"
     );
-    for f in &r.floors {
-        assert!(
-            f.required.is_some_and(|k| k > 0),
-            "a floor of 0 cannot fail: {f:?}"
-        );
-        assert!(f.passed(), "below its statistical floor: {f:?}");
-    }
+    assert_floors("reference-ideal", &r);
 }
 
 /// The README's regeneration command ("CI regression") is the suite's: the same tasks, methods,
